@@ -1,0 +1,4 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<types>
+    <type id="urban2" numLanes="2" speed="13.89" width="3.20" priority="2"/>
+</types>

@@ -1,0 +1,369 @@
+"""Frozen, self-validating configuration, loaded from TOML with unknown keys rejected.
+
+Every section is a frozen dataclass whose ``__post_init__`` checks its values.
+``load_config`` reads a ``scenario.toml``; ``config_to_toml`` writes the effective
+configuration back in the same format, so a run can be repeated from it.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import enum
+import math
+import tomllib
+from dataclasses import dataclass, fields, replace
+from dataclasses import field as dc_field
+from pathlib import Path
+from typing import Any, get_type_hints
+
+from .errors import ConfigError
+
+
+class AttractiveKind(enum.Enum):
+    """The paper's four attractive functions, Eqs. (6)-(9)."""
+
+    LINEAR = "linear"
+    PARABOLA = "parabola"
+    EXPONENTIAL = "exponential"
+    MODIFIED = "modified"
+
+
+class MinimumRule(enum.Enum):
+    """How the steering target is picked from the total field.
+
+    GLOBAL: the global minimum over the candidate headings.
+    NEAREST_LOCAL: descend from the current heading to the nearest local minimum.
+    """
+
+    GLOBAL = "global"
+    NEAREST_LOCAL = "nearest_local"
+
+
+def _positive(name: str, value: float) -> None:
+    if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
+        raise ConfigError(f"{name} must be a positive number, got {value!r}")
+
+
+def _non_negative(name: str, value: float) -> None:
+    if not (isinstance(value, (int, float)) and math.isfinite(value) and value >= 0):
+        raise ConfigError(f"{name} must be a non-negative number, got {value!r}")
+
+
+def _finite(name: str, value: float) -> None:
+    if not (isinstance(value, (int, float)) and math.isfinite(value)):
+        raise ConfigError(f"{name} must be a finite number, got {value!r}")
+
+
+@dataclass(frozen=True)
+class VehicleConfig:
+    """Vehicle geometry and limits; defaults are the paper's Tesla Model 3.
+
+    The body is CARLA's Model 3 bounding box (4.79 m x 2.16 m, mirrors included),
+    the box the paper's lidar saw. The centre of gravity is the box centre.
+    """
+
+    wheelbase_m: float = 3.632
+    """Wheelbase L [m] (paper, Eq. 1)."""
+    cog_to_rear_axle_m: float = 1.816
+    """Distance l_r from the rear axle to the centre of gravity [m] (paper, Eq. 2)."""
+    track_width_m: float = 2.027
+    """Track width T [m] (paper, Eqs. 3, 5, 10)."""
+    cog_height_m: float = 0.635
+    """Centre-of-gravity height H [m]; Eq. 5 with a_c,max = 15.657 m/s^2 gives 0.635 m."""
+    length_m: float = 4.79
+    """Body length [m]."""
+    width_m: float = 2.16
+    """Body width [m]."""
+    max_steer_deg: float = 35.0
+    """Road-wheel steering limit [deg]."""
+    max_steer_rate_dps: float = 60.0
+    """Road-wheel steering rate limit [deg/s]."""
+    max_accel_mps2: float = 3.0
+    """Acceleration limit [m/s^2]."""
+    max_decel_mps2: float = 6.0
+    """Braking limit [m/s^2]."""
+
+    def __post_init__(self) -> None:
+        for f in fields(self):
+            _positive(f"vehicle.{f.name}", getattr(self, f.name))
+        if self.cog_to_rear_axle_m >= self.wheelbase_m:
+            raise ConfigError("vehicle.cog_to_rear_axle_m must be smaller than vehicle.wheelbase_m")
+        if self.max_steer_deg >= 90:
+            raise ConfigError("vehicle.max_steer_deg must be below 90")
+
+    @property
+    def max_lat_acc_mps2(self) -> float:
+        """Rollover limit a_c,max = g T / (2 H) [m/s^2] (paper, Eq. 5)."""
+        return GRAVITY_MPS2 * self.track_width_m / (2.0 * self.cog_height_m)
+
+
+GRAVITY_MPS2 = 9.81
+"""The paper's g [m/s^2]."""
+
+
+@dataclass(frozen=True)
+class LidarConfig:
+    """The emulated 2D lidar."""
+
+    fov_deg: float = 360.0
+    """Field of view [deg], centred on the vehicle's heading."""
+    resolution_deg: float = 0.5
+    """Angle between neighbouring beams [deg]."""
+    range_m: float = 70.0
+    """Maximum detection distance d_max [m] (Eq. 11)."""
+    mount_x_m: float = 0.0
+    """Mount point ahead of the vehicle centre [m]."""
+    mount_y_m: float = 0.0
+    """Mount point left of the vehicle centre [m]."""
+    cluster_gap_m: float = 1.0
+    """Neighbouring returns whose ranges differ by more than this start a new obstacle [m]."""
+
+    def __post_init__(self) -> None:
+        _positive("lidar.fov_deg", self.fov_deg)
+        _positive("lidar.resolution_deg", self.resolution_deg)
+        _positive("lidar.range_m", self.range_m)
+        _finite("lidar.mount_x_m", self.mount_x_m)
+        _finite("lidar.mount_y_m", self.mount_y_m)
+        _positive("lidar.cluster_gap_m", self.cluster_gap_m)
+        if self.fov_deg > 360:
+            raise ConfigError("lidar.fov_deg must be at most 360")
+        if self.resolution_deg > self.fov_deg:
+            raise ConfigError("lidar.resolution_deg must not exceed lidar.fov_deg")
+
+    @property
+    def n_beams(self) -> int:
+        """Number of beams in one scan."""
+        return max(1, int(round(self.fov_deg / self.resolution_deg)))
+
+
+@dataclass(frozen=True)
+class FieldConfig:
+    """ODG-PF constants (Eqs. 6-12) and the candidate headings."""
+
+    gamma_linear: float = 1.8
+    """gamma_l of Eq. 6 [1/deg]."""
+    gamma_parabola: float = 0.03
+    """gamma_p of Eq. 7 [1/deg^2]."""
+    gamma_exponential: float = 1.08
+    """gamma_e of Eq. 8, the base of an exponent in degrees."""
+    gamma_modified_linear: float = 0.8
+    """gamma_cl of Eq. 9 [1/deg]."""
+    gamma_modified_exponential: float = 1.07
+    """gamma_ce of Eq. 9, the base of an exponent in degrees."""
+    window_deg: float = 60.0
+    """Candidate headings span +-window around the current heading [deg]."""
+    resolution_deg: float = 0.1
+    """Spacing of the candidate headings [deg]; the minimum is refined below it."""
+    width_margin: str = "full_track"
+    """What Eq. 10 adds to the obstacle's half extent: 'full_track' (T) or 'half_track' (T/2)."""
+    minimum_rule: str = MinimumRule.GLOBAL.value
+    """'global' or 'nearest_local' (see MinimumRule)."""
+
+    def __post_init__(self) -> None:
+        for name in ("gamma_linear", "gamma_parabola", "gamma_modified_linear"):
+            _positive(f"field.{name}", getattr(self, name))
+        for name in ("gamma_exponential", "gamma_modified_exponential"):
+            _positive(f"field.{name}", getattr(self, name))
+            if getattr(self, name) <= 1:
+                raise ConfigError(f"field.{name} must be greater than 1")
+        _positive("field.window_deg", self.window_deg)
+        _positive("field.resolution_deg", self.resolution_deg)
+        if self.window_deg > 180:
+            raise ConfigError("field.window_deg must be at most 180")
+        if self.width_margin not in ("full_track", "half_track"):
+            raise ConfigError("field.width_margin must be 'full_track' or 'half_track'")
+        _enum_value("field.minimum_rule", MinimumRule, self.minimum_rule)
+
+    @property
+    def rule(self) -> MinimumRule:
+        return MinimumRule(self.minimum_rule)
+
+
+@dataclass(frozen=True)
+class ControllerConfig:
+    """Turning the field's minimum into steering and throttle."""
+
+    heading_time_constant_s: float = 0.5
+    """The yaw rate asked for is the heading error divided by this [s]."""
+    lookahead_m: float = 20.0
+    """The attractive field points at the reference path this far ahead [m]."""
+    speed_gain_per_s: float = 1.0
+    """Acceleration per unit speed error [1/s]."""
+
+    def __post_init__(self) -> None:
+        _positive("controller.heading_time_constant_s", self.heading_time_constant_s)
+        _positive("controller.lookahead_m", self.lookahead_m)
+        _positive("controller.speed_gain_per_s", self.speed_gain_per_s)
+
+
+@dataclass(frozen=True)
+class ScenarioConfig:
+    """Where the paper's scenario sits in the network.
+
+    The obstacle is parked on the centre of ``lane``; the ego drives on a straight
+    line parallel to it, ``obstacle_offset_m`` to the right of the obstacle, so the
+    obstacle sits that far to the ego's left (negative: to its right).
+    An empty ``lane`` means: pick the longest straight stretch where it fits.
+    """
+
+    lane: str = ""
+    """SUMO lane id that holds the obstacle; '' picks one automatically."""
+    ego_start_m: float = -1.0
+    """Ego centre's position along the lane [m]; negative picks one automatically."""
+    obstacle_distance_m: float = 20.0
+    """Obstacle centre ahead of the ego centre [m]."""
+    obstacle_offset_m: float = 0.5
+    """Obstacle centre left of the ego's path [m] (negative: right)."""
+    goal_distance_m: float = 70.0
+    """Goal straight ahead of the ego's start [m]."""
+    speed_mps: float = 5.0
+    """The ego's target and initial speed [m/s]."""
+    goal_tolerance_m: float = 0.0
+    """The goal is reached when the ego centre is this close to the goal line [m]."""
+    max_time_s: float = 60.0
+    """A run that has not reached the goal by then stops [s]."""
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.lane, str):
+            raise ConfigError("scenario.lane must be a string")
+        _finite("scenario.ego_start_m", self.ego_start_m)
+        _positive("scenario.obstacle_distance_m", self.obstacle_distance_m)
+        _finite("scenario.obstacle_offset_m", self.obstacle_offset_m)
+        _positive("scenario.goal_distance_m", self.goal_distance_m)
+        _positive("scenario.speed_mps", self.speed_mps)
+        _non_negative("scenario.goal_tolerance_m", self.goal_tolerance_m)
+        _positive("scenario.max_time_s", self.max_time_s)
+        if self.goal_distance_m <= self.obstacle_distance_m:
+            raise ConfigError("scenario.goal_distance_m must be beyond scenario.obstacle_distance_m")
+
+
+@dataclass(frozen=True)
+class SimulationConfig:
+    """How SUMO runs."""
+
+    step_length_s: float = 0.05
+    """SUMO step and integration step [s]."""
+    seed: int = 0
+    """SUMO's random seed and the traffic seed."""
+
+    def __post_init__(self) -> None:
+        _positive("simulation.step_length_s", self.step_length_s)
+        if not isinstance(self.seed, int) or isinstance(self.seed, bool) or self.seed < 0:
+            raise ConfigError(f"simulation.seed must be a non-negative integer, got {self.seed!r}")
+
+
+@dataclass(frozen=True)
+class Config:
+    """The whole effective configuration of a run."""
+
+    scenario: ScenarioConfig = dc_field(default_factory=ScenarioConfig)
+    vehicle: VehicleConfig = dc_field(default_factory=VehicleConfig)
+    lidar: LidarConfig = dc_field(default_factory=LidarConfig)
+    field: FieldConfig = dc_field(default_factory=FieldConfig)
+    controller: ControllerConfig = dc_field(default_factory=ControllerConfig)
+    simulation: SimulationConfig = dc_field(default_factory=SimulationConfig)
+
+
+def _enum_value(name: str, kind: type[enum.Enum], value: Any) -> None:
+    allowed = [m.value for m in kind]
+    if value not in allowed:
+        raise ConfigError(f"{name} must be one of {', '.join(allowed)}, got {value!r}")
+
+
+def _coerce(name: str, annotation: Any, value: Any) -> Any:
+    """Check a TOML value against a field's annotation; ints are accepted for floats."""
+    if annotation is float:
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise ConfigError(f"{name} must be a number, got {value!r}")
+        return float(value)
+    if annotation is int:
+        if isinstance(value, bool) or not isinstance(value, int):
+            raise ConfigError(f"{name} must be an integer, got {value!r}")
+        return value
+    if annotation is str:
+        if not isinstance(value, str):
+            raise ConfigError(f"{name} must be a string, got {value!r}")
+        return value
+    if annotation is bool:
+        if not isinstance(value, bool):
+            raise ConfigError(f"{name} must be true or false, got {value!r}")
+        return value
+    raise ConfigError(f"{name}: unsupported type")  # pragma: no cover - schema bug
+
+
+def _section_from_dict(cls: type, data: dict[str, Any], prefix: str) -> Any:
+    if not isinstance(data, dict):
+        raise ConfigError(f"[{prefix}] must be a table")
+    hints = get_type_hints(cls)
+    names = {f.name for f in fields(cls)}
+    unknown = sorted(set(data) - names)
+    if unknown:
+        raise ConfigError(f"unknown key {prefix}.{unknown[0]} (known: {', '.join(sorted(names))})")
+    kwargs = {k: _coerce(f"{prefix}.{k}", hints[k], v) for k, v in data.items()}
+    return cls(**kwargs)
+
+
+def config_from_dict(data: dict[str, Any], base: Config | None = None) -> Config:
+    """Build a Config from nested dicts, on top of ``base`` (defaults when None)."""
+    base = base or Config()
+    sections = {f.name: f for f in fields(Config)}
+    unknown = sorted(set(data) - set(sections))
+    if unknown:
+        raise ConfigError(f"unknown section [{unknown[0]}] (known: {', '.join(sorted(sections))})")
+    updates = {}
+    for name, value in data.items():
+        current = dataclasses.asdict(getattr(base, name))
+        if not isinstance(value, dict):
+            raise ConfigError(f"[{name}] must be a table")
+        current.update(value)
+        updates[name] = _section_from_dict(type(getattr(base, name)), current, name)
+    return replace(base, **updates)
+
+
+def load_config(path: Path, base: Config | None = None) -> Config:
+    """Read a TOML file into a Config; unknown sections and keys are errors."""
+    try:
+        with open(path, "rb") as f:
+            data = tomllib.load(f)
+    except FileNotFoundError:
+        raise ConfigError(f"no such configuration file: {path}") from None
+    except tomllib.TOMLDecodeError as exc:
+        raise ConfigError(f"{path} is not valid TOML: {exc}") from None
+    try:
+        return config_from_dict(data, base)
+    except ConfigError as exc:
+        raise ConfigError(f"{path}: {exc}") from None
+
+
+def config_to_dict(config: Config) -> dict[str, dict[str, Any]]:
+    """The configuration as nested plain dicts."""
+    return {f.name: dataclasses.asdict(getattr(config, f.name)) for f in fields(Config)}
+
+
+def _toml_value(value: Any) -> str:
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, int):
+        return str(value)
+    if isinstance(value, float):
+        return repr(value)
+    if isinstance(value, str):
+        escaped = value.replace("\\", "\\\\").replace('"', '\\"')
+        return f'"{escaped}"'
+    raise TypeError(f"cannot write {value!r} as TOML")
+
+
+def dict_to_toml(data: dict[str, dict[str, Any]], header: str = "") -> str:
+    """Write one level of tables of scalars as TOML text."""
+    lines = [f"# {line}" for line in header.splitlines()]
+    for section, values in data.items():
+        if lines:
+            lines.append("")
+        lines.append(f"[{section}]")
+        lines.extend(f"{key} = {_toml_value(value)}" for key, value in values.items())
+    return "\n".join(lines) + "\n"
+
+
+def config_to_toml(config: Config, header: str = "") -> str:
+    """The effective configuration as TOML that ``load_config`` reads back unchanged."""
+    return dict_to_toml(config_to_dict(config), header)

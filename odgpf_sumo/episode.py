@@ -1,0 +1,104 @@
+"""One run in SUMO: sense -> plan -> integrate -> move -> step -> record."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .bicycle import BicycleState, lateral_acceleration_mps2, step
+from .config import AttractiveKind, Config
+from .controller import command_for, target_bearing_deg, wrap_deg
+from .geometry import Boxes, outline_gaps
+from .lidar import Lidar, Obstacles
+from .metrics import Recorder, RunOutcome, summarize
+from .potential import Field, evaluate_field
+from .scenario import Placement
+from .sumo import vehicles, world
+
+CONTEXT_MARGIN_M = 20.0
+"""The context subscription reaches this much beyond d_max [m]: SUMO measures it
+between front bumpers, the lidar from its mount point to the nearest outline."""
+
+
+@dataclass(frozen=True)
+class EpisodeResult:
+    """Everything one run produced."""
+
+    function: str
+    summary: dict[str, object]
+    timeseries: np.ndarray
+    """Rows of metrics.TIMESERIES_COLUMNS."""
+    initial_field: Field
+    initial_obstacles: Obstacles
+    obstacle_boxes: Boxes
+    """Every other vehicle's box at t = 0."""
+
+
+def place_vehicles(conn, placement: Placement, config: Config, route_edges: list[str]) -> BicycleState:
+    """Add the obstacle and the ego, put the ego on its start pose; return that pose.
+
+    Two SUMO steps pass: one inserts the vehicles, one shows the ego where
+    ``moveToXY`` put it.
+    """
+    vehicles.add_obstacle(conn, placement, config.vehicle)
+    vehicles.add_ego(conn, placement, config.vehicle, config.scenario.speed_mps, route_edges)
+    conn.simulationStep()
+    vehicles.check_inserted(conn, (vehicles.OBSTACLE_ID, vehicles.EGO_ID))
+    path = placement.path
+    state = BicycleState(path.x0_m, path.y0_m, path.heading_rad, config.scenario.speed_mps)
+    world.subscribe_surroundings(conn, vehicles.EGO_ID, config.lidar.range_m + CONTEXT_MARGIN_M)
+    vehicles.move_ego(conn, state, config.vehicle)
+    conn.simulationStep()
+    return state
+
+
+def run_episode(conn, placement: Placement, kind: AttractiveKind, config: Config, state: BicycleState) -> EpisodeResult:
+    """Drive the ego from ``state`` until it reaches the goal, collides or runs out of time.
+
+    ``conn`` holds a simulation in which ``place_vehicles`` has just run.
+    """
+    veh, scen, dt = config.vehicle, config.scenario, config.simulation.step_length_s
+    lidar = Lidar.from_config(config.lidar)
+    path = placement.path
+    max_steps = int(math.ceil(scen.max_time_s / dt)) + 1
+    rec = Recorder(max_steps)
+    reached, collided, sumo_collided = False, False, False
+    time_to_goal = math.nan
+    initial_field = initial_obstacles = initial_boxes = None
+    for k in range(max_steps):
+        t = k * dt
+        others, ego_pose = world.read_surroundings(conn, vehicles.EGO_ID)
+        ego_box = Boxes.of(state.x_m, state.y_m, state.yaw_rad, veh.length_m, veh.width_m)
+        gaps = outline_gaps(ego_box, others)
+        min_gap = float(gaps.min()) if gaps.size else math.inf
+        sumo_collided |= world.ego_in_sumo_collision(conn, vehicles.EGO_ID)
+        collided |= bool(gaps.size and min_gap <= 0.0) or sumo_collided
+        obstacles = lidar.scan(state.x_m, state.y_m, state.yaw_rad, others)
+        target = target_bearing_deg(state, path, config.controller.lookahead_m)
+        field = evaluate_field(kind, obstacles, target, config.field, config.lidar.range_m, veh.track_width_m)
+        if k == 0:
+            initial_field, initial_obstacles, initial_boxes = field, obstacles, others
+        s, offset = path.to_path_frame(state.x_m, state.y_m)
+        heading = wrap_deg(math.degrees(state.yaw_rad - path.heading_rad))
+        sumo_error = math.hypot(ego_pose[0] - state.x_m, ego_pose[1] - state.y_m) if ego_pose else math.nan
+        rec.append((
+            t, state.x_m, state.y_m, heading, math.degrees(state.yaw_rate_radps), math.degrees(state.steer_rad),
+            state.speed_mps, lateral_acceleration_mps2(state.speed_mps, state.yaw_rate_radps),
+            heading + field.chosen_deg, min_gap, len(obstacles), s, offset, sumo_error,
+        ))
+        if collided:
+            break
+        if s >= path.length_m - scen.goal_tolerance_m:
+            reached, time_to_goal = True, t
+            break
+        if k == max_steps - 1:
+            break
+        command = command_for(field.chosen_deg, state, scen.speed_mps, config.controller, veh)
+        state = step(state, command, veh, dt)
+        vehicles.move_ego(conn, state, veh)
+        conn.simulationStep()
+    outcome = RunOutcome(reached, collided, sumo_collided, time_to_goal, initial_field.global_min_deg)
+    summary = summarize(kind.value, rec, outcome, veh.max_lat_acc_mps2)
+    return EpisodeResult(kind.value, summary, rec.array().copy(), initial_field, initial_obstacles, initial_boxes)

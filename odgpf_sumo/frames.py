@@ -1,0 +1,47 @@
+"""SUMO's conventions <-> the controller's: the only place that converts them.
+
+SUMO reports a vehicle's position at the centre of its front bumper and its
+angle in navigation degrees (0 = north, clockwise). The controller uses the
+vehicle's centre and yaw in radians counter-clockwise from east (+x).
+These functions work on floats and on numpy arrays alike.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def navi_deg_to_yaw_rad(angle_deg):
+    """SUMO angle (navigation degrees) -> yaw [rad], counter-clockwise from +x, in (-pi, pi]."""
+    yaw = np.deg2rad(90.0 - np.asarray(angle_deg, dtype=float))
+    return -((-yaw + np.pi) % (2.0 * np.pi) - np.pi)
+
+
+def yaw_rad_to_navi_deg(yaw_rad):
+    """Yaw [rad] counter-clockwise from +x -> SUMO angle (navigation degrees) in [0, 360)."""
+    return (90.0 - np.rad2deg(np.asarray(yaw_rad, dtype=float))) % 360.0
+
+
+def front_to_centre(x_m, y_m, yaw_rad, length_m):
+    """Front-bumper position -> box centre [m], for a body of ``length_m`` along ``yaw_rad``."""
+    half = 0.5 * np.asarray(length_m, dtype=float)
+    return x_m - half * np.cos(yaw_rad), y_m - half * np.sin(yaw_rad)
+
+
+def centre_to_front(x_m, y_m, yaw_rad, length_m):
+    """Box centre -> front-bumper position [m]."""
+    half = 0.5 * np.asarray(length_m, dtype=float)
+    return x_m + half * np.cos(yaw_rad), y_m + half * np.sin(yaw_rad)
+
+
+def sumo_to_pose(x_m, y_m, angle_deg, length_m):
+    """SUMO (front x, front y, navigation angle) -> controller (centre x, centre y, yaw rad)."""
+    yaw = navi_deg_to_yaw_rad(angle_deg)
+    cx, cy = front_to_centre(x_m, y_m, yaw, length_m)
+    return cx, cy, yaw
+
+
+def pose_to_sumo(x_m, y_m, yaw_rad, length_m):
+    """Controller (centre x, centre y, yaw rad) -> SUMO (front x, front y, navigation angle)."""
+    fx, fy = centre_to_front(x_m, y_m, yaw_rad, length_m)
+    return fx, fy, yaw_rad_to_navi_deg(yaw_rad)

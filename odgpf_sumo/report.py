@@ -1,0 +1,66 @@
+"""Writing results: CSV tables and the effective configuration, each file atomically."""
+
+from __future__ import annotations
+
+import io
+import os
+import tempfile
+from pathlib import Path
+from typing import Iterable, Sequence
+
+import numpy as np
+import pandas as pd
+
+from .config import Config, config_to_toml
+from .episode import EpisodeResult
+from .metrics import SUMMARY_COLUMNS, TIMESERIES_COLUMNS
+
+
+def atomic_write_bytes(path: Path, data: bytes) -> None:
+    """Write ``data`` to ``path`` so that readers see either the old file or the whole new one."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "wb") as f:
+            f.write(data)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+
+
+def atomic_write_text(path: Path, text: str) -> None:
+    atomic_write_bytes(path, text.encode("utf-8"))
+
+
+def frame_to_csv(frame: pd.DataFrame) -> str:
+    buf = io.StringIO()
+    frame.to_csv(buf, index=False, lineterminator="\n")
+    return buf.getvalue()
+
+
+def summary_frame(results: Sequence[EpisodeResult]) -> pd.DataFrame:
+    return pd.DataFrame([r.summary for r in results], columns=list(SUMMARY_COLUMNS))
+
+
+def timeseries_frame(results: Iterable[EpisodeResult]) -> pd.DataFrame:
+    """Tidy per-step table: one row per function and step."""
+    parts = []
+    for r in results:
+        part = pd.DataFrame(r.timeseries, columns=list(TIMESERIES_COLUMNS))
+        part.insert(0, "function", r.function)
+        part["n_obstacles"] = part["n_obstacles"].astype(np.int64)
+        parts.append(part)
+    return pd.concat(parts, ignore_index=True)
+
+
+def write_results(out_dir: Path, results: Sequence[EpisodeResult], config: Config, header: str) -> list[Path]:
+    """summary.csv, timeseries.csv and config.toml into ``out_dir``; returns the paths."""
+    paths = [out_dir / "summary.csv", out_dir / "timeseries.csv", out_dir / "config.toml"]
+    atomic_write_text(paths[0], frame_to_csv(summary_frame(results)))
+    atomic_write_text(paths[1], frame_to_csv(timeseries_frame(results)))
+    atomic_write_text(paths[2], config_to_toml(config, header))
+    return paths

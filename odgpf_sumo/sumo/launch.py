@@ -1,0 +1,117 @@
+"""The one place that builds SUMO's command line and starts or reloads a simulation.
+
+libsumo runs one simulation per process: a second ``start`` silently replaces the
+first. A process that runs many episodes therefore starts once and then calls
+``load`` with the same kind of arguments. The connection (the libsumo module) is
+passed around as an argument, never kept in a global here.
+"""
+
+from __future__ import annotations
+
+import shutil
+import sys
+from pathlib import Path
+from typing import Sequence
+
+KEEP_ROUTE_ANY_POSITION = 2
+"""moveToXY's keepRoute=2: place the vehicle exactly, on or off the road."""
+
+STOP_ON_LANE = 0
+"""setStop flags 0: a plain stop on the lane (STOP_PARKING would move the car off the road)."""
+
+
+def sumo_binary() -> str:
+    """Path of the ``sumo`` binary from the eclipse-sumo wheel, or the one on PATH."""
+    try:
+        import sumo  # the eclipse-sumo wheel
+
+        candidate = Path(sumo.SUMO_HOME) / "bin" / "sumo"
+        if candidate.exists():
+            return str(candidate)
+    except ImportError:  # pragma: no cover - eclipse-sumo is a dependency
+        pass
+    found = shutil.which("sumo")
+    return found or "sumo"
+
+
+def sumo_home() -> Path:
+    """SUMO_HOME of the installed eclipse-sumo wheel (holds ``tools/``)."""
+    import sumo
+
+    return Path(sumo.SUMO_HOME)
+
+
+def sumo_args(
+    net_file: Path,
+    step_length_s: float,
+    seed: int,
+    route_files: Sequence[Path] = (),
+    additional_files: Sequence[Path] = (),
+    begin_s: float = 0.0,
+    state_file: Path | None = None,
+) -> list[str]:
+    """SUMO's options for one run, without the binary.
+
+    Collisions are reported but do not remove anything (action warn, min-gap
+    factor 0, junctions checked) and jammed vehicles are never teleported.
+    """
+    args = [
+        "-n", str(net_file),
+        "--step-length", repr(float(step_length_s)),
+        "--seed", str(int(seed)),
+        "--begin", repr(float(begin_s)),
+        "--collision.action", "warn",
+        "--collision.mingap-factor", "0",
+        "--collision.check-junctions", "true",
+        "--time-to-teleport", "-1",
+        "--no-step-log", "true",
+        "--no-warnings", "true",
+        "--duration-log.disable", "true",
+    ]
+    if route_files:
+        args += ["-r", ",".join(str(p) for p in route_files)]
+    if additional_files:
+        args += ["-a", ",".join(str(p) for p in additional_files)]
+    if state_file is not None:
+        args += ["--load-state", str(state_file)]
+    return args
+
+
+def start(args: list[str]):
+    """Start a libsumo simulation with ``args`` and return the connection (the libsumo module)."""
+    import libsumo
+
+    libsumo.start([sumo_binary(), *args])
+    return libsumo
+
+
+def load(conn, args: list[str]) -> None:
+    """Replace the running simulation by a new one with ``args``, reusing the process."""
+    conn.load(args)
+
+
+def close(conn) -> None:
+    try:
+        conn.close()
+    except Exception:  # noqa: BLE001 - closing a dead simulation is not an error
+        print("warning: SUMO did not close cleanly", file=sys.stderr)
+
+
+class SumoSession:
+    """One libsumo simulation per process, started once and reloaded for every run."""
+
+    def __init__(self) -> None:
+        self.conn = None
+
+    def reset(self, args: list[str]):
+        """A fresh simulation with ``args``: start the first time, ``load`` afterwards."""
+        if self.conn is None:
+            self.conn = start(args)
+        else:
+            load(self.conn, args)
+        return self.conn
+
+    def close(self) -> None:
+        if self.conn is not None:
+            close(self.conn)
+            self.conn = None

@@ -1,0 +1,64 @@
+"""Adding the ego and the parked obstacle to SUMO, and moving the ego each step."""
+
+from __future__ import annotations
+
+from .. import frames
+from ..bicycle import BicycleState
+from ..config import VehicleConfig
+from ..errors import ScenarioError
+from ..scenario import Placement
+from .launch import KEEP_ROUTE_ANY_POSITION, STOP_ON_LANE
+
+EGO_ID = "ego"
+OBSTACLE_ID = "obstacle"
+EGO_TYPE = "odgpf_ego"
+OBSTACLE_TYPE = "odgpf_obstacle"
+PARKED_DURATION_S = 1.0e7
+"""The obstacle's stop lasts far longer than any run [s]."""
+
+
+def add_vehicle_type(conn, type_id: str, vehicle: VehicleConfig, color: tuple[int, int, int, int]) -> None:
+    """A passenger-car type with the configured body size and no minimum gap."""
+    conn.vehicletype.copy("DEFAULT_VEHTYPE", type_id)
+    conn.vehicletype.setLength(type_id, vehicle.length_m)
+    conn.vehicletype.setWidth(type_id, vehicle.width_m)
+    conn.vehicletype.setMinGap(type_id, 0.0)
+    conn.vehicletype.setColor(type_id, color)
+
+
+def add_obstacle(conn, placement: Placement, vehicle: VehicleConfig) -> None:
+    """Park the obstacle on its lane with a plain lane stop, centre at ``obstacle_lane_pos_m``."""
+    add_vehicle_type(conn, OBSTACLE_TYPE, vehicle, (200, 40, 40, 255))
+    route_id = f"{OBSTACLE_ID}_route"
+    conn.route.add(route_id, [placement.edge_id])
+    front = placement.obstacle_lane_pos_m + 0.5 * vehicle.length_m
+    conn.vehicle.add(OBSTACLE_ID, route_id, OBSTACLE_TYPE, depart="now", departLane=str(placement.lane_index),
+                     departPos=repr(front), departSpeed="0")
+    conn.vehicle.setStop(OBSTACLE_ID, placement.edge_id, pos=front, laneIndex=placement.lane_index,
+                         duration=PARKED_DURATION_S, flags=STOP_ON_LANE)
+
+
+def add_ego(conn, placement: Placement, vehicle: VehicleConfig, speed_mps: float, route_edges: list[str]) -> None:
+    """Insert the ego on its lane; SUMO's own driver model is switched off for it."""
+    add_vehicle_type(conn, EGO_TYPE, vehicle, (40, 120, 220, 255))
+    route_id = f"{EGO_ID}_route"
+    conn.route.add(route_id, route_edges)
+    front = placement.ego_start_lane_pos_m + 0.5 * vehicle.length_m
+    conn.vehicle.add(EGO_ID, route_id, EGO_TYPE, depart="now", departLane=str(placement.lane_index),
+                     departPos=repr(front), departSpeed=repr(float(speed_mps)))
+    conn.vehicle.setSpeedMode(EGO_ID, 0)
+    conn.vehicle.setLaneChangeMode(EGO_ID, 0)
+
+
+def check_inserted(conn, ids: tuple[str, ...]) -> None:
+    """Raise if SUMO could not insert one of ``ids`` (its spot was blocked)."""
+    present = set(conn.vehicle.getIDList())
+    missing = [v for v in ids if v not in present]
+    if missing:
+        raise ScenarioError(f"SUMO could not insert {', '.join(missing)} at the scenario's position")
+
+
+def move_ego(conn, state: BicycleState, vehicle: VehicleConfig) -> None:
+    """Place the ego at ``state`` exactly; SUMO shows it there after the next step."""
+    x, y, angle = frames.pose_to_sumo(state.x_m, state.y_m, state.yaw_rad, vehicle.length_m)
+    conn.vehicle.moveToXY(EGO_ID, "", -1, float(x), float(y), float(angle), KEEP_ROUTE_ANY_POSITION)

@@ -1,0 +1,57 @@
+"""Reading the ego's surroundings from SUMO with one context subscription per step."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .. import frames
+from ..geometry import Boxes
+
+
+def _context_vars(tc) -> list[int]:
+    return [tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_LENGTH, tc.VAR_WIDTH]
+
+
+def subscribe_surroundings(conn, ego_id: str, radius_m: float) -> None:
+    """Subscribe to position, angle, length and width of every vehicle within ``radius_m`` of the ego.
+
+    SUMO measures the radius from the ego's front bumper to the others' front
+    bumpers, so callers pass the lidar range plus a margin of vehicle lengths.
+    """
+    tc = conn.constants
+    conn.vehicle.subscribeContext(ego_id, tc.CMD_GET_VEHICLE_VARIABLE, float(radius_m), _context_vars(tc))
+
+
+def read_surroundings(conn, ego_id: str) -> tuple[Boxes, tuple[float, float, float] | None]:
+    """Boxes of every subscribed vehicle but the ego, and the ego's own pose as SUMO sees it.
+
+    Poses are in the controller's convention (box centre, yaw in radians); the
+    ego's pose is (x_m, y_m, yaw_rad), or None if SUMO does not report it.
+    """
+    tc = conn.constants
+    result = conn.vehicle.getContextSubscriptionResults(ego_id)
+    if not result:
+        return Boxes.empty(), None
+    ego = result.get(ego_id)
+    n = len(result) - (1 if ego is not None else 0)
+    data = np.empty((n, 5))
+    i = 0
+    for vid, values in result.items():
+        if vid == ego_id:
+            continue
+        x, y = values[tc.VAR_POSITION]
+        data[i] = (x, y, values[tc.VAR_ANGLE], values[tc.VAR_LENGTH], values[tc.VAR_WIDTH])
+        i += 1
+    cx, cy, yaw = frames.sumo_to_pose(data[:, 0], data[:, 1], data[:, 2], data[:, 3])
+    boxes = Boxes(cx, cy, yaw, data[:, 3].copy(), data[:, 4].copy())
+    ego_pose = None
+    if ego is not None:
+        ex, ey = ego[tc.VAR_POSITION]
+        px, py, pyaw = frames.sumo_to_pose(ex, ey, ego[tc.VAR_ANGLE], ego[tc.VAR_LENGTH])
+        ego_pose = (float(px), float(py), float(pyaw))
+    return boxes, ego_pose
+
+
+def ego_in_sumo_collision(conn, ego_id: str) -> bool:
+    """Whether SUMO reported a collision involving the ego in the last step."""
+    return any(ego_id in (c.collider, c.victim) for c in conn.simulation.getCollisions())
