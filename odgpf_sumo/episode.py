@@ -10,10 +10,10 @@ import numpy as np
 from .bicycle import BicycleState, lateral_acceleration_mps2, step
 from .config import AttractiveKind, Config
 from .controller import command_for, target_bearing_deg, wrap_deg
-from .geometry import Boxes, outline_gaps
+from .geometry import Boxes, min_outline_gap
 from .lidar import Lidar, Obstacles
 from .metrics import Recorder, RunOutcome, summarize
-from .potential import Field, evaluate_field
+from .potential import Field, candidate_headings_deg, evaluate_field
 from .scenario import Placement
 from .sumo import vehicles, world
 
@@ -61,6 +61,7 @@ def run_episode(conn, placement: Placement, kind: AttractiveKind, config: Config
     """
     veh, scen, dt = config.vehicle, config.scenario, config.simulation.step_length_s
     lidar = Lidar.from_config(config.lidar)
+    theta = candidate_headings_deg(config.field)
     path = placement.path
     max_steps = int(math.ceil(scen.max_time_s / dt)) + 1
     rec = Recorder(max_steps)
@@ -70,14 +71,12 @@ def run_episode(conn, placement: Placement, kind: AttractiveKind, config: Config
     for k in range(max_steps):
         t = k * dt
         others, ego_pose = world.read_surroundings(conn, vehicles.EGO_ID)
-        ego_box = Boxes.of(state.x_m, state.y_m, state.yaw_rad, veh.length_m, veh.width_m)
-        gaps = outline_gaps(ego_box, others)
-        min_gap = float(gaps.min()) if gaps.size else math.inf
+        min_gap = min_outline_gap(state.x_m, state.y_m, state.yaw_rad, veh.length_m, veh.width_m, others)
         sumo_collided |= world.ego_in_sumo_collision(conn, vehicles.EGO_ID)
-        collided |= bool(gaps.size and min_gap <= 0.0) or sumo_collided
+        collided |= min_gap <= 0.0 or sumo_collided
         obstacles = lidar.scan(state.x_m, state.y_m, state.yaw_rad, others)
         target = target_bearing_deg(state, path, config.controller.lookahead_m)
-        field = evaluate_field(kind, obstacles, target, config.field, config.lidar.range_m, veh.track_width_m)
+        field = evaluate_field(kind, obstacles, target, config.field, config.lidar.range_m, veh.track_width_m, theta)
         if k == 0:
             initial_field, initial_obstacles, initial_boxes = field, obstacles, others
         s, offset = path.to_path_frame(state.x_m, state.y_m)

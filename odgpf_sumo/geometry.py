@@ -7,6 +7,7 @@ loops over boxes.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -32,7 +33,11 @@ class Boxes:
 
     @staticmethod
     def of(x_m, y_m, yaw_rad, length_m, width_m) -> "Boxes":
-        arrays = [np.atleast_1d(np.asarray(a, dtype=float)) for a in (x_m, y_m, yaw_rad, length_m, width_m)]
+        """Boxes from scalars or arrays, broadcast to one shape (n,)."""
+        values = (x_m, y_m, yaw_rad, length_m, width_m)
+        if all(isinstance(v, (float, int)) for v in values):  # one box: skip broadcasting (hot path)
+            return Boxes(*[np.array([float(v)]) for v in values])
+        arrays = [np.atleast_1d(np.asarray(a, dtype=float)) for a in values]
         arrays = np.broadcast_arrays(*arrays)
         return Boxes(*[np.ascontiguousarray(a) for a in arrays])
 
@@ -83,10 +88,10 @@ def _point_segment_distance(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.n
     return np.linalg.norm(p - closest, axis=-1)
 
 
-def outline_gaps(one: Boxes, others: Boxes) -> np.ndarray:
-    """Smallest outline-to-outline distance from box ``one`` to each of ``others`` [m].
+def outline_gaps_reference(one: Boxes, others: Boxes) -> np.ndarray:
+    """The straightforward ``outline_gaps``: every corner against every edge, plus a separating-axis test.
 
-    Zero where the boxes overlap. Shape (n,).
+    Kept as the reference that tests compare the fast version with.
     """
     if len(others) == 0:
         return np.zeros(0)
@@ -100,3 +105,117 @@ def outline_gaps(one: Boxes, others: Boxes) -> np.ndarray:
     d2 = _point_segment_distance(b[:, :, None, :], a[None, None, :, :], a_next[None, None, :, :])
     gaps = np.minimum(d1.min(axis=(1, 2)), d2.min(axis=(1, 2)))
     return np.where(boxes_overlap(one, others), 0.0, gaps)
+
+
+_SX = np.array([1.0, -1.0, -1.0, 1.0])
+_SY = np.array([1.0, 1.0, -1.0, -1.0])
+
+
+def _corner_to_box_distance(cu, cv, ex_u, ex_v, ey_u, ey_v, hx, hy) -> np.ndarray:
+    """Smallest distance from the 4 corners cu,cv + (+-ex) + (+-ey) to the axis-aligned box |u|<=hx, |v|<=hy [m].
+
+    Inputs have shape (n,) (corners) or broadcast against them (box half extents); output (n,).
+    """
+    u = cu[:, None] + ex_u[:, None] * _SX + ey_u[:, None] * _SY
+    v = cv[:, None] + ex_v[:, None] * _SX + ey_v[:, None] * _SY
+    du = np.maximum(np.abs(u) - hx, 0.0)
+    dv = np.maximum(np.abs(v) - hy, 0.0)
+    return np.hypot(du, dv).min(axis=1)
+
+
+def outline_gaps(one: Boxes, others: Boxes) -> np.ndarray:
+    """Smallest outline-to-outline distance from box ``one`` to each of ``others`` [m].
+
+    Zero where the boxes overlap (touching counts). Shape (n,).
+
+    Each box is expressed in the other's frame once: overlap is the separating-axis
+    test on the two boxes' four axes, and the gap of two disjoint rectangles is the
+    smallest distance from a corner of one to the other (a convex-polygon distance
+    is always reached at a vertex).
+    """
+    if len(others) == 0:
+        return np.zeros(0)
+    ax, ay, ayaw = float(one.x_m[0]), float(one.y_m[0]), float(one.yaw_rad[0])
+    ahx, ahy = 0.5 * float(one.length_m[0]), 0.5 * float(one.width_m[0])
+    ac, as_ = np.cos(ayaw), np.sin(ayaw)
+    dx, dy = others.x_m - ax, others.y_m - ay
+    cu, cv = ac * dx + as_ * dy, -as_ * dx + ac * dy  # centre of each other box in one's frame
+    phi = others.yaw_rad - ayaw
+    c, s = np.cos(phi), np.sin(phi)
+    bhx, bhy = 0.5 * others.length_m, 0.5 * others.width_m
+    ac_, as_abs = np.abs(c), np.abs(s)
+    # separating axes: one's two axes, then the other box's two axes
+    sep = np.abs(cu) > ahx + bhx * ac_ + bhy * as_abs
+    sep |= np.abs(cv) > ahy + bhx * as_abs + bhy * ac_
+    du, dv = -(c * cu + s * cv), -(-s * cu + c * cv)  # one's centre in each other box's frame
+    sep |= np.abs(du) > bhx + ahx * ac_ + ahy * as_abs
+    sep |= np.abs(dv) > bhy + ahx * as_abs + ahy * ac_
+    # corners of the others in one's frame, corners of one in the others' frames
+    d_b_in_a = _corner_to_box_distance(cu, cv, bhx * c, bhx * s, -bhy * s, bhy * c, ahx, ahy)
+    d_a_in_b = _corner_to_box_distance(du, dv, ahx * c, -ahx * s, ahy * s, ahy * c, bhx[:, None], bhy[:, None])
+    return np.where(sep, np.minimum(d_b_in_a, d_a_in_b), 0.0)
+
+
+_CORNERS = ((1.0, 1.0), (-1.0, 1.0), (-1.0, -1.0), (1.0, -1.0))
+
+SCALAR_GAP_MAX_BOXES = 4
+"""Up to this many candidate boxes, ``min_outline_gap`` measures each with plain floats
+(a numpy call costs more than the whole scalar computation for so few)."""
+
+
+def _corners_to_box(cu: float, cv: float, exu: float, exv: float, eyu: float, eyv: float, hx: float, hy: float) -> float:
+    """Smallest distance from the corners (cu, cv) +- (exu, exv) +- (eyu, eyv) to the box |u|<=hx, |v|<=hy [m]."""
+    best = math.inf
+    for sx, sy in _CORNERS:
+        du = abs(cu + sx * exu + sy * eyu) - hx
+        dv = abs(cv + sx * exv + sy * eyv) - hy
+        d = math.hypot(du if du > 0.0 else 0.0, dv if dv > 0.0 else 0.0)
+        if d < best:
+            best = d
+    return best
+
+
+def pair_gap(ax: float, ay: float, ayaw: float, ahx: float, ahy: float,
+             bx: float, by: float, byaw: float, bhx: float, bhy: float) -> float:
+    """``outline_gaps`` for one pair of boxes given as centre, yaw and half extents, in plain floats [m]."""
+    ac, as_ = math.cos(ayaw), math.sin(ayaw)
+    dx, dy = bx - ax, by - ay
+    cu, cv = ac * dx + as_ * dy, -as_ * dx + ac * dy
+    phi = byaw - ayaw
+    c, s = math.cos(phi), math.sin(phi)
+    ca, sa = abs(c), abs(s)
+    du, dv = -(c * cu + s * cv), -(-s * cu + c * cv)
+    if (abs(cu) <= ahx + bhx * ca + bhy * sa and abs(cv) <= ahy + bhx * sa + bhy * ca
+            and abs(du) <= bhx + ahx * ca + ahy * sa and abs(dv) <= bhy + ahx * sa + ahy * ca):
+        return 0.0  # no separating axis: the boxes overlap or touch
+    return min(_corners_to_box(cu, cv, bhx * c, bhx * s, -bhy * s, bhy * c, ahx, ahy),
+               _corners_to_box(du, dv, ahx * c, -ahx * s, ahy * s, ahy * c, bhx, bhy))
+
+
+def min_outline_gap(x_m: float, y_m: float, yaw_rad: float, length_m: float, width_m: float, others: Boxes) -> float:
+    """Smallest outline-to-outline distance from the box at (x, y, yaw, length, width) to ``others`` [m].
+
+    Equals ``outline_gaps(Boxes.of(...), others).min()`` (inf without others; 0 on
+    overlap), but only boxes that can hold the minimum are measured: a box whose
+    bounding-circle distance exceeds the smallest inscribed-circle distance is
+    dropped first.
+    """
+    n = len(others)
+    if n == 0:
+        return math.inf
+    if n > 1:
+        dist = np.hypot(others.x_m - x_m, others.y_m - y_m)
+        lower = dist - 0.5 * np.hypot(others.length_m, others.width_m)
+        lower -= 0.5 * math.hypot(length_m, width_m)
+        upper = float((dist - 0.5 * np.minimum(others.length_m, others.width_m)).min()) - 0.5 * min(length_m, width_m)
+        near = (lower <= max(upper, 0.0) + 1e-9).nonzero()[0]  # slack for rounding in the bounds
+        n = near.shape[0]
+    else:
+        near = (0,)
+    if n > SCALAR_GAP_MAX_BOXES:
+        one = Boxes.of(float(x_m), float(y_m), float(yaw_rad), float(length_m), float(width_m))
+        return float(outline_gaps(one, others.select(near)).min())
+    ahx, ahy = 0.5 * length_m, 0.5 * width_m
+    xs, ys, yaws = others.x_m.tolist(), others.y_m.tolist(), others.yaw_rad.tolist()
+    ls, ws = others.length_m.tolist(), others.width_m.tolist()
+    return min(pair_gap(x_m, y_m, yaw_rad, ahx, ahy, xs[i], ys[i], yaws[i], 0.5 * ls[i], 0.5 * ws[i]) for i in near)

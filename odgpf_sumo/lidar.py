@@ -6,7 +6,8 @@ A beam that hits nothing returns exactly the range limit d_max.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import math
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -25,44 +26,119 @@ def beam_angles_deg(fov_deg: float, resolution_deg: float) -> np.ndarray:
     return -0.5 * fov_deg + (fov_deg / n) * np.arange(n + 1)
 
 
-def _cull(origin_xy: np.ndarray, boxes: Boxes, range_m: float) -> Boxes:
-    """Drop boxes whose bounding circle lies wholly beyond the range."""
-    if len(boxes) == 0:
-        return boxes
-    radius = 0.5 * np.hypot(boxes.length_m, boxes.width_m)
-    dist = np.hypot(boxes.x_m - origin_xy[0], boxes.y_m - origin_xy[1])
-    return boxes.select(dist - radius <= range_m)
+_EDGE_RAD = 1e-9
+"""Each box's beam interval is widened by this much [rad], so that a beam through its edge is still tested."""
+
+_NO_PAIRS = (np.zeros(0, dtype=np.intp), np.zeros(0, dtype=np.intp))
+_ZERO_INDEX = np.zeros(1, dtype=np.intp)
+
+
+@dataclass(frozen=True)
+class BeamTable:
+    """Beam directions in the forms the caster needs, computed once per sensor.
+
+    ``angles_deg`` ascending within [-180, 180]; ``angles_rad`` the same in radians;
+    ``two_turns_rad`` the radians followed by the radians + 2 pi, so that an angular
+    interval that runs past +180 deg is still one index range.
+    """
+
+    angles_deg: np.ndarray
+    angles_rad: np.ndarray
+    two_turns_rad: np.ndarray
+
+    @staticmethod
+    def of(angles_deg: np.ndarray) -> "BeamTable":
+        angles_deg = np.asarray(angles_deg, dtype=float)
+        if angles_deg.ndim != 1 or angles_deg.size == 0:
+            raise ValueError("beam angles must be a non-empty 1-D array")
+        if np.any(angles_deg[1:] < angles_deg[:-1]) or angles_deg[0] < -180.0 or angles_deg[-1] > 180.0:
+            raise ValueError("beam angles must be ascending and within [-180, 180] deg")
+        rad = np.deg2rad(angles_deg)
+        return BeamTable(angles_deg, rad, np.concatenate((rad, rad + 2.0 * np.pi)))
+
+
+def _beam_pairs(two_turns_rad: np.ndarray, n_beams: int, lo_rad: np.ndarray, hi_rad: np.ndarray):
+    """(box, beam) index pairs: every beam whose angle lies in its box's interval [lo, hi] [rad].
+
+    ``lo`` is in [-pi, pi) and ``hi - lo`` at most 2 pi (plus a little); a beam may
+    appear twice for one box.
+    """
+    first = two_turns_rad.searchsorted(lo_rad, side="left")
+    counts = two_turns_rad.searchsorted(hi_rad, side="right") - first
+    ends = counts.cumsum()
+    total = int(ends[-1])
+    if total == 0:
+        return _NO_PAIRS
+    box = np.arange(lo_rad.shape[0]).repeat(counts)
+    beam = np.arange(total)
+    beam += (first - (ends - counts))[box]
+    beam %= n_beams
+    return box, beam
 
 
 def cast_rays(origin_xy, heading_rad: float, angles_deg: np.ndarray, boxes: Boxes, range_m: float) -> np.ndarray:
     """Range of every beam to the nearest box [m], capped at ``range_m``.
 
-    Slab intersection of all beams with all boxes at once, in each box's own frame.
-    A sensor inside a box reads 0.
+    ``angles_deg`` must be ascending and within [-180, 180] (as ``beam_angles_deg``
+    makes them). A sensor inside a box reads 0. See ``cast_rays_table``.
     """
-    origin_xy = np.asarray(origin_xy, dtype=float)
-    boxes = _cull(origin_xy, boxes, range_m)
-    ranges = np.full(angles_deg.shape, float(range_m))
+    return cast_rays_table(origin_xy, heading_rad, BeamTable.of(angles_deg), boxes, range_m)
+
+
+def cast_rays_table(origin_xy, heading_rad: float, beams: BeamTable, boxes: Boxes, range_m: float) -> np.ndarray:
+    """``cast_rays`` with the beam table computed beforehand (the per-step path).
+
+    Boxes wholly beyond the range are dropped. A remaining box can only be hit
+    by the beams inside the angle its bounding circle subtends (every beam if
+    the sensor is inside that circle); only those beams are intersected with
+    it, by the slab method in the box's own frame. This gives exactly the
+    ranges of ``lidar_reference.cast_rays_reference``, which tests every beam
+    against every box with the same arithmetic.
+    """
+    ox, oy = float(origin_xy[0]), float(origin_xy[1])
+    n = beams.angles_rad.shape[0]
+    ranges = np.empty(n)
+    ranges.fill(range_m)
     if len(boxes) == 0:
         return ranges
-    c, s = np.cos(boxes.yaw_rad), np.sin(boxes.yaw_rad)
-    rel_x = origin_xy[0] - boxes.x_m
-    rel_y = origin_xy[1] - boxes.y_m
-    ox = (c * rel_x + s * rel_y)[:, None]  # sensor in each box's frame, (m, 1)
-    oy = (-s * rel_x + c * rel_y)[:, None]
-    beam = heading_rad + np.deg2rad(angles_deg)[None, :] - boxes.yaw_rad[:, None]  # (m, n)
-    dx, dy = np.cos(beam), np.sin(beam)
-    hx = 0.5 * boxes.length_m[:, None]
-    hy = 0.5 * boxes.width_m[:, None]
+    rx, ry = boxes.x_m - ox, boxes.y_m - oy
+    dist = np.hypot(rx, ry)
+    np.maximum(dist, 1e-300, out=dist)  # a box centred on the sensor: no division by zero below
+    radius = np.hypot(boxes.length_m, boxes.width_m)
+    radius *= 0.5
+    near = dist - radius <= range_m
+    if not near.all():
+        if not near.any():
+            return ranges
+        boxes, rx, ry, dist, radius = boxes.select(near), rx[near], ry[near], dist[near], radius[near]
+    # half the angle the bounding circle subtends, pi (every beam) from inside it
+    sin_half = radius / dist
+    half = np.arcsin(np.minimum(sin_half, 1.0))
+    half += (sin_half >= 1.0) * (0.5 * np.pi) + _EDGE_RAD
+    lo = np.arctan2(ry, rx) - heading_rad - half + np.pi
+    lo %= 2.0 * np.pi
+    lo -= np.pi
+    box_i, beam_i = _beam_pairs(beams.two_turns_rad, n, lo, lo + 2.0 * half)
+    if beam_i.shape[0] == 0:
+        return ranges
+    yaw = boxes.yaw_rad
+    c, s = np.cos(yaw), np.sin(yaw)
+    ox_b = -(c * rx + s * ry)  # sensor in each box's frame (the reference's c * -rx + s * -ry, exactly)
+    oy_b = s * rx - c * ry
+    hx, hy = 0.5 * boxes.length_m, 0.5 * boxes.width_m
+    beam = heading_rad + beams.angles_rad[beam_i]
+    beam -= yaw[box_i]
     with np.errstate(divide="ignore", invalid="ignore"):
-        inv_x, inv_y = 1.0 / dx, 1.0 / dy
-        tx1, tx2 = (-hx - ox) * inv_x, (hx - ox) * inv_x
-        ty1, ty2 = (-hy - oy) * inv_y, (hy - oy) * inv_y
+        inv_x, inv_y = 1.0 / np.cos(beam), 1.0 / np.sin(beam)
+        tx1, tx2 = (-hx - ox_b)[box_i] * inv_x, (hx - ox_b)[box_i] * inv_x
+        ty1, ty2 = (-hy - oy_b)[box_i] * inv_y, (hy - oy_b)[box_i] * inv_y
     t_enter = np.fmax(np.fmin(tx1, tx2), np.fmin(ty1, ty2))
     t_exit = np.fmin(np.fmax(tx1, tx2), np.fmax(ty1, ty2))
-    hit = (t_exit >= t_enter) & (t_exit >= 0.0)
-    t = np.where(hit, np.maximum(t_enter, 0.0), np.inf)
-    return np.minimum(ranges, t.min(axis=0))
+    miss = ~((t_exit >= t_enter) & (t_exit >= 0.0))
+    np.maximum(t_enter, 0.0, out=t_enter)
+    t_enter[miss] = np.inf
+    np.minimum.at(ranges, beam_i, t_enter)
+    return ranges
 
 
 @dataclass(frozen=True)
@@ -94,35 +170,45 @@ def cluster_returns(
 
     A new obstacle starts after a beam without a return or where the range jumps
     by more than ``gap_m``. On a full circle, an obstacle that straddles the
-    first and last beam is one obstacle.
+    first and last beam is one obstacle, and the obstacles are listed from the
+    first beam without a return on.
+
+    Works on the beams with a return only; gives what
+    ``lidar_reference.cluster_returns_reference`` gives, in the same order.
     """
-    hit = ranges_m < range_m
-    if not hit.any():
+    idx = (ranges_m < range_m).nonzero()[0]
+    n_hit = idx.shape[0]
+    if n_hit == 0:
         return Obstacles.empty()
-    angles = angles_deg.astype(float)
-    ranges = ranges_m
-    jump = np.abs(np.diff(ranges)) > gap_m
-    starts_mask = hit.copy()
-    starts_mask[1:] &= ~hit[:-1] | jump
-    if full_circle and not hit.all():
-        wraps = hit[0] and hit[-1] and abs(ranges[0] - ranges[-1]) <= gap_m
-        if wraps:
-            # rotate so that no obstacle straddles the array's end
-            shift = int(np.flatnonzero(~hit)[0])
-            angles = np.roll(angles, -shift)
-            angles[-shift:] += 360.0
-            ranges = np.roll(ranges, -shift)
-            hit = np.roll(hit, -shift)
-            starts_mask = np.roll(starts_mask, -shift)
-            starts_mask[-shift] = False
-    starts = np.flatnonzero(starts_mask)
-    masked = np.where(hit, ranges, np.inf)
-    distance = np.minimum.reduceat(masked, starts)
-    count = np.add.reduceat(hit.astype(np.int64), starts)
-    first = angles[starts]
-    last = angles[starts + count - 1]
-    centre = 0.5 * (first + last)
-    centre = (centre + 180.0) % 360.0 - 180.0
+    r = ranges_m[idx]
+    breaks = ((idx[1:] - idx[:-1] != 1) | (np.abs(r[1:] - r[:-1]) > gap_m)).nonzero()[0]
+    breaks += 1
+    starts = np.concatenate((_ZERO_INDEX, breaks))
+    ends = np.concatenate((breaks, (n_hit,)))
+    distance = np.minimum.reduceat(r, starts)
+    count = ends - starts
+    first = angles_deg[idx[starts]]
+    last = angles_deg[idx[ends - 1]]
+    n = ranges_m.shape[0]
+    if full_circle and n_hit < n and idx[0] == 0 and idx[-1] == n - 1 and abs(r[0] - r[-1]) <= gap_m:
+        # the last obstacle runs on into the first; list from the first beam without a return,
+        # counting the beams before it one turn later (+360 deg), as the reference does
+        shift = int((idx != np.arange(n_hit)).argmax())  # the first beam without a return
+        distance[-1] = min(distance[-1], distance[0])
+        count[-1] += count[0]
+        last[-1] = last[0] + 360.0
+        distance, count, first, last = distance[1:], count[1:], first[1:], last[1:]
+        early = int(np.count_nonzero(idx[starts[1:]] < shift))  # obstacles inside the leading run
+        if early:
+            first[:early] += 360.0
+            last[:early] += 360.0
+            order = np.roll(np.arange(first.shape[0]), -early)
+            distance, count, first, last = distance[order], count[order], first[order], last[order]
+    centre = first + last
+    centre *= 0.5
+    centre += 180.0
+    centre %= 360.0
+    centre -= 180.0
     return Obstacles(distance_m=distance, sweep_deg=count * float(resolution_deg), centre_deg=centre)
 
 
@@ -137,6 +223,11 @@ class Lidar:
     mount_y_m: float
     cluster_gap_m: float
     angles_deg: np.ndarray
+    beams: BeamTable = field(init=False, repr=False, compare=False)
+    """Derived from ``angles_deg`` at construction."""
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "beams", BeamTable.of(self.angles_deg))
 
     @staticmethod
     def from_config(cfg) -> "Lidar":
@@ -146,12 +237,12 @@ class Lidar:
 
     def origin(self, x_m: float, y_m: float, yaw_rad: float) -> tuple[float, float]:
         """The mount point in the world for a vehicle centre at (x, y) with ``yaw_rad`` [m]."""
-        c, s = np.cos(yaw_rad), np.sin(yaw_rad)
+        c, s = math.cos(yaw_rad), math.sin(yaw_rad)
         return x_m + c * self.mount_x_m - s * self.mount_y_m, y_m + s * self.mount_x_m + c * self.mount_y_m
 
     def ranges(self, x_m: float, y_m: float, yaw_rad: float, boxes: Boxes) -> np.ndarray:
         """Range of every beam [m] for a vehicle centre at (x, y) heading ``yaw_rad``."""
-        return cast_rays(self.origin(x_m, y_m, yaw_rad), yaw_rad, self.angles_deg, boxes, self.range_m)
+        return cast_rays_table(self.origin(x_m, y_m, yaw_rad), yaw_rad, self.beams, boxes, self.range_m)
 
     def obstacles(self, ranges_m: np.ndarray) -> Obstacles:
         """Cluster one scan into obstacles."""

@@ -21,7 +21,25 @@ SQRT_E = math.exp(0.5)
 
 
 def attractive(kind: AttractiveKind, delta_deg: np.ndarray, cfg: FieldConfig) -> np.ndarray:
-    """Attractive potential of Eqs. 6-9 at angles ``delta_deg`` from the target [deg]."""
+    """Attractive potential of Eqs. 6-9 at angles ``delta_deg`` from the target [deg].
+
+    gamma^|x| is evaluated as exp(|x| ln gamma): it agrees with ``np.power`` to a
+    few units in the last place and is several times faster.
+    """
+    a = np.abs(delta_deg)
+    if kind is AttractiveKind.LINEAR:
+        return cfg.gamma_linear * a
+    if kind is AttractiveKind.PARABOLA:
+        return cfg.gamma_parabola * a * a
+    if kind is AttractiveKind.EXPONENTIAL:
+        return np.exp(a * math.log(cfg.gamma_exponential))
+    if kind is AttractiveKind.MODIFIED:
+        return cfg.gamma_modified_linear * a + np.exp(a * math.log(cfg.gamma_modified_exponential))
+    raise ValueError(f"unknown attractive function {kind!r}")
+
+
+def attractive_reference(kind: AttractiveKind, delta_deg: np.ndarray, cfg: FieldConfig) -> np.ndarray:
+    """Eqs. 6-9 written out literally (with ``np.power``); the fast version is compared with it."""
     a = np.abs(delta_deg)
     if kind is AttractiveKind.LINEAR:
         return cfg.gamma_linear * a
@@ -43,18 +61,52 @@ def half_width_deg(obstacles: Obstacles, track_width_m: float, width_margin: str
     """
     margin = track_width_m if width_margin == "full_track" else 0.5 * track_width_m
     d = np.maximum(obstacles.distance_m, 1e-3)
-    half = d * np.tan(np.deg2rad(0.5 * obstacles.sweep_deg))
-    return np.rad2deg(np.arctan((half + margin) / d))
+    # (d tan(phi/2) + margin) / d, with the d cancelled
+    return np.rad2deg(np.arctan(np.tan(np.deg2rad(0.5 * obstacles.sweep_deg)) + margin / d))
+
+
+NEGLIGIBLE_REPULSION = 1e-12
+"""An obstacle whose Gaussian stays below this on every candidate heading is left out of the sum."""
 
 
 def repulsive(
     theta_deg: np.ndarray, obstacles: Obstacles, range_m: float, track_width_m: float, width_margin: str
 ) -> np.ndarray:
-    """Repulsive potential of Eq. 12 at candidate headings ``theta_deg``.
+    """Repulsive potential of Eq. 12 at candidate headings ``theta_deg`` (ascending).
 
     Each obstacle adds a Gaussian of height (d_max - d_k) exp(1/2) (Eq. 11) centred
-    on theta_k with standard deviation sigma_k.
+    on theta_k with standard deviation sigma_k. Obstacles whose Gaussian stays below
+    NEGLIGIBLE_REPULSION over the whole span of ``theta_deg`` (typically those
+    behind the vehicle) are skipped, so the sum differs from the full one by less
+    than that per skipped obstacle.
     """
+    theta_deg = np.asarray(theta_deg, dtype=float)
+    k = len(obstacles)
+    if k == 0:
+        return np.zeros_like(theta_deg)
+    sigma = half_width_deg(obstacles, track_width_m, width_margin)
+    height = np.maximum(range_m - obstacles.distance_m, 0.0)
+    height *= SQRT_E
+    centre = obstacles.centre_deg
+    scale = -0.5 / (sigma * sigma)
+    if k > 1:
+        # the Gaussian's largest value on the candidate headings, at the one nearest its centre
+        outside = np.maximum(np.maximum(theta_deg.min() - centre, centre - theta_deg.max()), 0.0)
+        keep = height * np.exp(outside * outside * scale) >= NEGLIGIBLE_REPULSION
+        if not keep.all():
+            if not keep.any():
+                return np.zeros_like(theta_deg)
+            centre, height, scale = centre[keep], height[keep], scale[keep]
+    diff = centre[:, None] - theta_deg
+    diff *= diff
+    diff *= scale[:, None]
+    return np.dot(height, np.exp(diff, out=diff))
+
+
+def repulsive_reference(
+    theta_deg: np.ndarray, obstacles: Obstacles, range_m: float, track_width_m: float, width_margin: str
+) -> np.ndarray:
+    """Eq. 12 summed over every obstacle, written out literally; the fast version is compared with it."""
     theta_deg = np.asarray(theta_deg, dtype=float)
     if len(obstacles) == 0:
         return np.zeros_like(theta_deg)
@@ -125,9 +177,9 @@ def evaluate_field(
     att = attractive(kind, theta - target_deg, cfg)
     rep = repulsive(theta, obstacles, range_m, track_width_m, cfg.width_margin)
     total = att + rep
-    i_global = int(np.argmin(total))
+    i_global = int(total.argmin())
     global_min = _refine(theta, total, i_global)
-    if cfg.rule is MinimumRule.GLOBAL:
+    if cfg.minimum_rule == MinimumRule.GLOBAL.value:
         chosen = global_min
     else:
         start = int(np.argmin(np.abs(theta)))

@@ -27,28 +27,23 @@ def read_surroundings(conn, ego_id: str) -> tuple[Boxes, tuple[float, float, flo
 
     Poses are in the controller's convention (box centre, yaw in radians); the
     ego's pose is (x_m, y_m, yaw_rad), or None if SUMO does not report it.
+    The others keep the subscription's order. All rows, the ego's last, are
+    converted in one vectorised call.
     """
     tc = conn.constants
     result = conn.vehicle.getContextSubscriptionResults(ego_id)
     if not result:
         return Boxes.empty(), None
+    pos, ang, length, width = tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_LENGTH, tc.VAR_WIDTH
+    rows = [(*v[pos], v[ang], v[length], v[width]) for vid, v in result.items() if vid != ego_id]
+    n = len(rows)
     ego = result.get(ego_id)
-    n = len(result) - (1 if ego is not None else 0)
-    data = np.empty((n, 5))
-    i = 0
-    for vid, values in result.items():
-        if vid == ego_id:
-            continue
-        x, y = values[tc.VAR_POSITION]
-        data[i] = (x, y, values[tc.VAR_ANGLE], values[tc.VAR_LENGTH], values[tc.VAR_WIDTH])
-        i += 1
-    cx, cy, yaw = frames.sumo_to_pose(data[:, 0], data[:, 1], data[:, 2], data[:, 3])
-    boxes = Boxes(cx, cy, yaw, data[:, 3].copy(), data[:, 4].copy())
-    ego_pose = None
     if ego is not None:
-        ex, ey = ego[tc.VAR_POSITION]
-        px, py, pyaw = frames.sumo_to_pose(ex, ey, ego[tc.VAR_ANGLE], ego[tc.VAR_LENGTH])
-        ego_pose = (float(px), float(py), float(pyaw))
+        rows.append((*ego[pos], ego[ang], ego[length], ego[width]))
+    data = np.array(rows, dtype=float).reshape(-1, 5).T  # (5, rows): x, y, angle, length, width
+    cx, cy, yaw = frames.sumo_to_pose(data[0], data[1], data[2], data[3])
+    boxes = Boxes(cx[:n], cy[:n], yaw[:n], data[3, :n], data[4, :n])
+    ego_pose = (float(cx[n]), float(cy[n]), float(yaw[n])) if ego is not None else None
     return boxes, ego_pose
 
 
