@@ -196,26 +196,32 @@ def min_outline_gap(x_m: float, y_m: float, yaw_rad: float, length_m: float, wid
     """Smallest outline-to-outline distance from the box at (x, y, yaw, length, width) to ``others`` [m].
 
     Equals ``outline_gaps(Boxes.of(...), others).min()`` (inf without others; 0 on
-    overlap), but only boxes that can hold the minimum are measured: a box whose
-    bounding-circle distance exceeds the smallest inscribed-circle distance is
-    dropped first.
+    overlap), but only boxes that can hold the minimum are measured exactly: the
+    box with the smallest bounding-circle distance is measured first, and then
+    only the boxes whose bounding-circle distance is below that gap.
     """
     n = len(others)
     if n == 0:
         return math.inf
-    if n > 1:
-        dist = np.hypot(others.x_m - x_m, others.y_m - y_m)
-        lower = dist - 0.5 * np.hypot(others.length_m, others.width_m)
-        lower -= 0.5 * math.hypot(length_m, width_m)
-        upper = float((dist - 0.5 * np.minimum(others.length_m, others.width_m)).min()) - 0.5 * min(length_m, width_m)
-        near = (lower <= max(upper, 0.0) + 1e-9).nonzero()[0]  # slack for rounding in the bounds
-        n = near.shape[0]
-    else:
-        near = (0,)
-    if n > SCALAR_GAP_MAX_BOXES:
-        one = Boxes.of(float(x_m), float(y_m), float(yaw_rad), float(length_m), float(width_m))
-        return float(outline_gaps(one, others.select(near)).min())
     ahx, ahy = 0.5 * length_m, 0.5 * width_m
     xs, ys, yaws = others.x_m.tolist(), others.y_m.tolist(), others.yaw_rad.tolist()
     ls, ws = others.length_m.tolist(), others.width_m.tolist()
-    return min(pair_gap(x_m, y_m, yaw_rad, ahx, ahy, xs[i], ys[i], yaws[i], 0.5 * ls[i], 0.5 * ws[i]) for i in near)
+
+    def gap(i: int) -> float:
+        return pair_gap(x_m, y_m, yaw_rad, ahx, ahy, xs[i], ys[i], yaws[i], 0.5 * ls[i], 0.5 * ws[i])
+
+    if n == 1:
+        return gap(0)
+    lower = np.hypot(others.x_m - x_m, others.y_m - y_m)
+    lower -= 0.5 * np.hypot(others.length_m, others.width_m)
+    lower -= math.hypot(ahx, ahy)  # a lower bound of each gap (bounding circles)
+    first = int(lower.argmin())
+    best = gap(first)
+    lower[first] = math.inf
+    rest = (lower < best + 1e-9).nonzero()[0]  # slack for rounding in the bound
+    if rest.shape[0] > SCALAR_GAP_MAX_BOXES:
+        one = Boxes.of(float(x_m), float(y_m), float(yaw_rad), float(length_m), float(width_m))
+        return min(best, float(outline_gaps(one, others.select(rest)).min()))
+    for i in rest.tolist():
+        best = min(best, gap(i))
+    return best

@@ -1,0 +1,347 @@
+"""Per-step cost of the co-simulation against bare SUMO, measured in one invocation.
+
+For each traffic level (the paper's scenario alone, then about 20, 200 and 500
+surrounding vehicles from randomTrips.py with a fixed seed on
+networks/square_crossroad) the same warmed-up traffic is run twice per repeat,
+interleaved:
+
+* bare: SUMO steps only (no ego, no obstacle, no subscription);
+* cosim: the paper's scenario placed in that traffic and ``run_episode`` for
+  each attractive function: context subscription, lidar, clustering, field,
+  minimum, steering, bicycle, moveToXY and recording, every step.
+
+Both runs step SUMO the same number of times from the same saved state.
+``ratio`` = cosim / bare; ``controller_us_per_step`` = cosim - bare (everything the
+co-simulation adds, SUMO's share for the ego and the subscription included);
+``python_us_per_step`` is the part spent outside ``simulationStep``. Medians over
+the repeats; min and max are given too. Then a pass with per-stage timers, a
+tracemalloc pass, a run-length memory check and the lidar/field scaling tables.
+
+stdout: one JSON line per measurement (``"kind"`` tells which); stderr: tables.
+
+    python benchmarks/step_overhead.py [--levels paper,20,200,500] [--repeats 3] [--figure F.png]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import statistics
+import sys
+import tempfile
+import time
+import tracemalloc
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+for p in (str(ROOT), str(Path(__file__).resolve().parent)):
+    if p not in sys.path:
+        sys.path.insert(0, p)
+
+import lidar_scaling  # noqa: E402
+from random_traffic import generate_trips  # noqa: E402
+from stage_timing import STAGES, TimedConnection, stage_timers  # noqa: E402
+
+from odgpf_sumo.config import AttractiveKind, load_config  # noqa: E402
+from odgpf_sumo.episode import place_vehicles, run_episode  # noqa: E402
+from odgpf_sumo.lidar import cast_rays  # noqa: E402
+from odgpf_sumo.metrics import TIMESERIES_COLUMNS  # noqa: E402
+from odgpf_sumo.sumo.launch import SumoSession, sumo_args  # noqa: E402
+from odgpf_sumo.sumo.network import find_network, place_scenario, read_network  # noqa: E402
+
+NETWORK_DIR = ROOT / "networks" / "square_crossroad"
+WARMUP_S = 150.0
+"""Simulated time before measuring: every background vehicle has departed by 100 s."""
+LEVELS = {"paper": 0, "20": 20, "200": 200, "500": 500}
+
+
+def log(text: str = "") -> None:
+    print(text, file=sys.stderr, flush=True)
+
+
+class Bench:
+    """The network, scenario and one SUMO session shared by every measurement."""
+
+    def __init__(self, seed: int, tmp: Path) -> None:
+        self.net_file = find_network(NETWORK_DIR)
+        config = load_config(NETWORK_DIR / "scenario.toml")
+        self.config = replace(config, simulation=replace(config.simulation, seed=seed))
+        self.placement = place_scenario(read_network(self.net_file), self.config.scenario, self.config.vehicle)
+        self.seed = seed
+        self.tmp = tmp
+        self.session = SumoSession()
+        self.dt = self.config.simulation.step_length_s
+
+    def level_args(self, n_vehicles: int) -> tuple[list[str], int]:
+        """SUMO arguments that start at the warmed-up state of this traffic level; its vehicle count."""
+        if n_vehicles == 0:
+            return sumo_args(self.net_file, self.dt, self.seed), 0
+        path = self.placement.path
+        centre = path.point_at(0.5 * path.length_m)
+        trips = generate_trips(self.net_file, self.tmp, n_vehicles, self.seed, centre)
+        conn = self.session.reset(sumo_args(self.net_file, self.dt, self.seed, route_files=[trips]))
+        for _ in range(int(round(WARMUP_S / self.dt))):
+            conn.simulationStep()
+        state = self.tmp / f"state_{n_vehicles}.xml"
+        conn.simulation.saveState(str(state))
+        count = conn.vehicle.getIDCount()
+        return sumo_args(self.net_file, self.dt, self.seed, begin_s=WARMUP_S, state_file=state), count
+
+    def fresh(self, args: list[str]):
+        """The warmed-up traffic with the scenario's edge cleared (same in bare and cosim runs)."""
+        conn = self.session.reset(args)
+        for vid in conn.vehicle.getIDList():
+            if conn.vehicle.getRoadID(vid) == self.placement.edge_id:
+                conn.vehicle.remove(vid)
+        return conn
+
+    def bare(self, args: list[str], sumo_steps: int) -> float:
+        """Mean time of one bare SUMO step [us], after the same two untimed steps place_vehicles takes."""
+        conn = self.fresh(args)
+        conn.simulationStep()
+        conn.simulationStep()
+        t = time.perf_counter_ns()
+        for _ in range(sumo_steps):
+            conn.simulationStep()
+        return (time.perf_counter_ns() - t) / sumo_steps / 1e3
+
+    def cosim(self, args: list[str], kind: AttractiveKind, config=None, on_step=None):
+        """One episode: (mean time per SUMO step [us], time in simulationStep per step [us], steps, result)."""
+        config = config or self.config
+        conn = self.fresh(args)
+        state = place_vehicles(conn, self.placement, config, [self.placement.edge_id])
+        timed = TimedConnection(conn, on_step)
+        t = time.perf_counter_ns()
+        result = run_episode(timed, self.placement, kind, config, state)
+        total = time.perf_counter_ns() - t
+        steps = max(timed.steps, 1)
+        return total / steps / 1e3, timed.step_ns / steps / 1e3, timed.steps, result
+
+
+def measure_level(bench: Bench, name: str, args: list[str], vehicles: int, repeats: int) -> dict:
+    """Interleaved bare/cosim repeats over the four functions; medians per SUMO step."""
+    per_rep = []
+    n_obstacles, outcomes = [], []
+    for _ in range(repeats):
+        bare_total = cosim_total = sumo_total = 0.0
+        steps_total = 0
+        for kind in AttractiveKind:
+            c_us, s_us, steps, result = bench.cosim(args, kind)
+            if steps == 0:
+                continue
+            b_us = bench.bare(args, steps)
+            bare_total += b_us * steps
+            cosim_total += c_us * steps
+            sumo_total += s_us * steps
+            steps_total += steps
+            n_obstacles.append(result.timeseries[:, TIMESERIES_COLUMNS.index("n_obstacles")].mean())
+            outcomes.append((kind.value, result.summary["reached_goal"], result.summary["collided"]))
+        per_rep.append((bare_total / steps_total, cosim_total / steps_total, sumo_total / steps_total, steps_total))
+    bare = [r[0] for r in per_rep]
+    cosim = [r[1] for r in per_rep]
+    ctrl = [r[1] - r[0] for r in per_rep]
+    python = [r[1] - r[2] for r in per_rep]
+    med_bare, med_cosim = statistics.median(bare), statistics.median(cosim)
+    return {
+        "kind": "step_overhead", "level": name, "vehicles": vehicles,
+        "bare_us_per_step": round(med_bare, 1), "cosim_us_per_step": round(med_cosim, 1),
+        "ratio": round(med_cosim / med_bare, 3), "controller_us_per_step": round(statistics.median(ctrl), 1),
+        "python_us_per_step": round(statistics.median(python), 1),
+        "sumo_in_cosim_us_per_step": round(statistics.median([r[2] for r in per_rep]), 1),
+        "controller_min_max_us": [round(min(ctrl), 1), round(max(ctrl), 1)],
+        "bare_min_max_us": [round(min(bare), 1), round(max(bare), 1)],
+        "sumo_steps_per_repeat": per_rep[0][3], "repeats": repeats,
+        "clusters_per_step_mean": round(float(np.mean(n_obstacles)), 2),
+        "episodes_reached_goal": sum(o[1] for o in outcomes), "episodes_collided": sum(o[2] for o in outcomes),
+        "episodes": len(outcomes),
+    }
+
+
+def _boxes_seen(scans: list[tuple], range_m: float, angles: np.ndarray) -> tuple[float, float]:
+    """Mean number of boxes within range and of boxes that are the nearest return of some beam."""
+    in_range, seen = [], []
+    for origin, heading, boxes, ranges in scans:
+        if len(boxes) == 0:
+            in_range.append(0)
+            seen.append(0)
+            continue
+        dist = np.hypot(boxes.x_m - origin[0], boxes.y_m - origin[1]) - 0.5 * np.hypot(boxes.length_m, boxes.width_m)
+        idx = np.flatnonzero(dist <= range_m)
+        in_range.append(idx.size)
+        count = 0
+        for i in idx:
+            own = cast_rays(origin, heading, angles, boxes.select(np.arange(len(boxes)) == i), range_m)
+            count += bool(np.any((own < range_m) & (own <= ranges)))
+        seen.append(count)
+    return float(np.mean(in_range)), float(np.mean(seen))
+
+
+def stage_breakdown(bench: Bench, name: str, args: list[str]) -> dict:
+    """One pass over the four functions with per-stage timers [us per SUMO step]; boxes counted outside the timers."""
+    scans = []
+    subscribed = []
+
+    def on_ranges(call_args, ranges):
+        lidar, x, y, yaw, boxes = call_args
+        scans.append((lidar.origin(x, y, yaw), yaw, boxes, ranges))
+
+    def on_read(call_args, result):
+        subscribed.append(len(result[0]))
+
+    total_ns = sumo_ns = steps = 0
+    with stage_timers({"lidar_rays": on_ranges, "read_surroundings": on_read}) as totals:
+        for kind in AttractiveKind:
+            conn = bench.fresh(args)
+            state = place_vehicles(conn, bench.placement, bench.config, [bench.placement.edge_id])
+            timed = TimedConnection(conn)
+            t = time.perf_counter_ns()
+            run_episode(timed, bench.placement, kind, bench.config, state)
+            total_ns += time.perf_counter_ns() - t
+            sumo_ns += timed.step_ns
+            steps += timed.steps
+    stages = {stage: round(totals[stage] / steps / 1e3, 2) for stage, _, _ in STAGES}
+    stages["simulationStep"] = round(sumo_ns / steps / 1e3, 2)
+    stages["loop_rest"] = round((total_ns - sumo_ns - sum(totals.values())) / steps / 1e3, 2)
+    in_range, seen = _boxes_seen(scans, bench.config.lidar.range_m,
+                                 __import__("odgpf_sumo.lidar", fromlist=["beam_angles_deg"]).beam_angles_deg(
+                                     bench.config.lidar.fov_deg, bench.config.lidar.resolution_deg))
+    return {"kind": "stages", "level": name, "us_per_step": stages,
+            "total_us_per_step": round(total_ns / steps / 1e3, 1),
+            "subscribed_vehicles_mean": round(float(np.mean(subscribed)), 2),
+            "boxes_in_lidar_range_mean": round(in_range, 2), "boxes_seen_by_lidar_mean": round(seen, 2)}
+
+
+def _rss_kib() -> dict[str, int]:
+    out = {}
+    with open("/proc/self/status") as f:
+        for line in f:
+            if line.startswith(("VmRSS:", "VmHWM:")):
+                key, value = line.split(":")
+                out[key] = int(value.split()[0])
+    return out
+
+
+def memory_peak(bench: Bench, name: str, args: list[str]) -> dict:
+    """tracemalloc peak of one episode (linear function), and the process RSS around it."""
+    before = _rss_kib()
+    tracemalloc.start()
+    base = tracemalloc.get_traced_memory()[0]
+    tracemalloc.reset_peak()
+    _, _, steps, result = bench.cosim(args, AttractiveKind.LINEAR)
+    current, peak = tracemalloc.get_traced_memory()
+    tracemalloc.stop()
+    del result
+    after = _rss_kib()
+    return {"kind": "memory_peak", "level": name, "steps": steps, "traced_peak_kib": round((peak - base) / 1024, 1),
+            "traced_held_after_kib": round((current - base) / 1024, 1),
+            "rss_before_kib": before.get("VmRSS"), "rss_after_kib": after.get("VmRSS"), "rss_peak_kib": after.get("VmHWM")}
+
+
+def memory_growth(bench: Bench, args: list[str]) -> dict:
+    """Traced memory sampled every 100 steps in long episodes (ego at 0.5 m/s, until max_time).
+
+    Two run lengths: the recorder holds max_steps rows from the start, so traced
+    memory should stay flat while running, and the peaks should differ by the
+    recorded rows only (the preallocated block and the copy handed back).
+    """
+    out = {"kind": "memory_growth"}
+    peaks = {}
+    for max_time in (30.0, 120.0):
+        cfg = replace(bench.config, scenario=replace(bench.config.scenario, speed_mps=0.5, max_time_s=max_time))
+        samples = np.zeros((int(max_time / bench.dt) // 100 + 2, 2))  # allocated before tracing starts
+        filled = [0]
+        tracemalloc.start()
+        base = tracemalloc.get_traced_memory()[0]
+        tracemalloc.reset_peak()
+
+        def on_step(k, samples=samples, filled=filled):
+            if k % 100 == 0 and filled[0] < samples.shape[0]:
+                samples[filled[0]] = (k, tracemalloc.get_traced_memory()[0] - base)
+                filled[0] += 1
+
+        _, _, steps, result = bench.cosim(args, AttractiveKind.LINEAR, cfg, on_step)
+        peaks[max_time] = (steps, tracemalloc.get_traced_memory()[1] - base)
+        tracemalloc.stop()
+        ks, vs = samples[1:filled[0], 0], samples[1:filled[0], 1]  # skip the first sample: warm-up allocations
+        slope = float(np.polyfit(ks, vs, 1)[0]) if ks.size >= 2 else math.nan
+        out[f"steps_{int(max_time)}s"] = steps
+        out[f"traced_bytes_per_step_{int(max_time)}s"] = round(slope, 2)
+        out[f"traced_kib_first_last_{int(max_time)}s"] = [round(vs[0] / 1024, 1), round(vs[-1] / 1024, 1)] if vs.size else []
+        del result
+    (s_short, p_short), (s_long, p_long) = peaks[30.0], peaks[120.0]
+    row_bytes = len(TIMESERIES_COLUMNS) * 8
+    out["peak_difference_kib"] = round((p_long - p_short) / 1024, 1)
+    out["recorded_rows_difference_kib"] = round(2 * (s_long - s_short) * row_bytes / 1024, 1)
+    out["note"] = "recorded rows = 2 x (steps difference) x columns x 8 B: the preallocated block and the copy returned"
+    return out
+
+
+def print_tables(results: list[dict]) -> None:
+    log("\nstep overhead (us per SUMO step, medians)")
+    log(f"{'level':>6} {'vehicles':>8} {'bare':>8} {'cosim':>8} {'ratio':>6} {'controller':>10} {'python':>7} {'clusters':>8}")
+    for r in (r for r in results if r["kind"] == "step_overhead"):
+        log(f"{r['level']:>6} {r['vehicles']:>8} {r['bare_us_per_step']:>8.1f} {r['cosim_us_per_step']:>8.1f} "
+            f"{r['ratio']:>6.3f} {r['controller_us_per_step']:>10.1f} {r['python_us_per_step']:>7.1f} "
+            f"{r['clusters_per_step_mean']:>8.2f}")
+    stages = [r for r in results if r["kind"] == "stages"]
+    if stages:
+        log("\nper-stage time (us per SUMO step, with timers)")
+        names = list(stages[0]["us_per_step"])
+        log(f"{'stage':>20} " + " ".join(f"{r['level']:>8}" for r in stages))
+        for n in names:
+            log(f"{n:>20} " + " ".join(f"{r['us_per_step'][n]:>8.1f}" for r in stages))
+        for key in ("subscribed_vehicles_mean", "boxes_in_lidar_range_mean", "boxes_seen_by_lidar_mean"):
+            log(f"{key[:20]:>20} " + " ".join(f"{r[key]:>8.1f}" for r in stages))
+
+
+def main(argv=None) -> int:
+    p = argparse.ArgumentParser(description="Per-step cost of the co-simulation against bare SUMO.")
+    p.add_argument("--levels", default="paper,20,200,500", help="comma list of " + ", ".join(LEVELS))
+    p.add_argument("--repeats", type=int, default=3)
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--figure", type=Path, help="write the lidar scaling figure (PNG) here")
+    p.add_argument("--no-scaling", action="store_true", help="skip the lidar/field scaling tables")
+    p.add_argument("--no-memory", action="store_true", help="skip the memory passes")
+    args = p.parse_args(argv)
+    names = [n.strip() for n in args.levels.split(",") if n.strip()]
+    unknown = [n for n in names if n not in LEVELS]
+    if unknown or args.repeats < 1:
+        print(f"error: unknown level {unknown[0]!r}" if unknown else "error: --repeats must be at least 1",
+              file=sys.stderr)
+        return 2
+    results = []
+
+    def emit(row: dict) -> None:
+        results.append(row)
+        print(json.dumps(row), flush=True)
+
+    with tempfile.TemporaryDirectory(prefix="odgpf-bench-") as tmp:
+        bench = Bench(args.seed, Path(tmp))
+        try:
+            for name in names:
+                level_args, count = bench.level_args(LEVELS[name])
+                log(f"level {name}: {count} vehicles after {WARMUP_S:.0f} s warm-up")
+                emit(measure_level(bench, name, level_args, count, args.repeats))
+                emit(stage_breakdown(bench, name, level_args))
+                if not args.no_memory:
+                    emit(memory_peak(bench, name, level_args))
+            if not args.no_memory:
+                emit(memory_growth(bench, sumo_args(bench.net_file, bench.dt, bench.seed)))
+        finally:
+            bench.session.close()
+    print_tables(results)
+    if not args.no_scaling:
+        rows = lidar_scaling.all_rows()
+        for row in rows:
+            emit(row)
+        if args.figure:
+            log(f"figure: {lidar_scaling.write_figure(rows, args.figure)}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
