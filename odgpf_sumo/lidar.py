@@ -6,6 +6,7 @@ A beam that hits nothing returns exactly the range limit d_max.
 
 from __future__ import annotations
 
+import bisect
 import math
 from dataclasses import dataclass, field
 
@@ -45,6 +46,8 @@ class BeamTable:
     angles_deg: np.ndarray
     angles_rad: np.ndarray
     two_turns_rad: np.ndarray
+    two_turns_list: tuple[float, ...]
+    """``two_turns_rad`` as plain floats, for bisect."""
 
     @staticmethod
     def of(angles_deg: np.ndarray) -> "BeamTable":
@@ -54,7 +57,8 @@ class BeamTable:
         if np.any(angles_deg[1:] < angles_deg[:-1]) or angles_deg[0] < -180.0 or angles_deg[-1] > 180.0:
             raise ValueError("beam angles must be ascending and within [-180, 180] deg")
         rad = np.deg2rad(angles_deg)
-        return BeamTable(angles_deg, rad, np.concatenate((rad, rad + 2.0 * np.pi)))
+        turns = np.concatenate((rad, rad + 2.0 * np.pi))
+        return BeamTable(angles_deg, rad, turns, tuple(turns.tolist()))
 
 
 def _beam_pairs(two_turns_rad: np.ndarray, n_beams: int, lo_rad: np.ndarray, hi_rad: np.ndarray):
@@ -85,7 +89,93 @@ def cast_rays(origin_xy, heading_rad: float, angles_deg: np.ndarray, boxes: Boxe
     return cast_rays_table(origin_xy, heading_rad, BeamTable.of(angles_deg), boxes, range_m)
 
 
-def cast_rays_table(origin_xy, heading_rad: float, beams: BeamTable, boxes: Boxes, range_m: float) -> np.ndarray:
+SCALAR_BOX_LIMIT = 10
+"""Up to this many boxes, each box's interval is worked out with plain floats: below about
+ten boxes that is cheaper than the two dozen numpy calls the vectorised setup needs
+(benchmarks/lidar_scaling.py). The beams are intersected with numpy either way."""
+
+_TWO_PI = 2.0 * math.pi
+
+
+def _pairs_vectorised(ox, oy, heading_rad, beams: BeamTable, boxes: Boxes, range_m: float):
+    """(beam index, and the yaw and the four slab offsets of its box) for every beam-box pair, or None."""
+    rx, ry = boxes.x_m - ox, boxes.y_m - oy
+    dist = np.hypot(rx, ry)
+    radius = np.hypot(boxes.length_m, boxes.width_m)
+    radius *= 0.5
+    near = dist - radius <= range_m
+    if not near.all():
+        if not near.any():
+            return None
+        boxes, rx, ry, dist, radius = boxes.select(near), rx[near], ry[near], dist[near], radius[near]
+    # half the angle the bounding circle subtends; pi (every beam) from inside it
+    with np.errstate(divide="ignore"):
+        sin_half = radius / dist
+    half = np.arcsin(np.minimum(sin_half, 1.0))
+    if sin_half.max() >= 1.0:
+        half[sin_half >= 1.0] = np.pi
+    half += _EDGE_RAD
+    lo = np.arctan2(ry, rx)
+    lo -= half
+    lo += math.pi - heading_rad
+    lo %= _TWO_PI
+    lo -= math.pi
+    box_i, beam_i = _beam_pairs(beams.two_turns_rad, beams.angles_rad.shape[0], lo, lo + (half + half))
+    if beam_i.shape[0] == 0:
+        return None
+    yaw = boxes.yaw_rad
+    c, s = np.cos(yaw), np.sin(yaw)
+    ox_b = -(c * rx + s * ry)  # sensor in each box's frame (the reference's c * -rx + s * -ry, exactly)
+    oy_b = s * rx - c * ry
+    hx, hy = 0.5 * boxes.length_m, 0.5 * boxes.width_m
+    return (beam_i, yaw[box_i], (-hx - ox_b)[box_i], (hx - ox_b)[box_i], (-hy - oy_b)[box_i], (hy - oy_b)[box_i])
+
+
+def _pairs_scalar(ox, oy, heading_rad, beams: BeamTable, boxes: Boxes, range_m: float):
+    """``_pairs_vectorised`` with a loop over the (few) boxes in plain floats; same values."""
+    xs, ys, yaws = boxes.x_m.tolist(), boxes.y_m.tolist(), boxes.yaw_rad.tolist()
+    ls, ws = boxes.length_m.tolist(), boxes.width_m.tolist()
+    cs, ss = np.cos(boxes.yaw_rad).tolist(), np.sin(boxes.yaw_rad).tolist()  # numpy's cos, as the reference
+    turns = beams.two_turns_list
+    firsts, counts, consts = [], [], []
+    for i in range(len(xs)):
+        rx, ry = xs[i] - ox, ys[i] - oy
+        dist = math.hypot(rx, ry)
+        radius = 0.5 * math.hypot(ls[i], ws[i])
+        if dist - radius > range_m:
+            continue
+        half = (math.asin(radius / dist) if radius < dist else math.pi) + _EDGE_RAD
+        lo = (math.atan2(ry, rx) - half + (math.pi - heading_rad)) % _TWO_PI - math.pi
+        first = bisect.bisect_left(turns, lo)
+        count = bisect.bisect_right(turns, lo + (half + half)) - first
+        if count <= 0:
+            continue
+        c, s = cs[i], ss[i]
+        ox_b, oy_b = -(c * rx + s * ry), s * rx - c * ry
+        hx, hy = 0.5 * ls[i], 0.5 * ws[i]
+        firsts.append(first)
+        counts.append(count)
+        consts.append((yaws[i], -hx - ox_b, hx - ox_b, -hy - oy_b, hy - oy_b))
+    n = beams.angles_rad.shape[0]
+    if not firsts:
+        return None
+    if len(firsts) == 1:
+        beam_i = np.arange(firsts[0], firsts[0] + counts[0])
+        beam_i %= n
+        return (beam_i, *consts[0])
+    counts_a = np.array(counts)
+    ends = counts_a.cumsum()
+    beam_i = np.arange(int(ends[-1]))
+    beam_i += (np.array(firsts) - (ends - counts_a)).repeat(counts_a)
+    beam_i %= n
+    per_pair = np.array(consts).repeat(counts_a, axis=0)
+    return (beam_i, per_pair[:, 0], per_pair[:, 1], per_pair[:, 2], per_pair[:, 3], per_pair[:, 4])
+
+
+def cast_rays_table(
+    origin_xy, heading_rad: float, beams: BeamTable, boxes: Boxes, range_m: float,
+    scalar_box_limit: int = SCALAR_BOX_LIMIT,
+) -> np.ndarray:
     """``cast_rays`` with the beam table computed beforehand (the per-step path).
 
     Boxes wholly beyond the range are dropped. A remaining box can only be hit
@@ -93,50 +183,31 @@ def cast_rays_table(origin_xy, heading_rad: float, beams: BeamTable, boxes: Boxe
     the sensor is inside that circle); only those beams are intersected with
     it, by the slab method in the box's own frame. This gives exactly the
     ranges of ``lidar_reference.cast_rays_reference``, which tests every beam
-    against every box with the same arithmetic.
+    against every box with the same arithmetic. ``scalar_box_limit`` picks how
+    the intervals are worked out (see SCALAR_BOX_LIMIT); it does not change the result.
     """
     ox, oy = float(origin_xy[0]), float(origin_xy[1])
-    n = beams.angles_rad.shape[0]
-    ranges = np.empty(n)
+    ranges = np.empty(beams.angles_rad.shape[0])
     ranges.fill(range_m)
-    if len(boxes) == 0:
+    m = len(boxes)
+    if m == 0:
         return ranges
-    rx, ry = boxes.x_m - ox, boxes.y_m - oy
-    dist = np.hypot(rx, ry)
-    np.maximum(dist, 1e-300, out=dist)  # a box centred on the sensor: no division by zero below
-    radius = np.hypot(boxes.length_m, boxes.width_m)
-    radius *= 0.5
-    near = dist - radius <= range_m
-    if not near.all():
-        if not near.any():
-            return ranges
-        boxes, rx, ry, dist, radius = boxes.select(near), rx[near], ry[near], dist[near], radius[near]
-    # half the angle the bounding circle subtends, pi (every beam) from inside it
-    sin_half = radius / dist
-    half = np.arcsin(np.minimum(sin_half, 1.0))
-    half += (sin_half >= 1.0) * (0.5 * np.pi) + _EDGE_RAD
-    lo = np.arctan2(ry, rx) - heading_rad - half + np.pi
-    lo %= 2.0 * np.pi
-    lo -= np.pi
-    box_i, beam_i = _beam_pairs(beams.two_turns_rad, n, lo, lo + 2.0 * half)
-    if beam_i.shape[0] == 0:
+    find = _pairs_scalar if m <= scalar_box_limit else _pairs_vectorised
+    pairs = find(ox, oy, heading_rad, beams, boxes, range_m)
+    if pairs is None:
         return ranges
-    yaw = boxes.yaw_rad
-    c, s = np.cos(yaw), np.sin(yaw)
-    ox_b = -(c * rx + s * ry)  # sensor in each box's frame (the reference's c * -rx + s * -ry, exactly)
-    oy_b = s * rx - c * ry
-    hx, hy = 0.5 * boxes.length_m, 0.5 * boxes.width_m
+    beam_i, yaw, near_x, far_x, near_y, far_y = pairs
     beam = heading_rad + beams.angles_rad[beam_i]
-    beam -= yaw[box_i]
+    beam -= yaw
     with np.errstate(divide="ignore", invalid="ignore"):
         inv_x, inv_y = 1.0 / np.cos(beam), 1.0 / np.sin(beam)
-        tx1, tx2 = (-hx - ox_b)[box_i] * inv_x, (hx - ox_b)[box_i] * inv_x
-        ty1, ty2 = (-hy - oy_b)[box_i] * inv_y, (hy - oy_b)[box_i] * inv_y
+        tx1, tx2 = near_x * inv_x, far_x * inv_x
+        ty1, ty2 = near_y * inv_y, far_y * inv_y
     t_enter = np.fmax(np.fmin(tx1, tx2), np.fmin(ty1, ty2))
     t_exit = np.fmin(np.fmax(tx1, tx2), np.fmax(ty1, ty2))
-    miss = ~((t_exit >= t_enter) & (t_exit >= 0.0))
+    # a hit leaves the box at or after entering it and not behind the sensor (the reference's test)
     np.maximum(t_enter, 0.0, out=t_enter)
-    t_enter[miss] = np.inf
+    t_enter[t_exit < t_enter] = np.inf
     np.minimum.at(ranges, beam_i, t_enter)
     return ranges
 

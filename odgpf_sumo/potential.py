@@ -84,19 +84,29 @@ def repulsive(
     k = len(obstacles)
     if k == 0:
         return np.zeros_like(theta_deg)
+    if k == 1:  # the common case, in plain floats: a handful of numpy calls fewer
+        distance = float(obstacles.distance_m[0])
+        margin = track_width_m if width_margin == "full_track" else 0.5 * track_width_m
+        sigma = math.degrees(math.atan(math.tan(math.radians(0.5 * float(obstacles.sweep_deg[0])))
+                                       + margin / max(distance, 1e-3)))
+        g = theta_deg - float(obstacles.centre_deg[0])
+        g *= g
+        g *= -0.5 / (sigma * sigma)
+        np.exp(g, out=g)
+        g *= max(range_m - distance, 0.0) * SQRT_E
+        return g
     sigma = half_width_deg(obstacles, track_width_m, width_margin)
     height = np.maximum(range_m - obstacles.distance_m, 0.0)
     height *= SQRT_E
     centre = obstacles.centre_deg
     scale = -0.5 / (sigma * sigma)
-    if k > 1:
-        # the Gaussian's largest value on the candidate headings, at the one nearest its centre
-        outside = np.maximum(np.maximum(theta_deg.min() - centre, centre - theta_deg.max()), 0.0)
-        keep = height * np.exp(outside * outside * scale) >= NEGLIGIBLE_REPULSION
-        if not keep.all():
-            if not keep.any():
-                return np.zeros_like(theta_deg)
-            centre, height, scale = centre[keep], height[keep], scale[keep]
+    # the Gaussian's largest value on the candidate headings, at the one nearest its centre
+    outside = np.maximum(np.maximum(theta_deg.min() - centre, centre - theta_deg.max()), 0.0)
+    keep = height * np.exp(outside * outside * scale) >= NEGLIGIBLE_REPULSION
+    if not keep.all():
+        if not keep.any():
+            return np.zeros_like(theta_deg)
+        centre, height, scale = centre[keep], height[keep], scale[keep]
     diff = centre[:, None] - theta_deg
     diff *= diff
     diff *= scale[:, None]

@@ -16,7 +16,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from odgpf_sumo.geometry import Boxes
-from odgpf_sumo.lidar import BeamTable, Lidar, beam_angles_deg, cast_rays, cluster_returns
+from odgpf_sumo.lidar import BeamTable, Lidar, beam_angles_deg, cast_rays, cast_rays_table, cluster_returns
 from odgpf_sumo.lidar_reference import cast_rays_reference, cluster_returns_reference
 
 RANGE_TOL_M = 1e-9
@@ -53,7 +53,21 @@ def test_ranges_and_clusters_match_reference_on_random_scenes(fov_deg, res_deg):
                                   cluster_returns_reference(angles, ref, D_MAX, res_deg, gap, full))
 
 
-@settings(max_examples=60, deadline=None)
+@pytest.mark.parametrize("scalar_box_limit", [0, 10**6], ids=["vectorised", "scalar"])
+def test_both_interval_paths_match_reference(scalar_box_limit):
+    rng = np.random.default_rng(99)
+    for fov_deg, res_deg in ((360.0, 0.5), (300.0, 1.0)):
+        beams = BeamTable.of(beam_angles_deg(fov_deg, res_deg))
+        for _ in range(100):
+            boxes = random_boxes(rng, int(rng.integers(1, 15)), float(rng.choice([4.0, 15.0, 90.0])))
+            origin = rng.uniform(-3.0, 3.0, 2)
+            heading = float(rng.uniform(-math.pi, math.pi))
+            np.testing.assert_allclose(
+                cast_rays_table(origin, heading, beams, boxes, D_MAX, scalar_box_limit=scalar_box_limit),
+                cast_rays_reference(origin, heading, beams.angles_deg, boxes, D_MAX), rtol=0, atol=RANGE_TOL_M)
+
+
+@settings(max_examples=60, deadline=None, derandomize=True)
 @given(x=st.floats(-80, 80), y=st.floats(-80, 80), yaw=st.floats(-4, 4), length=st.floats(0.3, 15),
        width=st.floats(0.3, 4), heading=st.floats(-4, 4))
 def test_one_box_anywhere_matches_reference_and_never_exceeds_range(x, y, yaw, length, width, heading):
