@@ -120,6 +120,7 @@ def write_figure(rows: list[dict], path: Path) -> Path:
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    import matplotlib.ticker  # noqa: F401 - used as matplotlib.ticker
 
     fig, axes = plt.subplots(1, 2, figsize=(10, 4))
     for ax, kind, x, label in ((axes[0], "lidar_vs_boxes", "boxes", "boxes in range"),
@@ -132,6 +133,9 @@ def write_figure(rows: list[dict], path: Path) -> Path:
         ax.axhline(100.0, color="0.5", lw=0.8, ls=":", label="target 100 us")
         ax.set_xscale("log")
         ax.set_yscale("log")
+        ax.set_xticks(xs)
+        ax.set_xticklabels([str(v) for v in xs])
+        ax.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
         ax.set_xlabel(label)
         ax.set_ylabel("time per scan [us]")
         ax.grid(alpha=0.3, which="both")

@@ -42,7 +42,6 @@ for p in (str(ROOT), str(Path(__file__).resolve().parent)):
     if p not in sys.path:
         sys.path.insert(0, p)
 
-import lidar_scaling  # noqa: E402
 from random_traffic import generate_trips  # noqa: E402
 from stage_timing import STAGES, TimedConnection, stage_timers  # noqa: E402
 
@@ -215,6 +214,66 @@ def stage_breakdown(bench: Bench, name: str, args: list[str]) -> dict:
             "boxes_in_lidar_range_mean": round(in_range, 2), "boxes_seen_by_lidar_mean": round(seen, 2)}
 
 
+def sumo_side(bench: Bench, name: str, args: list[str], sumo_steps: int = 1143) -> dict:
+    """What the co-simulation costs inside SUMO's own step, one cause at a time [us per SUMO step].
+
+    From the same saved state: bare; with the parked obstacle; with the obstacle
+    and a context subscription around it (the episode's radius); and bare with
+    about the controller's amount of numpy work between the steps (not timed),
+    which shows how much SUMO slows down when its data no longer sits in the cache.
+    """
+    from odgpf_sumo.episode import CONTEXT_MARGIN_M
+    from odgpf_sumo.sumo import vehicles, world
+
+    scene = lidar_scene(bench)
+    lidar = __import__("odgpf_sumo.lidar", fromlist=["Lidar"]).Lidar.from_config(bench.config.lidar)
+
+    def run(setup, between) -> float:
+        conn = bench.fresh(args)
+        setup(conn)
+        conn.simulationStep()
+        conn.simulationStep()
+        total = 0
+        for _ in range(sumo_steps):
+            between()
+            t = time.perf_counter_ns()
+            conn.simulationStep()
+            total += time.perf_counter_ns() - t
+        return total / sumo_steps / 1e3
+
+    def obstacle(conn):
+        vehicles.add_obstacle(conn, bench.placement, bench.config.vehicle)
+
+    def subscribed(conn):
+        obstacle(conn)
+        world.subscribe_surroundings(conn, vehicles.OBSTACLE_ID, bench.config.lidar.range_m + CONTEXT_MARGIN_M)
+
+    def numpy_work():
+        for _ in range(4):
+            lidar.scan(0.0, 0.0, 0.0, scene)
+
+    nothing = lambda *a: None  # noqa: E731
+    t0 = time.perf_counter_ns()
+    numpy_work()
+    work_us = (time.perf_counter_ns() - t0) / 1e3
+    rows = {"bare": [], "obstacle": [], "obstacle_and_subscription": [], "bare_with_numpy_between_steps": []}
+    for _ in range(2):
+        rows["bare"].append(run(nothing, nothing))
+        rows["obstacle"].append(run(obstacle, nothing))
+        rows["obstacle_and_subscription"].append(run(subscribed, nothing))
+        rows["bare_with_numpy_between_steps"].append(run(nothing, numpy_work))
+    out = {"kind": "sumo_side", "level": name, "sumo_steps": sumo_steps, "numpy_work_between_steps_us": round(work_us, 1)}
+    out.update({f"{k}_us_per_step": round(min(v), 1) for k, v in rows.items()})
+    return out
+
+
+def lidar_scene(bench: Bench):
+    """20 car-sized boxes around the origin (fixed seed), for work that only has to be realistic."""
+    import lidar_scaling
+
+    return lidar_scaling.random_scene(np.random.default_rng(bench.seed), 20)
+
+
 def _rss_kib() -> dict[str, int]:
     out = {}
     with open("/proc/self/status") as f:
@@ -329,12 +388,16 @@ def main(argv=None) -> int:
                 emit(stage_breakdown(bench, name, level_args))
                 if not args.no_memory:
                     emit(memory_peak(bench, name, level_args))
+                if name == "200":
+                    emit(sumo_side(bench, name, level_args))
             if not args.no_memory:
                 emit(memory_growth(bench, sumo_args(bench.net_file, bench.dt, bench.seed)))
         finally:
             bench.session.close()
     print_tables(results)
     if not args.no_scaling:
+        import lidar_scaling  # here, so the traffic measurement runs on code without the reference module
+
         rows = lidar_scaling.all_rows()
         for row in rows:
             emit(row)

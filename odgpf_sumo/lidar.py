@@ -89,9 +89,10 @@ def cast_rays(origin_xy, heading_rad: float, angles_deg: np.ndarray, boxes: Boxe
     return cast_rays_table(origin_xy, heading_rad, BeamTable.of(angles_deg), boxes, range_m)
 
 
-SCALAR_BOX_LIMIT = 10
-"""Up to this many boxes, each box's interval is worked out with plain floats: below about
-ten boxes that is cheaper than the two dozen numpy calls the vectorised setup needs
+SCALAR_BOX_LIMIT = 20
+"""Up to this many boxes (before the range cull), each box's beam interval is worked out
+with plain floats: for scenes like the context subscription's (boxes up to ~90 m, most
+within range) that is cheaper than the two dozen numpy calls of the vectorised setup
 (benchmarks/lidar_scaling.py). The beams are intersected with numpy either way."""
 
 _TWO_PI = 2.0 * math.pi
