@@ -27,6 +27,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import statistics
 import sys
 import tempfile
@@ -339,6 +340,31 @@ def memory_growth(bench: Bench, args: list[str]) -> dict:
     return out
 
 
+def busy_cores(window_s: float = 2.0) -> float:
+    """CPU cores kept busy by the whole machine over ``window_s`` while this process sleeps (/proc/stat)."""
+    def read():
+        with open("/proc/stat") as f:
+            fields = [int(v) for v in f.readline().split()[1:]]
+        idle = fields[3] + fields[4]
+        return sum(fields) - idle, sum(fields)
+
+    busy0, total0 = read()
+    time.sleep(window_s)
+    busy1, total1 = read()
+    return (busy1 - busy0) / max(total1 - total0, 1) * (os.cpu_count() or 1)
+
+
+def wait_until_quiet(limit_cores: float, timeout_s: float) -> float:
+    """Wait (at most ``timeout_s``) until other work uses less than ``limit_cores``; return the last reading."""
+    deadline = time.monotonic() + timeout_s
+    busy = busy_cores()
+    while busy > limit_cores and time.monotonic() < deadline:
+        log(f"  machine busy ({busy:.2f} cores in use by others), waiting ...")
+        time.sleep(5.0)
+        busy = busy_cores()
+    return busy
+
+
 def print_tables(results: list[dict]) -> None:
     log("\nstep overhead (us per SUMO step, medians)")
     log(f"{'level':>6} {'vehicles':>8} {'bare':>8} {'cosim':>8} {'ratio':>6} {'controller':>10} {'python':>7} {'clusters':>8}")
@@ -365,6 +391,9 @@ def main(argv=None) -> int:
     p.add_argument("--figure", type=Path, help="write the lidar scaling figure (PNG) here")
     p.add_argument("--no-scaling", action="store_true", help="skip the lidar/field scaling tables")
     p.add_argument("--no-memory", action="store_true", help="skip the memory passes")
+    p.add_argument("--quiet-cores", type=float, default=0.15,
+                   help="before each level, wait until other processes use fewer cores than this (default 0.15)")
+    p.add_argument("--quiet-timeout-s", type=float, default=600.0, help="give up waiting after this long")
     args = p.parse_args(argv)
     names = [n.strip() for n in args.levels.split(",") if n.strip()]
     unknown = [n for n in names if n not in LEVELS]
@@ -375,6 +404,7 @@ def main(argv=None) -> int:
     results = []
 
     def emit(row: dict) -> None:
+        row["loadavg_1min"] = round(os.getloadavg()[0], 2)  # other work on the machine skews every timing
         results.append(row)
         print(json.dumps(row), flush=True)
 
@@ -384,7 +414,10 @@ def main(argv=None) -> int:
             for name in names:
                 level_args, count = bench.level_args(LEVELS[name])
                 log(f"level {name}: {count} vehicles after {WARMUP_S:.0f} s warm-up")
-                emit(measure_level(bench, name, level_args, count, args.repeats))
+                busy = wait_until_quiet(args.quiet_cores, args.quiet_timeout_s)
+                row = measure_level(bench, name, level_args, count, args.repeats)
+                row["other_busy_cores_before"] = round(busy, 2)
+                emit(row)
                 emit(stage_breakdown(bench, name, level_args))
                 if not args.no_memory:
                     emit(memory_peak(bench, name, level_args))

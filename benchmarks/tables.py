@@ -1,0 +1,68 @@
+"""Markdown tables from the JSON lines of step_overhead.py (for docs/performance.md).
+
+    python benchmarks/step_overhead.py > bench.jsonl
+    python benchmarks/tables.py bench.jsonl [baseline.jsonl]
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+
+
+def load(path: str) -> list[dict]:
+    with open(path) as f:
+        return [json.loads(line) for line in f if line.startswith("{")]
+
+
+def table(header: list[str], rows: list[list]) -> str:
+    out = ["| " + " | ".join(header) + " |", "|" + "|".join("---:" for _ in header) + "|"]
+    out += ["| " + " | ".join(str(c) for c in row) + " |" for row in rows]
+    return "\n".join(out)
+
+
+def main(argv: list[str]) -> int:
+    rows = load(argv[0])
+    base = {r["level"]: r for r in load(argv[1]) if r["kind"] == "step_overhead"} if len(argv) > 1 else {}
+    over = [r for r in rows if r["kind"] == "step_overhead"]
+    print(table(["level", "vehicles", "bare us/step", "cosim us/step", "ratio", "controller us/step",
+                 "python us/step", "SUMO in cosim us/step", "controller min-max", "clusters/step"],
+                [[r["level"], r["vehicles"], r["bare_us_per_step"], r["cosim_us_per_step"], r["ratio"],
+                  r["controller_us_per_step"], r["python_us_per_step"], r["sumo_in_cosim_us_per_step"],
+                  f"{r['controller_min_max_us'][0]}-{r['controller_min_max_us'][1]}", r["clusters_per_step_mean"]]
+                 for r in over]))
+    if base:
+        print()
+        print(table(["level", "controller before us/step", "controller after us/step", "speed-up",
+                     "ratio before", "ratio after"],
+                    [[r["level"], base[r["level"]]["controller_us_per_step"], r["controller_us_per_step"],
+                      f"{base[r['level']]['controller_us_per_step'] / r['controller_us_per_step']:.2f}x",
+                      base[r["level"]]["ratio"], r["ratio"]] for r in over if r["level"] in base]))
+    stages = [r for r in rows if r["kind"] == "stages"]
+    if stages:
+        print()
+        names = list(stages[0]["us_per_step"])
+        body = [[n] + [r["us_per_step"][n] for r in stages] for n in names]
+        body.append(["(total with timers)"] + [r["total_us_per_step"] for r in stages])
+        for key in ("subscribed_vehicles_mean", "boxes_in_lidar_range_mean", "boxes_seen_by_lidar_mean"):
+            body.append([key] + [r[key] for r in stages])
+        print(table(["stage (us per SUMO step)"] + [r["level"] for r in stages], body))
+    for kind, cols in (("lidar_vs_boxes", ["boxes", "beams", "fast_rays_us", "fast_scan_us", "reference_scan_us",
+                                           "clusters_mean"]),
+                       ("lidar_vs_resolution", ["resolution_deg", "beams", "boxes", "fast_rays_us", "fast_scan_us",
+                                                "reference_scan_us"]),
+                       ("field_vs_obstacles", ["obstacles", "headings", "fast_field_us", "reference_field_us"])):
+        sel = [r for r in rows if r["kind"] == kind]
+        if sel:
+            print()
+            print(table(cols, [[round(r[c], 1) if isinstance(r[c], float) else r[c] for c in cols] for r in sel]))
+    for kind in ("memory_peak", "memory_growth", "sumo_side"):
+        for r in rows:
+            if r["kind"] == kind:
+                print()
+                print("`" + json.dumps(r) + "`")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main(sys.argv[1:]))
