@@ -20,18 +20,17 @@ STOP_ON_LANE = 0
 """setStop flags 0: a plain stop on the lane (STOP_PARKING would move the car off the road)."""
 
 
-def sumo_binary() -> str:
-    """Path of the ``sumo`` binary from the eclipse-sumo wheel, or the one on PATH."""
+def sumo_binary(name: str = "sumo") -> str:
+    """Path of a SUMO binary (sumo, netconvert, duarouter, ...) from the eclipse-sumo wheel, else PATH."""
     try:
         import sumo  # the eclipse-sumo wheel
 
-        candidate = Path(sumo.SUMO_HOME) / "bin" / "sumo"
+        candidate = Path(sumo.SUMO_HOME) / "bin" / name
         if candidate.exists():
             return str(candidate)
     except ImportError:  # pragma: no cover - eclipse-sumo is a dependency
         pass
-    found = shutil.which("sumo")
-    return found or "sumo"
+    return shutil.which(name) or name
 
 
 def sumo_home() -> Path:

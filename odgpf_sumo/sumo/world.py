@@ -20,6 +20,8 @@ def subscribe_surroundings(conn, ego_id: str, radius_m: float) -> None:
     """
     tc = conn.constants
     conn.vehicle.subscribeContext(ego_id, tc.CMD_GET_VEHICLE_VARIABLE, float(radius_m), _context_vars(tc))
+    # the ego's own pose, separately: SUMO leaves an ego that is off every lane out of its context results
+    conn.vehicle.subscribe(ego_id, [tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_LENGTH])
 
 
 def read_surroundings(conn, ego_id: str) -> tuple[Boxes, tuple[float, float, float] | None]:
@@ -30,10 +32,7 @@ def read_surroundings(conn, ego_id: str) -> tuple[Boxes, tuple[float, float, flo
     """
     tc = conn.constants
     result = conn.vehicle.getContextSubscriptionResults(ego_id)
-    if not result:
-        return Boxes.empty(), None
-    ego = result.get(ego_id)
-    n = len(result) - (1 if ego is not None else 0)
+    n = len(result) - (1 if ego_id in result else 0)
     data = np.empty((n, 5))
     i = 0
     for vid, values in result.items():
@@ -44,8 +43,9 @@ def read_surroundings(conn, ego_id: str) -> tuple[Boxes, tuple[float, float, flo
         i += 1
     cx, cy, yaw = frames.sumo_to_pose(data[:, 0], data[:, 1], data[:, 2], data[:, 3])
     boxes = Boxes(cx, cy, yaw, data[:, 3].copy(), data[:, 4].copy())
+    ego = conn.vehicle.getSubscriptionResults(ego_id)
     ego_pose = None
-    if ego is not None:
+    if ego:
         ex, ey = ego[tc.VAR_POSITION]
         px, py, pyaw = frames.sumo_to_pose(ex, ey, ego[tc.VAR_ANGLE], ego[tc.VAR_LENGTH])
         ego_pose = (float(px), float(py), float(pyaw))

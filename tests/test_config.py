@@ -1,0 +1,68 @@
+import math
+from pathlib import Path
+
+import pytest
+
+from odgpf_sumo.config import (
+    AttractiveKind, Config, ConfigError, MinimumRule, VehicleConfig, config_from_dict, config_to_toml, load_config,
+)
+
+
+def test_defaults_are_the_papers_model_3():
+    v = VehicleConfig()
+    assert (v.wheelbase_m, v.cog_to_rear_axle_m, v.track_width_m) == (3.632, 1.816, 2.027)
+    # Eq. 5: a_c,max = g T / (2 H) = 9.81 * 2.027 / (2 * 0.635) = 15.657 m/s^2
+    assert v.max_lat_acc_mps2 == pytest.approx(15.657, abs=5e-4)
+
+
+def test_toml_round_trip(tmp_path: Path):
+    cfg = config_from_dict({"scenario": {"speed_mps": 7, "lane": "a_0"}, "field": {"minimum_rule": "nearest_local"}})
+    assert cfg.scenario.speed_mps == 7.0 and isinstance(cfg.scenario.speed_mps, float)
+    assert cfg.field.rule is MinimumRule.NEAREST_LOCAL
+    path = tmp_path / "c.toml"
+    path.write_text(config_to_toml(cfg, "a header\nsecond line"))
+    assert load_config(path) == cfg
+
+
+def test_committed_scenario_loads(network_dir: Path):
+    cfg = load_config(network_dir / "scenario.toml")
+    assert cfg.scenario.obstacle_distance_m == 20.0
+    assert cfg.scenario.obstacle_offset_m == 0.5
+    assert cfg.scenario.goal_distance_m == 70.0
+
+
+@pytest.mark.parametrize("data, fragment", [
+    ({"scenario": {"speed": 5}}, "unknown key scenario.speed"),
+    ({"scenaro": {}}, "unknown section [scenaro]"),
+    ({"scenario": {"speed_mps": -1}}, "scenario.speed_mps must be a positive number"),
+    ({"scenario": {"speed_mps": "fast"}}, "scenario.speed_mps must be a number"),
+    ({"scenario": {"speed_mps": True}}, "scenario.speed_mps must be a number"),
+    ({"scenario": {"goal_distance_m": 10}}, "goal_distance_m must be beyond"),
+    ({"field": {"minimum_rule": "lowest"}}, "field.minimum_rule must be one of global, nearest_local"),
+    ({"field": {"gamma_exponential": 0.9}}, "greater than 1"),
+    ({"lidar": {"fov_deg": 400}}, "at most 360"),
+    ({"simulation": {"seed": 1.5}}, "must be an integer"),
+    ({"vehicle": {"cog_to_rear_axle_m": 4.0}}, "smaller than vehicle.wheelbase_m"),
+    ({"vehicle": {"width_m": math.nan}}, "positive number"),
+])
+def test_bad_values_are_rejected_with_their_name(data, fragment):
+    with pytest.raises(ConfigError) as err:
+        config_from_dict(data)
+    assert fragment in str(err.value)
+
+
+def test_bad_toml_file_is_a_config_error(tmp_path: Path):
+    path = tmp_path / "bad.toml"
+    path.write_text("[scenario\nspeed_mps = 3")
+    with pytest.raises(ConfigError, match="not valid TOML"):
+        load_config(path)
+
+
+def test_configs_are_frozen():
+    cfg = Config()
+    with pytest.raises(Exception):
+        cfg.scenario.speed_mps = 3.0  # type: ignore[misc]
+
+
+def test_kind_values_are_the_csv_names():
+    assert [k.value for k in AttractiveKind] == ["linear", "parabola", "exponential", "modified"]
