@@ -43,7 +43,7 @@ def place_vehicles(conn, placement: Placement, config: Config, route_edges: list
     ``moveToXY`` put it.
     """
     vehicles.add_obstacle(conn, placement, config.vehicle)
-    vehicles.add_ego(conn, placement, config.vehicle, config.scenario.speed_mps, route_edges)
+    vehicles.add_ego(conn, placement, config.vehicle, route_edges)
     conn.simulationStep()
     vehicles.check_inserted(conn, (vehicles.OBSTACLE_ID, vehicles.EGO_ID))
     path = placement.path
@@ -68,7 +68,7 @@ def run_episode(conn, placement: Placement, kind: AttractiveKind, config: Config
     time_to_goal = math.nan
     initial_field = initial_obstacles = initial_boxes = None
     for k in range(max_steps):
-        t = k * dt
+        t = round(k * dt, 9)  # no 3.5500000000000003 in the CSV
         others, ego_pose = world.read_surroundings(conn, vehicles.EGO_ID)
         ego_box = Boxes.of(state.x_m, state.y_m, state.yaw_rad, veh.length_m, veh.width_m)
         gaps = outline_gaps(ego_box, others)
