@@ -23,7 +23,8 @@ from .report import atomic_write_text
 REFERENCE = Path(__file__).resolve().parents[1] / "docs" / "paper_reference.toml"
 BEGIN, END = "<!-- BEGIN GENERATED: python -m odgpf_sumo.paper_comparison -->", "<!-- END GENERATED -->"
 HEADING_THRESHOLD_DEG = 1.0
-"""|heading| above this counts as turned away from the path, for the avoidance windows [deg]."""
+"""The avoidance window is where the heading is turned more than this towards the avoidance side;
+the counter-turn window is where the heading back towards the path exceeds half its peak [deg]."""
 
 
 def _window(t: np.ndarray, mask: np.ndarray) -> tuple[float, float]:
@@ -41,11 +42,13 @@ def derive(series: pd.DataFrame) -> pd.DataFrame:
         ih, ia = int(np.argmax(np.abs(h))), int(np.argmax(np.abs(a)))
         side = np.sign(h[ih])  # the avoidance side is where the heading peaks
         away = _window(t, side * h > HEADING_THRESHOLD_DEG)
-        back = _window(t, (-side * h > HEADING_THRESHOLD_DEG) & (t > away[0]))
+        back_h = np.where(t > away[0], -side * h, 0.0)
+        back = _window(t, back_h > 0.5 * back_h.max()) if back_h.max() > HEADING_THRESHOLD_DEG else (np.nan, np.nan)
         rows.append({
             "function": name, "peak_heading_deg": h[ih], "peak_heading_time_s": t[ih],
             "peak_lat_acc_mps2": abs(a[ia]), "peak_lat_acc_time_s": t[ia],
-            "avoid_from_s": away[0], "avoid_to_s": away[1], "counter_from_s": back[0], "counter_to_s": back[1],
+            "avoid_from_s": away[0], "avoid_to_s": away[1], "counter_peak_deg": float(side * -back_h.max()),
+            "counter_from_s": back[0], "counter_to_s": back[1],
         })
     out = pd.DataFrame(rows)
     lin = out.loc[out["function"] == "linear", "peak_lat_acc_mps2"]
@@ -73,7 +76,7 @@ def tables(results_dir: Path, reference: Path = REFERENCE) -> str:
             lines.append(f"| {name} | {paper:.2f} | {ours:.2f} | {ours - paper:+.2f} |")
     lines += ["", "### Peaks, gaps and deviation (paper Figs. 8–11)", "",
               "| function | peak heading [deg] at [s] | peak \\|a_c\\| [m/s²] at [s] | \\|a_c\\| % of linear | "
-              "min gap [m] | max deviation [m] | avoidance [s] | counter-turn [s] | time to goal [s] |",
+              "min gap [m] | max deviation [m] | avoidance [s] | counter-turn peak [deg], above half of it [s] | time to goal [s] |",
               "|---|---|---|---|---|---|---|---|---|"]
     for name in d.index:
         r = d.loc[name]
@@ -81,7 +84,7 @@ def tables(results_dir: Path, reference: Path = REFERENCE) -> str:
             f"| {name} | {_f(r.peak_heading_deg, 1)} at {_f(r.peak_heading_time_s)} | "
             f"{_f(r.peak_lat_acc_mps2)} at {_f(r.peak_lat_acc_time_s)} | {_f(r.lat_acc_percent_of_linear, 1)} | "
             f"{_f(s.loc[name, 'min_gap_m'])} | {_f(s.loc[name, 'max_lateral_deviation_m'])} | "
-            f"{_f(r.avoid_from_s)}–{_f(r.avoid_to_s)} | {_f(r.counter_from_s)}–{_f(r.counter_to_s)} | "
+            f"{_f(r.avoid_from_s)}–{_f(r.avoid_to_s)} | {_f(r.counter_peak_deg, 1)}, {_f(r.counter_from_s)}–{_f(r.counter_to_s)} | "
             f"{_f(s.loc[name, 'time_to_goal_s'])} |")
     gap_order = " < ".join(s["min_gap_m"].sort_values().index)
     lines += ["", "### The paper's statements beside ours", "",
