@@ -115,13 +115,14 @@ def run(argv: Sequence[str] | None = None) -> int:
     from .plots import write_figures
     from .report import write_results
     from .runner import run_functions
-    from .sumo.network import find_network, place_scenario, read_network
+    from .sumo.network import check_sumo_loads, find_network, place_scenario, read_network
 
     args = build_parser().parse_args(argv)
     kinds = parse_functions(args.functions)
     net_file = find_network(args.network)
     config = effective_config(args, args.network)
     net = read_network(net_file)
+    check_sumo_loads(net_file)
     placement = place_scenario(net, config.scenario, config.vehicle)
     if placement.auto_chosen:
         print(f"no lane given: the scenario goes on the longest straight stretch, {placement.describe()}")

@@ -26,6 +26,25 @@ def broken_net(tmp_path):
     return folder
 
 
+SUMO_REJECTS = """<net version="1.20">
+  <location netOffset="0.00,0.00" convBoundary="0,0,100,0" origBoundary="0,0,100,0" projParameter="!"/>
+  <edge id="a" from="j0" to="j1" priority="1">
+    <lane id="a_0" index="0" speed="13.9" length="100" shape="0,0 100,0"/>
+  </edge>
+  <junction id="j0" type="dead_end" x="0" y="0" incLanes="" intLanes="" shape=""/>
+</net>
+"""
+
+
+@pytest.fixture()
+def rejected_net(tmp_path):
+    # well-formed XML that sumolib reads, but SUMO refuses: edge a ends at a junction that does not exist
+    folder = tmp_path / "rejected"
+    folder.mkdir()
+    (folder / "rejected.net.xml").write_text(SUMO_REJECTS)
+    return folder
+
+
 @pytest.fixture()
 def unknown_key(tmp_path, network_dir):
     folder = tmp_path / "net"
@@ -40,6 +59,7 @@ CASES = {
     "no net.xml": (lambda tmp, net, broken, unknown: [tmp], "no .net.xml"),
     "broken net.xml": (lambda tmp, net, broken, unknown: [broken], "cannot read"),
     "unknown key": (lambda tmp, net, broken, unknown: [unknown], "unknown key scenario.speeed_mps"),
+    "SUMO rejects the network": (lambda tmp, net, broken, unknown: [tmp / "rejected"], "Unknown to-node 'j1'"),
     "unknown function": (lambda tmp, net, broken, unknown: [net, "--functions", "linear,cubic"], "unknown function 'cubic'"),
     "negative speed": (lambda tmp, net, broken, unknown: [net, "--speed", "-3"], "--speed must be a positive number"),
     "not a number": (lambda tmp, net, broken, unknown: [net, "--speed", "fast"], "invalid float value"),
@@ -50,7 +70,8 @@ CASES = {
 
 
 @pytest.mark.parametrize("case", list(CASES))
-def test_bad_input_is_one_error_line_and_writes_nothing(case, tmp_path, network_dir, broken_net, unknown_key):
+def test_bad_input_is_one_error_line_and_writes_nothing(case, tmp_path, network_dir, broken_net, unknown_key,
+                                                        rejected_net):
     make_args, fragment = CASES[case]
     out = tmp_path / "out"
     empty = tmp_path / "empty"

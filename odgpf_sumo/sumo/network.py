@@ -182,3 +182,18 @@ def place_scenario(net, scenario: ScenarioConfig, vehicle: VehicleConfig) -> Pla
     if not (best.start_m + behind <= ego_start <= best.end_m - ahead):
         raise ScenarioError(f"the scenario does not fit lane {best.lane_id} at ego_start_m {ego_start:.1f} m")
     return _placement(best, ego_start, scenario, auto=not scenario.lane)
+
+
+def check_sumo_loads(net_file: Path) -> None:
+    """Let the ``sumo`` binary load the network once, so a network that sumolib reads but SUMO
+    rejects becomes a one-line NetworkError instead of a libsumo failure mid-run."""
+    import subprocess
+
+    from .launch import sumo_binary
+
+    proc = subprocess.run([sumo_binary(), "-n", str(net_file), "--begin", "0", "--end", "0", "--no-step-log", "true",
+                           "--no-warnings", "true"], capture_output=True, text=True)
+    if proc.returncode != 0:
+        lines = [ln.strip() for ln in (proc.stderr + proc.stdout).splitlines() if ln.strip()]
+        reason = next((ln for ln in lines if ln.startswith("Error")), lines[0] if lines else f"exit {proc.returncode}")
+        raise NetworkError(f"SUMO cannot load {net_file}: {reason}")
