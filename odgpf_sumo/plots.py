@@ -81,7 +81,7 @@ def _series_figure(results, column: str, ylabel: str, title: str, path: Path, li
     ax.set_ylabel(ylabel)
     ax.set_title(title)
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=8, loc="center right" if limit is not None else "best")
     fig.tight_layout()
     return _save(fig, path)
 
