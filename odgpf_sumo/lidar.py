@@ -80,13 +80,19 @@ def _beam_pairs(two_turns_rad: np.ndarray, n_beams: int, lo_rad: np.ndarray, hi_
     return box, beam
 
 
-def cast_rays(origin_xy, heading_rad: float, angles_deg: np.ndarray, boxes: Boxes, range_m: float) -> np.ndarray:
-    """Range of every beam to the nearest box [m], capped at ``range_m``.
+def cast_rays(origin_xy, heading_rad: float, angles_deg, boxes: Boxes, range_m: float) -> np.ndarray:
+    """Range of every beam to the nearest box [m], capped at ``range_m``, for beams in any order.
 
-    ``angles_deg`` must be ascending and within [-180, 180] (as ``beam_angles_deg``
-    makes them). A sensor inside a box reads 0. See ``cast_rays_table``.
+    A sensor inside a box reads 0. The beams are wrapped to [-180, 180) and sorted
+    for ``cast_rays_table`` (which a ``Lidar`` calls directly with its own table),
+    and the ranges come back in the order of ``angles_deg``.
     """
-    return cast_rays_table(origin_xy, heading_rad, BeamTable.of(angles_deg), boxes, range_m)
+    angles = np.asarray(angles_deg, dtype=float)
+    wrapped = (angles + 180.0) % 360.0 - 180.0
+    order = np.argsort(wrapped, kind="stable")
+    ranges = np.empty(angles.shape)
+    ranges[order] = cast_rays_table(origin_xy, heading_rad, BeamTable.of(wrapped[order]), boxes, range_m)
+    return ranges
 
 
 SCALAR_BOX_LIMIT = 20

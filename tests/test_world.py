@@ -14,7 +14,11 @@ TC = SimpleNamespace(VAR_POSITION=0x42, VAR_ANGLE=0x43, VAR_LENGTH=0x44, VAR_WID
 
 
 def fake_conn(result):
-    vehicle = SimpleNamespace(getContextSubscriptionResults=lambda ego_id: result)
+    """libsumo's context results for ``result``; the ego's own subscription holds its row if present."""
+    others = {vid: v for vid, v in result.items() if vid != "ego"}
+    own = {k: v for k, v in result.get("ego", {}).items() if k != TC.VAR_WIDTH}
+    vehicle = SimpleNamespace(getContextSubscriptionResults=lambda ego_id: others,
+                              getSubscriptionResults=lambda ego_id: own)
     return SimpleNamespace(constants=TC, vehicle=vehicle)
 
 

@@ -20,6 +20,8 @@ def subscribe_surroundings(conn, ego_id: str, radius_m: float) -> None:
     """
     tc = conn.constants
     conn.vehicle.subscribeContext(ego_id, tc.CMD_GET_VEHICLE_VARIABLE, float(radius_m), _context_vars(tc))
+    # the ego's own pose, separately: SUMO leaves an ego that is off every lane out of its context results
+    conn.vehicle.subscribe(ego_id, [tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_LENGTH])
 
 
 def read_surroundings(conn, ego_id: str) -> tuple[Boxes, tuple[float, float, float] | None]:
@@ -31,19 +33,19 @@ def read_surroundings(conn, ego_id: str) -> tuple[Boxes, tuple[float, float, flo
     converted in one vectorised call.
     """
     tc = conn.constants
-    result = conn.vehicle.getContextSubscriptionResults(ego_id)
-    if not result:
-        return Boxes.empty(), None
     pos, ang, length, width = tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_LENGTH, tc.VAR_WIDTH
+    result = conn.vehicle.getContextSubscriptionResults(ego_id)
     rows = [(*v[pos], v[ang], v[length], v[width]) for vid, v in result.items() if vid != ego_id]
     n = len(rows)
-    ego = result.get(ego_id)
-    if ego is not None:
-        rows.append((*ego[pos], ego[ang], ego[length], ego[width]))
+    ego = conn.vehicle.getSubscriptionResults(ego_id)
+    if ego:
+        rows.append((*ego[pos], ego[ang], ego[length], 0.0))
+    if not rows:
+        return Boxes.empty(), None
     data = np.array(rows, dtype=float).reshape(-1, 5).T  # (5, rows): x, y, angle, length, width
     cx, cy, yaw = frames.sumo_to_pose(data[0], data[1], data[2], data[3])
     boxes = Boxes(cx[:n], cy[:n], yaw[:n], data[3, :n], data[4, :n])
-    ego_pose = (float(cx[n]), float(cy[n]), float(yaw[n])) if ego is not None else None
+    ego_pose = (float(cx[n]), float(cy[n]), float(yaw[n])) if ego else None
     return boxes, ego_pose
 
 
