@@ -1,7 +1,7 @@
 """Markdown tables from the JSON lines of step_overhead.py (for docs/performance.md).
 
     python benchmarks/step_overhead.py > bench.jsonl
-    python benchmarks/tables.py bench.jsonl [baseline.jsonl]
+    python benchmarks/tables.py bench.jsonl [baseline.jsonl]   (baseline: step_overhead and stages lines of older code)
 """
 
 from __future__ import annotations
@@ -23,7 +23,9 @@ def table(header: list[str], rows: list[list]) -> str:
 
 def main(argv: list[str]) -> int:
     rows = load(argv[0])
-    base = {r["level"]: r for r in load(argv[1]) if r["kind"] == "step_overhead"} if len(argv) > 1 else {}
+    baseline = load(argv[1]) if len(argv) > 1 else []
+    base = {r["level"]: r for r in baseline if r["kind"] == "step_overhead"}
+    base_stages = {r["level"]: r for r in baseline if r["kind"] == "stages"}
     over = [r for r in rows if r["kind"] == "step_overhead"]
     print(table(["level", "vehicles", "bare us/step", "cosim us/step", "ratio", "controller us/step",
                  "python us/step", "SUMO in cosim us/step", "controller min-max", "clusters/step"],
@@ -47,6 +49,14 @@ def main(argv: list[str]) -> int:
         for key in ("subscribed_vehicles_mean", "boxes_in_lidar_range_mean", "boxes_seen_by_lidar_mean"):
             body.append([key] + [r[key] for r in stages])
         print(table(["stage (us per SUMO step)"] + [r["level"] for r in stages], body))
+    if base_stages and stages:
+        print()
+        levels = [r["level"] for r in stages if r["level"] in base_stages]
+        after = {r["level"]: r for r in stages}
+        names = list(stages[0]["us_per_step"])
+        body = [[n] + [f"{base_stages[lv]['us_per_step'][n]} → {after[lv]['us_per_step'][n]}" for lv in levels]
+                for n in names]
+        print(table(["stage, before → after (us per SUMO step)"] + levels, body))
     for kind, cols in (("lidar_vs_boxes", ["boxes", "beams", "fast_rays_us", "fast_scan_us", "reference_scan_us",
                                            "clusters_mean"]),
                        ("lidar_vs_resolution", ["resolution_deg", "beams", "boxes", "fast_rays_us", "fast_scan_us",

@@ -33,6 +33,14 @@ _EDGE_RAD = 1e-9
 _NO_PAIRS = (np.zeros(0, dtype=np.intp), np.zeros(0, dtype=np.intp))
 _ZERO_INDEX = np.zeros(1, dtype=np.intp)
 
+SCALAR_BOX_LIMIT = 20
+"""Up to this many boxes (before the range cull), each box's beam interval is worked out
+with plain floats: for scenes like the context subscription's (boxes up to ~90 m, most
+within range) that is cheaper than the two dozen numpy calls of the vectorised setup
+(benchmarks/lidar_scaling.py). The beams are intersected with numpy either way."""
+
+_TWO_PI = 2.0 * math.pi
+
 
 @dataclass(frozen=True)
 class BeamTable:
@@ -88,20 +96,12 @@ def cast_rays(origin_xy, heading_rad: float, angles_deg, boxes: Boxes, range_m: 
     and the ranges come back in the order of ``angles_deg``.
     """
     angles = np.asarray(angles_deg, dtype=float)
-    wrapped = (angles + 180.0) % 360.0 - 180.0
+    outside = (angles < -180.0) | (angles > 180.0)
+    wrapped = np.where(outside, (angles + 180.0) % 360.0 - 180.0, angles) if outside.any() else angles
     order = np.argsort(wrapped, kind="stable")
     ranges = np.empty(angles.shape)
     ranges[order] = cast_rays_table(origin_xy, heading_rad, BeamTable.of(wrapped[order]), boxes, range_m)
     return ranges
-
-
-SCALAR_BOX_LIMIT = 20
-"""Up to this many boxes (before the range cull), each box's beam interval is worked out
-with plain floats: for scenes like the context subscription's (boxes up to ~90 m, most
-within range) that is cheaper than the two dozen numpy calls of the vectorised setup
-(benchmarks/lidar_scaling.py). The beams are intersected with numpy either way."""
-
-_TWO_PI = 2.0 * math.pi
 
 
 def _pairs_vectorised(ox, oy, heading_rad, beams: BeamTable, boxes: Boxes, range_m: float):

@@ -135,3 +135,11 @@ def test_beam_table_rejects_unsorted_or_out_of_range_angles():
         BeamTable.of(np.array([0.0, -1.0]))
     with pytest.raises(ValueError):
         BeamTable.of(np.array([-190.0, 0.0]))
+
+
+def test_cast_rays_takes_beams_in_any_order_and_wraps_them():
+    boxes = Boxes.of([10.0, -10.0], [0.0, 0.0], [0.0, 0.0], [2.0, 2.0], [2.0, 2.0])
+    ranges = cast_rays((0.0, 0.0), 0.0, np.array([5.0, 183.0, 0.0, -177.0, 180.0]), boxes, D_MAX)
+    assert ranges[2] == pytest.approx(9.0) and ranges[4] == pytest.approx(9.0)
+    assert ranges[0] == pytest.approx(9.0 / math.cos(math.radians(5.0)))
+    assert ranges[1] == pytest.approx(ranges[3]) == pytest.approx(9.0 / math.cos(math.radians(3.0)))
