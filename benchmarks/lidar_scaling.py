@@ -64,7 +64,7 @@ def time_scan(lidar: Lidar, scenes: list[Boxes], number: int, repeat: int) -> di
             "reference_scan_us": statistics.median(ref), "clusters_mean": float(np.mean(clusters))}
 
 
-def scaling_vs_boxes(counts=(1, 2, 5, 10, 20, 50, 100), resolution_deg=0.5, scenes=12, number=30, repeat=3, seed=0):
+def scaling_vs_boxes(counts=(1, 2, 5, 10, 20, 50, 100), resolution_deg=0.5, scenes=12, number=30, repeat=5, seed=0):
     """One row per box count at the given resolution (360 deg field of view)."""
     rng = np.random.default_rng(seed)
     lidar = Lidar.from_config(LidarConfig(resolution_deg=resolution_deg))
@@ -77,7 +77,7 @@ def scaling_vs_boxes(counts=(1, 2, 5, 10, 20, 50, 100), resolution_deg=0.5, scen
     return rows
 
 
-def scaling_vs_resolution(resolutions=(2.0, 1.0, 0.5, 0.25, 0.1), boxes=20, scenes=12, number=30, repeat=3, seed=1):
+def scaling_vs_resolution(resolutions=(2.0, 1.0, 0.5, 0.25, 0.1), boxes=20, scenes=12, number=30, repeat=5, seed=1):
     """One row per angular resolution with ``boxes`` boxes in range."""
     rng = np.random.default_rng(seed)
     scene_list = [random_scene(rng, boxes) for _ in range(scenes)]
@@ -90,7 +90,7 @@ def scaling_vs_resolution(resolutions=(2.0, 1.0, 0.5, 0.25, 0.1), boxes=20, scen
     return rows
 
 
-def field_vs_obstacles(counts=(0, 1, 2, 5, 10, 20), scenes=12, number=30, repeat=3, seed=2):
+def field_vs_obstacles(counts=(0, 1, 2, 5, 10, 20), scenes=12, number=30, repeat=5, seed=2):
     """Time of evaluate_field (modified function, 1201 candidate headings) against the literal sum."""
     rng = np.random.default_rng(seed)
     cfg = FieldConfig()
@@ -149,8 +149,25 @@ def write_figure(rows: list[dict], path: Path) -> Path:
     return path
 
 
-def all_rows() -> list[dict]:
-    return scaling_vs_boxes() + scaling_vs_resolution() + field_vs_obstacles()
+def all_rows(passes: int = 2) -> list[dict]:
+    """Every table, measured ``passes`` times; each time is the smallest over the passes.
+
+    A second pass costs little and keeps one disturbed moment of a shared
+    machine out of the tables (the scenes are the same in every pass).
+    """
+    best: list[dict] = []
+    for _ in range(passes):
+        rows = scaling_vs_boxes() + scaling_vs_resolution() + field_vs_obstacles()
+        if not best:
+            best = rows
+            continue
+        for kept, row in zip(best, rows):
+            for key, value in row.items():
+                if key.endswith("_us"):
+                    kept[key] = min(kept[key], value)
+    for row in best:
+        row["passes"] = passes
+    return best
 
 
 def main(argv=None) -> int:

@@ -40,7 +40,7 @@ class TimedConnection:
 STAGES = (
     ("read_surroundings", "odgpf_sumo.sumo.world", "read_surroundings"),
     ("sumo_collisions", "odgpf_sumo.sumo.world", "ego_in_sumo_collision"),
-    ("min_gap", "odgpf_sumo.episode", "min_outline_gap"),
+    ("min_gap", "odgpf_sumo.episode", "min_outline_gap|outline_gaps"),  # the second: code before the speed-up
     ("lidar_rays", "odgpf_sumo.lidar", "Lidar.ranges"),
     ("lidar_clusters", "odgpf_sumo.lidar", "Lidar.obstacles"),
     ("target_bearing", "odgpf_sumo.episode", "target_bearing_deg"),
@@ -50,19 +50,21 @@ STAGES = (
     ("move_ego", "odgpf_sumo.sumo.vehicles", "move_ego"),
     ("record_row", "odgpf_sumo.metrics", "Recorder.append"),
 )
-"""(stage name, module, attribute) of every function the episode loop calls per step."""
+"""(stage name, module, attribute) of every function the episode loop calls per step;
+``a|b`` names alternatives, the first that exists is timed."""
 
 
-def _resolve(module_name: str, attr: str):
+def _resolve(module_name: str, attrs: str):
     import importlib
 
-    owner = importlib.import_module(module_name)
-    parts = attr.split(".")
-    for part in parts[:-1]:
-        owner = getattr(owner, part)
-    if not hasattr(owner, parts[-1]):
-        raise RuntimeError(f"{module_name}.{attr} is gone: update benchmarks/stage_timing.py STAGES")
-    return owner, parts[-1]
+    for attr in attrs.split("|"):
+        owner = importlib.import_module(module_name)
+        parts = attr.split(".")
+        for part in parts[:-1]:
+            owner = getattr(owner, part)
+        if hasattr(owner, parts[-1]):
+            return owner, parts[-1]
+    raise RuntimeError(f"{module_name}.{attrs} is gone: update benchmarks/stage_timing.py STAGES")
 
 
 @contextlib.contextmanager
