@@ -8,12 +8,13 @@ from __future__ import annotations
 
 import argparse
 import datetime as _dt
+import math
 import sys
 from dataclasses import replace
 from pathlib import Path
 from typing import Sequence
 
-from .config import AttractiveKind, Config, MinimumRule, load_config
+from .config import MAX_SEED, AttractiveKind, Config, MinimumRule, TrafficConfig, load_config
 from .errors import ConfigError, UserError
 
 SCENARIO_FILE = "scenario.toml"
@@ -61,7 +62,28 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--seed", type=_non_negative_int, metavar="N", help="SUMO and traffic seed")
     p.add_argument("--minimum-rule", choices=[r.value for r in MinimumRule], help="how the field's minimum is picked")
     p.add_argument("--no-figures", action="store_true", help="write the CSV files and configuration only")
+    t = p.add_argument_group("surrounding traffic and batches (docs/batch.md)")
+    t.add_argument("--traffic", type=_non_negative_int, metavar="N",
+                   help="about N random vehicles in the network (SUMO's randomTrips, seeded); 0: none")
+    t.add_argument("--traffic-file", type=Path, metavar="ROUTES", help="a given SUMO demand (routes or trips) instead")
+    t.add_argument("--warmup", type=_non_negative_float, metavar="S",
+                   help="traffic runs S seconds around the parked obstacle before the ego starts")
+    t.add_argument("--batch", type=_positive_int, metavar="K", help="run K traffic seeds, --seed S to S+K-1, "
+                   "each with every function (writes runs.csv and comparison.csv)")
+    t.add_argument("--workers", type=_positive_int, metavar="W", help="worker processes (default: one per core)")
+    t.add_argument("--scheduler", metavar="ADDRESS", help="run the batch on the Dask cluster at ADDRESS instead")
+    t.add_argument("--retry-failed", action="store_true", help="run the batch's failed runs again")
     return p
+
+
+def _non_negative_float(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
+    if not math.isfinite(value) or value < 0:
+        raise argparse.ArgumentTypeError(f"must be a non-negative number: {text}")
+    return value
 
 
 def parse_functions(text: str) -> list[AttractiveKind]:
@@ -95,6 +117,7 @@ def effective_config(args: argparse.Namespace, network_dir: Path) -> Config:
             config = replace(config, simulation=replace(config.simulation, seed=args.seed))
         if args.minimum_rule is not None:
             config = replace(config, field=replace(config.field, minimum_rule=args.minimum_rule))
+        config = replace(config, traffic=_traffic_overrides(args, config.traffic, source.parent))
     except ConfigError as exc:
         flag = {"obstacle_distance_m": "--obstacle-distance", "obstacle_offset_m": "--obstacle-offset",
                 "goal_distance_m": "--goal-distance", "speed_mps": "--speed"}
@@ -105,22 +128,68 @@ def effective_config(args: argparse.Namespace, network_dir: Path) -> Config:
     return config
 
 
-def default_out_dir(network_dir: Path) -> Path:
+def _traffic_overrides(args: argparse.Namespace, traffic: TrafficConfig, config_dir: Path) -> TrafficConfig:
+    """--traffic / --traffic-file / --warmup on top of [traffic]; route files become absolute paths."""
+    if args.traffic is not None and args.traffic_file is not None:
+        raise UserError("--traffic and --traffic-file exclude each other")
+    if args.traffic is not None:
+        traffic = replace(traffic, vehicles=args.traffic, route_file="")
+    if args.traffic_file is not None:
+        if not args.traffic_file.is_file():
+            raise UserError(f"--traffic-file: no such file: {args.traffic_file}")
+        traffic = replace(traffic, vehicles=0, route_file=str(args.traffic_file.resolve()))
+    elif traffic.route_file:
+        route = Path(traffic.route_file)
+        route = route if route.is_absolute() else (config_dir / route)
+        if not route.is_file():
+            raise ConfigError(f"traffic.route_file: no such file: {route}")
+        traffic = replace(traffic, route_file=str(route.resolve()))
+    if args.warmup is not None:
+        traffic = replace(traffic, warmup_s=args.warmup)
+    return traffic
+
+
+def check_batch_options(args: argparse.Namespace, config: Config) -> None:
+    """The batch options' own rules, checked before anything runs."""
+    if args.batch is None:
+        for flag, value in (("--workers", args.workers), ("--scheduler", args.scheduler),
+                            ("--retry-failed", args.retry_failed or None)):
+            if value is not None:
+                raise UserError(f"{flag} needs --batch K")
+        return
+    if not config.traffic.enabled:
+        raise UserError("--batch needs surrounding traffic: --traffic N or --traffic-file ROUTES")
+    if args.workers is not None and args.scheduler is not None:
+        raise UserError("--workers and --scheduler exclude each other (Dask decides the workers)")
+    if args.scheduler is not None and not args.scheduler.strip():
+        raise UserError("--scheduler is empty")
+    last = config.simulation.seed + args.batch - 1
+    if last > MAX_SEED:
+        raise UserError(f"--seed + --batch - 1 = {last} exceeds SUMO's largest seed {MAX_SEED}")
+
+
+def default_out_dir(network_dir: Path, args: argparse.Namespace | None = None, config: Config | None = None) -> Path:
+    """results/<network>-<time>; a batch's folder is named by its command instead, so that the
+    same command again finds it and runs only what is missing."""
+    name = network_dir.resolve().name
+    if args is not None and config is not None and args.batch is not None:
+        traffic = (f"traffic{config.traffic.vehicles}" if config.traffic.vehicles
+                   else Path(config.traffic.route_file).name.split(".")[0])
+        first = config.simulation.seed
+        return Path("results") / f"{name}-{traffic}-seeds{first}-{first + args.batch - 1}"
     stamp = _dt.datetime.now().strftime("%Y%m%d-%H%M%S")
-    return Path("results") / f"{network_dir.resolve().name}-{stamp}"
+    return Path("results") / f"{name}-{stamp}"
 
 
 def run(argv: Sequence[str] | None = None) -> int:
     """Parse, validate, run, write. Raises UserError for bad input."""
-    from .plots import write_figures
-    from .report import write_results
-    from .runner import run_functions
     from .sumo.network import find_network, place_scenario, read_network
 
     args = build_parser().parse_args(argv)
     kinds = parse_functions(args.functions)
     net_file = find_network(args.network)
     config = effective_config(args, args.network)
+    check_batch_options(args, config)
     net = read_network(net_file)
     placement = place_scenario(net, config.scenario, config.vehicle)
     if placement.auto_chosen:
@@ -128,21 +197,45 @@ def run(argv: Sequence[str] | None = None) -> int:
     # record the lane that was used, so that config.toml repeats this run exactly
     config = replace(config, scenario=replace(config.scenario, lane=placement.lane_id,
                                               ego_start_m=placement.ego_start_lane_pos_m))
-    out_dir = args.out if args.out is not None else default_out_dir(args.network)
+    out_dir = args.out if args.out is not None else default_out_dir(args.network, args, config)
     if out_dir.exists() and not out_dir.is_dir():
         raise UserError(f"--out {out_dir} exists and is not a folder")
-    results = run_functions(net_file, placement, config, kinds)
+    if args.batch is not None:
+        from .cli_batch import run_batch_command
+
+        return run_batch_command(args, net_file, net, placement, config, kinds, out_dir)
+    return _run_single(args, net_file, net, placement, config, kinds, out_dir)
+
+
+def _run_single(args, net_file: Path, net, placement, config: Config, kinds, out_dir: Path) -> int:
+    """All functions in one seed's conditions: summary.csv, timeseries.csv, config.toml, figures."""
+    from .plots import write_figures
+    from .report import write_results
+    from .runner import run_functions
+
+    traffic_runs = None
+    if config.traffic.enabled:
+        from .cli_batch import traffic_setup
+        from .in_traffic import run_functions_in_traffic
+
+        setup = traffic_setup(net_file, net, placement, config, out_dir)
+        traffic_runs = run_functions_in_traffic(setup, kinds, config.simulation.seed)
+        results = [r.result for r in traffic_runs]
+    else:
+        results = run_functions(net_file, placement, config, kinds)
     header = (f"Effective configuration of: run_scenario.py {args.network}\n"
               f"network: {net_file}\nfunctions: {', '.join(k.value for k in kinds)}\n"
               f"Repeat with: python run_scenario.py {args.network} --config <this file>")
     write_results(out_dir, results, config, header)
     if not args.no_figures:
         write_figures(out_dir, results, placement.path, config)
-    for r in results:
+    for i, r in enumerate(results):
         s = r.summary
+        traffic = "" if traffic_runs is None else (f"  traffic {traffic_runs[i].mean_vehicles:.1f} vehicles, "
+                                                   f"{traffic_runs[i].removed_at_start} removed at the start")
         print(f"{r.function:>12}: reached_goal={s['reached_goal']} collided={s['collided']} "
               f"min_gap={s['min_gap_m']:.2f} m  peak |a_c|={s['max_abs_lat_acc_mps2']:.2f} m/s^2  "
-              f"initial minimum {s['initial_min_angle_deg']:+.2f} deg")
+              f"initial minimum {s['initial_min_angle_deg']:+.2f} deg{traffic}")
     print(f"results: {out_dir}")
     return 0
 

@@ -237,6 +237,10 @@ class ScenarioConfig:
             raise ConfigError("scenario.goal_distance_m must be beyond scenario.obstacle_distance_m")
 
 
+MAX_SEED = 2**31 - 1
+"""SUMO reads --seed as a 32-bit signed integer."""
+
+
 @dataclass(frozen=True)
 class SimulationConfig:
     """How SUMO runs."""
@@ -248,8 +252,53 @@ class SimulationConfig:
 
     def __post_init__(self) -> None:
         _positive("simulation.step_length_s", self.step_length_s)
-        if not isinstance(self.seed, int) or isinstance(self.seed, bool) or self.seed < 0:
-            raise ConfigError(f"simulation.seed must be a non-negative integer, got {self.seed!r}")
+        if not isinstance(self.seed, int) or isinstance(self.seed, bool) or not 0 <= self.seed <= MAX_SEED:
+            raise ConfigError(f"simulation.seed must be an integer from 0 to {MAX_SEED}, got {self.seed!r}")
+
+
+@dataclass(frozen=True)
+class TrafficConfig:
+    """Surrounding SUMO traffic. ``vehicles = 0`` and no ``route_file``: the paper's empty road.
+
+    The parked obstacle stands from ``begin_s`` on; traffic runs ``warmup_s``
+    around it before the ego appears. Traffic vehicles inside the ego's start
+    zone (its box, lengthened by ``clear_behind_m`` and ``clear_ahead_m``) are
+    removed at that moment and counted.
+    """
+
+    vehicles: int = 0
+    """Random traffic: about this many vehicles in the network, from SUMO's randomTrips [-]."""
+    route_file: str = ""
+    """A given demand (SUMO routes or trips) instead of random traffic; '' for none."""
+    begin_s: float = -1.0
+    """Simulation begin [s]; negative: 0 for random traffic, the earliest departure of route_file."""
+    warmup_s: float = 300.0
+    """Traffic runs this long with the parked obstacle before the ego starts [s]; random
+    traffic needs about two mean trip times to fill the network (docs/batch.md)."""
+    warmup_step_s: float = 1.0
+    """SUMO's step during the warm-up [s] (SUMO's default); the runs use simulation.step_length_s."""
+    clear_behind_m: float = 15.0
+    """The start zone reaches this far behind the ego's box [m] (a follower's braking room)."""
+    clear_ahead_m: float = 2.0
+    """The start zone reaches this far ahead of the ego's box [m]."""
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.vehicles, int) or isinstance(self.vehicles, bool) or self.vehicles < 0:
+            raise ConfigError(f"traffic.vehicles must be a non-negative integer, got {self.vehicles!r}")
+        if not isinstance(self.route_file, str):
+            raise ConfigError("traffic.route_file must be a string")
+        if self.vehicles and self.route_file:
+            raise ConfigError("traffic.vehicles and traffic.route_file exclude each other")
+        _finite("traffic.begin_s", self.begin_s)
+        _non_negative("traffic.warmup_s", self.warmup_s)
+        _positive("traffic.warmup_step_s", self.warmup_step_s)
+        _non_negative("traffic.clear_behind_m", self.clear_behind_m)
+        _non_negative("traffic.clear_ahead_m", self.clear_ahead_m)
+
+    @property
+    def enabled(self) -> bool:
+        """Whether there is any surrounding traffic."""
+        return bool(self.vehicles or self.route_file)
 
 
 @dataclass(frozen=True)
@@ -262,6 +311,7 @@ class Config:
     field: FieldConfig = dc_field(default_factory=FieldConfig)
     controller: ControllerConfig = dc_field(default_factory=ControllerConfig)
     simulation: SimulationConfig = dc_field(default_factory=SimulationConfig)
+    traffic: TrafficConfig = dc_field(default_factory=TrafficConfig)
 
 
 def _enum_value(name: str, kind: type[enum.Enum], value: Any) -> None:

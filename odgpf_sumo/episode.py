@@ -34,20 +34,29 @@ class EpisodeResult:
     initial_obstacles: Obstacles
     obstacle_boxes: Boxes
     """Every other vehicle's box at t = 0."""
+    mean_vehicles_in_network: float
+    """Vehicles in SUMO's network, ego and obstacle included, averaged over the run's steps [-]."""
 
 
 def place_vehicles(conn, placement: Placement, config: Config, route_edges: list[str]) -> BicycleState:
-    """Add the obstacle and the ego, put the ego on its start pose; return that pose.
-
-    Two SUMO steps pass: one inserts the vehicles, one shows the ego where
-    ``moveToXY`` put it.
-    """
+    """Add the obstacle and the ego, put the ego on its start pose; return that pose."""
     vehicles.add_obstacle(conn, placement, config.vehicle)
-    vehicles.add_ego(conn, placement, config.vehicle, config.scenario.speed_mps, route_edges)
-    conn.simulationStep()
-    vehicles.check_inserted(conn, (vehicles.OBSTACLE_ID, vehicles.EGO_ID))
+    return place_ego(conn, placement, config, route_edges)
+
+
+def place_ego(conn, placement: Placement, config: Config, route_edges: list[str]) -> BicycleState:
+    """Add the ego at its start pose beside an obstacle already added; return that pose.
+
+    ``moveToXY`` before the first step inserts the ego exactly there, whatever
+    traffic is near. Two SUMO steps pass: one inserts it, one shows it where
+    ``moveToXY`` put it with its subscription in place.
+    """
     path = placement.path
     state = BicycleState(path.x0_m, path.y0_m, path.heading_rad, config.scenario.speed_mps)
+    vehicles.add_ego(conn, placement, config.vehicle, config.scenario.speed_mps, route_edges)
+    vehicles.move_ego(conn, state, config.vehicle)
+    conn.simulationStep()
+    vehicles.check_inserted(conn, (vehicles.OBSTACLE_ID, vehicles.EGO_ID))
     world.subscribe_surroundings(conn, vehicles.EGO_ID, config.lidar.range_m + CONTEXT_MARGIN_M)
     vehicles.move_ego(conn, state, config.vehicle)
     conn.simulationStep()
@@ -67,8 +76,10 @@ def run_episode(conn, placement: Placement, kind: AttractiveKind, config: Config
     reached, collided, sumo_collided = False, False, False
     time_to_goal = math.nan
     initial_field = initial_obstacles = initial_boxes = None
+    vehicle_count = 0
     for k in range(max_steps):
         t = k * dt
+        vehicle_count += conn.vehicle.getIDCount()
         others, ego_pose = world.read_surroundings(conn, vehicles.EGO_ID)
         ego_box = Boxes.of(state.x_m, state.y_m, state.yaw_rad, veh.length_m, veh.width_m)
         gaps = outline_gaps(ego_box, others)
@@ -101,4 +112,5 @@ def run_episode(conn, placement: Placement, kind: AttractiveKind, config: Config
         conn.simulationStep()
     outcome = RunOutcome(reached, collided, sumo_collided, time_to_goal, initial_field.global_min_deg)
     summary = summarize(kind.value, rec, outcome, veh.max_lat_acc_mps2)
-    return EpisodeResult(kind.value, summary, rec.array().copy(), initial_field, initial_obstacles, initial_boxes)
+    return EpisodeResult(kind.value, summary, rec.array().copy(), initial_field, initial_obstacles, initial_boxes,
+                         vehicle_count / len(rec))

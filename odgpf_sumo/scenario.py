@@ -23,6 +23,14 @@ class Placement:
     obstacle_xy_m: tuple[float, float]
     path: StraightPath
     auto_chosen: bool
+    route_edges: tuple[str, ...] = ()
+    """The ego's SUMO route: its edge, then straight on beyond the goal, so that
+    SUMO traffic sees it approach junctions. Empty means just ``edge_id``."""
+
+    @property
+    def ego_route(self) -> list[str]:
+        """The ego's route as SUMO edge ids."""
+        return list(self.route_edges) if self.route_edges else [self.edge_id]
 
     def describe(self) -> str:
         import math

@@ -54,6 +54,9 @@ def sumo_args(
 
     Collisions are reported but do not remove anything (action warn, min-gap
     factor 0, junctions checked) and jammed vehicles are never teleported.
+    With ``route_files`` (surrounding traffic), a trip that cannot be routed is
+    dropped instead of ending the simulation, and a saved state carries the
+    random number generators, so that every run loaded from it is the same.
     """
     args = [
         "-n", str(net_file),
@@ -69,7 +72,8 @@ def sumo_args(
         "--duration-log.disable", "true",
     ]
     if route_files:
-        args += ["-r", ",".join(str(p) for p in route_files)]
+        args += ["-r", ",".join(str(p) for p in route_files),
+                 "--ignore-route-errors", "true", "--save-state.rng", "true"]
     if additional_files:
         args += ["-a", ",".join(str(p) for p in additional_files)]
     if state_file is not None:

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 from ..config import ScenarioConfig, VehicleConfig
@@ -16,6 +16,9 @@ STRAIGHT_TOLERANCE_DEG = 0.5
 
 END_MARGIN_M = 2.0
 """Clearance kept between the scenario and either end of its straight stretch [m]."""
+
+ROUTE_BEYOND_GOAL_M = 100.0
+"""The ego's SUMO route goes straight on at least this far beyond the goal [m]."""
 
 
 def find_network(folder: Path) -> Path:
@@ -130,6 +133,29 @@ def _has_passing_lane(stretch: Stretch, offset_m: float) -> bool:
     return stretch.lanes_on_edge > 1
 
 
+def straight_route(net, edge_id: str, min_length_m: float) -> tuple[str, ...]:
+    """``edge_id``, then the edges reached by going straight on ('s' connections),
+    until the route is at least ``min_length_m`` long [m] or no edge goes straight on.
+
+    Where several edges go straight on, the one with the smallest id is taken, so
+    the route is the same every time.
+    """
+    edge = net.getEdge(edge_id)
+    route = [edge]
+    length = edge.getLength()
+    while length < min_length_m:
+        ahead = sorted(
+            (to for to, conns in route[-1].getOutgoing().items()
+             if any(c.getDirection() == "s" for c in conns) and to.allows("passenger")),
+            key=lambda e: e.getID(),
+        )
+        if not ahead or ahead[0] in route:
+            break
+        route.append(ahead[0])
+        length += ahead[0].getLength()
+    return tuple(e.getID() for e in route)
+
+
 def _placement(stretch: Stretch, ego_start: float, scenario: ScenarioConfig, auto: bool) -> Placement:
     path_x0, path_y0 = stretch.xy_at(ego_start, -scenario.obstacle_offset_m)
     path = StraightPath(path_x0, path_y0, stretch.heading_rad, scenario.goal_distance_m)
@@ -159,7 +185,7 @@ def place_scenario(net, scenario: ScenarioConfig, vehicle: VehicleConfig) -> Pla
             for st in stretches:
                 if st.start_m <= scenario.ego_start_m <= st.end_m:
                     if scenario.ego_start_m - behind >= st.start_m and scenario.ego_start_m + ahead <= st.end_m:
-                        return _placement(st, scenario.ego_start_m, scenario, auto=False)
+                        return _with_route(net, _placement(st, scenario.ego_start_m, scenario, auto=False), scenario)
                     raise ScenarioError(
                         f"the scenario does not fit lane {scenario.lane}: it needs {behind:.1f} m behind and "
                         f"{ahead:.1f} m ahead of {scenario.ego_start_m:.1f} m on one straight stretch, which runs "
@@ -181,4 +207,9 @@ def place_scenario(net, scenario: ScenarioConfig, vehicle: VehicleConfig) -> Pla
     ego_start = scenario.ego_start_m if scenario.ego_start_m >= 0 else best.start_m + behind + 0.5 * (best.length_m - need)
     if not (best.start_m + behind <= ego_start <= best.end_m - ahead):
         raise ScenarioError(f"the scenario does not fit lane {best.lane_id} at ego_start_m {ego_start:.1f} m")
-    return _placement(best, ego_start, scenario, auto=not scenario.lane)
+    return _with_route(net, _placement(best, ego_start, scenario, auto=not scenario.lane), scenario)
+
+
+def _with_route(net, placement: Placement, scenario: ScenarioConfig) -> Placement:
+    need = placement.ego_start_lane_pos_m + scenario.goal_distance_m + ROUTE_BEYOND_GOAL_M
+    return replace(placement, route_edges=straight_route(net, placement.edge_id, need))

@@ -2,10 +2,13 @@
 
 from __future__ import annotations
 
+import numpy as np
+
 from .. import frames
 from ..bicycle import BicycleState
 from ..config import VehicleConfig
 from ..errors import ScenarioError
+from ..geometry import Boxes, boxes_overlap
 from ..scenario import Placement
 from .launch import KEEP_ROUTE_ANY_POSITION, STOP_ON_LANE
 
@@ -48,6 +51,25 @@ def add_ego(conn, placement: Placement, vehicle: VehicleConfig, speed_mps: float
                      departPos=repr(front), departSpeed=repr(float(speed_mps)))
     conn.vehicle.setSpeedMode(EGO_ID, 0)
     conn.vehicle.setLaneChangeMode(EGO_ID, 0)
+
+
+def remove_overlapping(conn, zone: Boxes, keep: tuple[str, ...]) -> tuple[str, ...]:
+    """Remove every vehicle but ``keep`` whose box overlaps ``zone`` (one box); return their ids.
+
+    Vehicles are examined in sorted id order, so the same state always loses the
+    same vehicles. This runs once per run, so plain getters are fine here.
+    """
+    ids = sorted(set(conn.vehicle.getIDList()) - set(keep))
+    if not ids:
+        return ()
+    data = np.array([(*conn.vehicle.getPosition(v), conn.vehicle.getAngle(v), conn.vehicle.getLength(v),
+                      conn.vehicle.getWidth(v)) for v in ids])
+    cx, cy, yaw = frames.sumo_to_pose(data[:, 0], data[:, 1], data[:, 2], data[:, 3])
+    hit = boxes_overlap(zone, Boxes.of(cx, cy, yaw, data[:, 3], data[:, 4]))
+    removed = tuple(v for v, h in zip(ids, hit) if h)
+    for v in removed:
+        conn.vehicle.remove(v, conn.constants.REMOVE_VAPORIZED)
+    return removed
 
 
 def check_inserted(conn, ids: tuple[str, ...]) -> None:

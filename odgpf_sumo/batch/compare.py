@@ -1,0 +1,77 @@
+"""comparison.csv: one row per function, from runs.csv's rows.
+
+For each function: how many runs and failures, the collision and goal rates
+with Wilson intervals (over the runs that finished), and for each metric the
+mean with its Student-t 95 % interval, and the paired difference to the linear
+function over the seeds where both ran (and the metric is finite for both:
+time_to_goal_s only exists where the goal was reached), with its interval.
+"""
+
+from __future__ import annotations
+
+from typing import Mapping, Sequence
+
+import pandas as pd
+
+from .io import STATUS_FAILED, STATUS_OK
+from .stats import mean_interval, paired_difference, wilson_interval
+
+BASELINE = "linear"
+"""Every function is compared with this one, seed by seed."""
+
+COMPARED_METRICS = ("min_gap_m", "max_abs_lat_acc_mps2", "max_abs_yaw_rate_dps", "max_lateral_deviation_m",
+                    "time_to_goal_s")
+"""Metrics summarised in comparison.csv: min gap, peak lateral acceleration, peak yaw rate,
+deviation from the path and time to the goal."""
+
+
+def comparison_columns() -> list[str]:
+    cols = ["function", "runs", "failures", "ok_runs"]
+    for rate in ("collision_rate", "goal_rate"):
+        cols += [rate, f"{rate}_ci95_low", f"{rate}_ci95_high"]
+    for m in COMPARED_METRICS:
+        cols += [f"{m}_n", f"{m}_mean", f"{m}_ci95_low", f"{m}_ci95_high"]
+    for m in COMPARED_METRICS:
+        cols += [f"{m}_pairs_vs_{BASELINE}", f"{m}_diff_vs_{BASELINE}_mean",
+                 f"{m}_diff_vs_{BASELINE}_ci95_low", f"{m}_diff_vs_{BASELINE}_ci95_high"]
+    return cols
+
+
+def _metric(rows: Sequence[Mapping[str, object]], name: str) -> list[float]:
+    return [float("nan") if r[name] is None else float(r[name]) for r in rows]
+
+
+def comparison_frame(rows: Sequence[Mapping[str, object]], functions: Sequence[str]) -> pd.DataFrame:
+    """The comparison table of ``rows`` (runs.csv rows), one line per function in ``functions``' order."""
+    by_function = {f: [r for r in rows if r["function"] == f] for f in functions}
+    ok = {f: {int(r["seed"]): r for r in rs if r["status"] == STATUS_OK} for f, rs in by_function.items()}
+    baseline = ok.get(BASELINE)
+    records = []
+    for f in functions:
+        runs, good = by_function[f], ok[f]
+        rec: dict[str, object] = {"function": f, "runs": len(runs),
+                                  "failures": sum(r["status"] == STATUS_FAILED for r in runs), "ok_runs": len(good)}
+        good_rows = [good[s] for s in sorted(good)]
+        for rate, column in (("collision_rate", "collided"), ("goal_rate", "reached_goal")):
+            iv = wilson_interval(sum(bool(r[column]) for r in good_rows), len(good_rows))
+            rec.update({rate: iv.mean, f"{rate}_ci95_low": iv.low, f"{rate}_ci95_high": iv.high})
+        for m in COMPARED_METRICS:
+            iv = mean_interval(_metric(good_rows, m))
+            rec.update({f"{m}_n": iv.n, f"{m}_mean": iv.mean, f"{m}_ci95_low": iv.low, f"{m}_ci95_high": iv.high})
+        for m in COMPARED_METRICS:
+            key = f"{m}_diff_vs_{BASELINE}"
+            if baseline is None or f == BASELINE:
+                rec.update({f"{m}_pairs_vs_{BASELINE}": 0 if baseline is None else None,
+                            f"{key}_mean": None, f"{key}_ci95_low": None, f"{key}_ci95_high": None})
+                continue
+            seeds = sorted(set(good) & set(baseline))
+            iv = paired_difference(_metric([good[s] for s in seeds], m), _metric([baseline[s] for s in seeds], m))
+            rec.update({f"{m}_pairs_vs_{BASELINE}": iv.n, f"{key}_mean": iv.mean,
+                        f"{key}_ci95_low": iv.low, f"{key}_ci95_high": iv.high})
+        records.append(rec)
+    frame = pd.DataFrame(records, columns=comparison_columns())
+    count_columns = ["runs", "failures", "ok_runs", *(f"{m}_n" for m in COMPARED_METRICS),
+                     *(f"{m}_pairs_vs_{BASELINE}" for m in COMPARED_METRICS)]
+    for c in count_columns:
+        frame[c] = frame[c].astype("Int64")
+    return frame

@@ -1,0 +1,87 @@
+"""Running a batch on an existing Dask cluster (``dask.distributed``, the optional extra ``[distributed]``).
+
+The same two tasks as the local pool: one warm-up per seed, whose saved state
+Dask hands to that seed's runs wherever they go, and one task per run. A
+worker process runs one simulation at a time whatever its thread count (the
+lock in tasks.py). Workers must import this package and see the network and
+the output folder at the same paths (a shared file system).
+
+A run whose worker dies is retried by Dask on another worker; once Dask gives
+up (KilledWorker) the run is recorded as failed.
+"""
+
+from __future__ import annotations
+
+import uuid
+from typing import Callable
+
+from ..errors import UserError
+from .pool import WORKER_DIED
+from .tasks import BatchSpec, describe_error, failed_row, run_task, warm_up_task
+
+Row = dict[str, object]
+
+CONNECT_TIMEOUT_S = 10
+
+
+def _import_distributed():
+    try:
+        import distributed
+    except ImportError:
+        raise UserError('--scheduler needs dask.distributed: pip install ".[distributed]"') from None
+    return distributed
+
+
+class DaskExecutor:
+    """A client of the scheduler at ``address``; connect with ``open`` before anything is written."""
+
+    def __init__(self, address: str) -> None:
+        self.address = address
+        self.client = None
+
+    def open(self) -> "DaskExecutor":
+        distributed = _import_distributed()
+        try:
+            self.client = distributed.Client(self.address, timeout=CONNECT_TIMEOUT_S, set_as_default=False)
+        except (OSError, TimeoutError, ValueError) as exc:
+            raise UserError(f"cannot reach the Dask scheduler at {self.address}: {describe_error(exc)}") from None
+        return self
+
+    def close(self) -> None:
+        if self.client is not None:
+            self.client.close()
+            self.client = None
+
+    def run(self, spec: BatchSpec, functions: dict[int, list[str]], on_row: Callable[[Row], None]) -> None:
+        """Submit every warm-up and run; ``on_row`` gets each row as it arrives."""
+        distributed = _import_distributed()
+        client = self.client
+        token = uuid.uuid4().hex[:8]  # task keys unique to this submission
+        spec_future = client.scatter(spec, broadcast=True, hash=False)
+        runs = {}
+        warm_ups = {}
+        for seed in sorted(functions):
+            if not functions[seed]:
+                continue
+            warm_ups[seed] = client.submit(warm_up_task, spec_future, seed, key=f"odgpf-warmup-{token}-{seed}",
+                                           pure=False)
+            for function in functions[seed]:
+                future = client.submit(run_task, spec_future, seed, function, warm_ups[seed], pure=False,
+                                       key=f"odgpf-run-{token}-{seed}-{function}", priority=1)
+                runs[future] = (seed, function)
+        left = {seed: len(f) for seed, f in functions.items() if f}
+        try:
+            for future in distributed.as_completed(list(runs)):
+                seed, function = runs.pop(future)
+                try:
+                    row = future.result()
+                except distributed.KilledWorker:
+                    row = failed_row(spec, seed, function, f"{WORKER_DIED} (dask: KilledWorker)")
+                except Exception as exc:  # noqa: BLE001 - recorded, the batch goes on
+                    row = failed_row(spec, seed, function, describe_error(exc))
+                on_row(row)
+                left[seed] -= 1
+                if left[seed] == 0:
+                    warm_ups.pop(seed).release()  # its state is no longer needed
+        finally:
+            client.cancel(list(runs) + list(warm_ups.values()), force=True)

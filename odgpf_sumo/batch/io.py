@@ -1,0 +1,126 @@
+"""runs.csv and its journal: one small file per finished run, merged into runs.csv.
+
+Every finished run is written at once as its own JSON file in ``journal/``
+(atomically: a reader sees all of it or none). ``runs.csv`` is rebuilt from the
+finished rows, sorted by seed and then function, and replaced atomically, so it
+is never half-written and never holds wall-clock values: an interrupted batch
+that is run again ends with the same bytes as one that ran straight through.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import math
+from pathlib import Path
+from typing import Iterable, Mapping
+
+from ..errors import UserError
+from ..metrics import SUMMARY_COLUMNS
+from ..report import atomic_write_text
+
+STATUS_OK = "ok"
+STATUS_FAILED = "failed"
+
+METRIC_COLUMNS = tuple(c for c in SUMMARY_COLUMNS if c != "function")
+"""summary.csv's metrics, in summary.csv's order."""
+
+RUN_COLUMNS = ("run_id", "seed", "function", "traffic", "mean_vehicles", "status", "error",
+               *METRIC_COLUMNS, "removed_at_start")
+"""runs.csv: the run, its measured traffic, how it ended, every summary metric, and the
+traffic vehicles removed from the ego's start zone."""
+
+JOURNAL_DIR = "journal"
+MANIFEST = "batch.json"
+
+
+def run_id(seed: int, function: str) -> str:
+    return f"s{seed}-{function}"
+
+
+def _cell(value: object) -> object:
+    """One value as runs.csv writes it: floats in full (repr), NaN empty, like pandas."""
+    if isinstance(value, bool) or value is None:
+        return "" if value is None else str(value)
+    if isinstance(value, float):
+        return "" if math.isnan(value) else repr(value)
+    return value
+
+
+def csv_line(row: Mapping[str, object]) -> str:
+    """One runs.csv line (with its newline) for a row dict holding RUN_COLUMNS."""
+    buf = io.StringIO()
+    csv.writer(buf, lineterminator="\n").writerow([_cell(row.get(c)) for c in RUN_COLUMNS])
+    return buf.getvalue()
+
+
+class RunsTable:
+    """The finished rows of a batch, each formatted once; ``text`` is runs.csv sorted by seed, then function."""
+
+    def __init__(self, function_order: Iterable[str]) -> None:
+        self._rank = {f: i for i, f in enumerate(function_order)}
+        self._lines: dict[tuple[int, int, str], str] = {}
+        self.rows: dict[tuple[int, str], Mapping[str, object]] = {}
+
+    def add(self, row: Mapping[str, object]) -> None:
+        seed, function = int(row["seed"]), str(row["function"])
+        self.rows[(seed, function)] = row
+        self._lines[(seed, self._rank.get(function, len(self._rank)), function)] = csv_line(row)
+
+    def __len__(self) -> int:
+        return len(self.rows)
+
+    def text(self) -> str:
+        return ",".join(RUN_COLUMNS) + "\n" + "".join(self._lines[k] for k in sorted(self._lines))
+
+    def ordered_rows(self) -> list[Mapping[str, object]]:
+        return [self.rows[(k[0], k[2])] for k in sorted(self._lines)]
+
+
+class Journal:
+    """The folder of finished runs of one batch configuration (``fingerprint``)."""
+
+    def __init__(self, out_dir: Path, fingerprint: str) -> None:
+        self.folder = out_dir / JOURNAL_DIR
+        self.fingerprint = fingerprint
+
+    def check(self) -> None:
+        """Raise UserError if the folder holds runs of a different configuration (writes nothing)."""
+        manifest = self.folder / MANIFEST
+        if not manifest.is_file():
+            return
+        try:
+            found = json.loads(manifest.read_text())["fingerprint"]
+        except (ValueError, KeyError):
+            raise UserError(f"{manifest} is damaged; use another --out folder") from None
+        if found != self.fingerprint:
+            raise UserError(f"{self.folder.parent} holds a batch with a different configuration "
+                            f"(network, scenario or traffic); use another --out folder")
+
+    def open(self) -> None:
+        """Create the folder and its manifest."""
+        self.check()
+        manifest = self.folder / MANIFEST
+        if not manifest.is_file():
+            atomic_write_text(manifest, json.dumps({"fingerprint": self.fingerprint}) + "\n")
+
+    def _path(self, seed: int, function: str) -> Path:
+        return self.folder / f"{run_id(seed, function)}.json"
+
+    def write(self, row: Mapping[str, object]) -> None:
+        atomic_write_text(self._path(int(row["seed"]), str(row["function"])), json.dumps(dict(row)) + "\n")
+
+    def load(self) -> dict[tuple[int, str], dict[str, object]]:
+        """Every finished row, by (seed, function). Unreadable files (none are expected) are skipped."""
+        rows: dict[tuple[int, str], dict[str, object]] = {}
+        if not self.folder.is_dir():
+            return rows
+        for path in sorted(self.folder.glob("s*.json")):
+            try:
+                row = json.loads(path.read_text())
+            except ValueError:
+                continue
+            if set(RUN_COLUMNS) <= set(row):
+                rows[(int(row["seed"]), str(row["function"]))] = row
+        return rows

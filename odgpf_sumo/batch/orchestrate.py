@@ -1,0 +1,170 @@
+"""A batch: seeds S..S+K-1 x the chosen functions, in identical traffic per seed (a paired design).
+
+``run_batch`` checks that the output folder can take the batch, runs what the
+journal does not hold yet (on local worker processes or a Dask cluster), keeps
+runs.csv current as runs finish, and, once every run is there, writes
+comparison.csv and the figures.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import signal
+import threading
+import time
+from contextlib import contextmanager
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+from ..config import Config, config_to_toml
+from ..report import atomic_write_text, frame_to_csv
+from ..sumo.traffic import GENERATOR_VERSION
+from .compare import comparison_frame
+from .io import STATUS_FAILED, Journal, RunsTable
+from .tasks import BatchSpec
+
+RUNS_CSV = "runs.csv"
+COMPARISON_CSV = "comparison.csv"
+CONFIG_TOML = "config.toml"
+
+REWRITE_INTERVAL_S = 1.0
+"""runs.csv is rewritten at most this often while runs finish (and always at the end);
+the journal holds every finished run at once."""
+
+
+@dataclass(frozen=True)
+class BatchRequest:
+    """One batch as the command line asked for it."""
+
+    spec: BatchSpec
+    functions: tuple[str, ...]
+    first_seed: int
+    count: int
+    out_dir: Path
+    workers: int = 1
+    scheduler: str | None = None
+    retry_failed: bool = False
+    progress: bool = True
+    figures: bool = True
+    header: str = ""
+
+    @property
+    def seeds(self) -> range:
+        return range(self.first_seed, self.first_seed + self.count)
+
+    @property
+    def config(self) -> Config:
+        return self.spec.setup.config
+
+
+@dataclass(frozen=True)
+class BatchOutcome:
+    planned: int
+    done_before: int
+    ran: int
+    failures: int
+    complete: bool
+
+
+def fingerprint(request: BatchRequest) -> str:
+    """What must match for runs to belong to one batch: network, configuration but the seed, demand."""
+    setup = request.spec.setup
+    config = replace(setup.config, simulation=replace(setup.config.simulation, seed=0))
+    h = hashlib.sha256()
+    h.update(config_to_toml(config).encode())
+    h.update(setup.net_file.read_bytes())
+    d = setup.demand
+    h.update(repr((d.label, d.vehicles, d.period_s, d.begin_s, d.end_s, d.min_distance_m, GENERATOR_VERSION)).encode())
+    if setup.demand.route_file is not None:
+        h.update(setup.demand.route_file.read_bytes())
+    return h.hexdigest()
+
+
+@contextmanager
+def _terminate_as_interrupt():
+    """SIGTERM ends the batch like Ctrl-C: finished rows are written out first."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+
+    def handler(signum, frame):  # noqa: ARG001 - signal API
+        raise KeyboardInterrupt
+
+    previous = signal.signal(signal.SIGTERM, handler)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+
+
+def _progress(request: BatchRequest, total: int, initial: int):
+    from tqdm import tqdm
+
+    return tqdm(total=total, initial=initial, unit="run", desc="batch", disable=not request.progress or None,
+                dynamic_ncols=True)
+
+
+def run_batch(request: BatchRequest) -> BatchOutcome:
+    """Run what is missing of ``request``; write runs.csv (and, when complete, the comparison)."""
+    out = request.out_dir
+    journal = Journal(out, fingerprint(request))
+    journal.check()
+    executor = None
+    if request.scheduler is not None:
+        from .dask_executor import DaskExecutor
+
+        executor = DaskExecutor(request.scheduler).open()  # a bad address fails before anything is written
+    try:
+        journal.open()
+        atomic_write_text(out / CONFIG_TOML, config_to_toml(request.config, request.header))
+        table = RunsTable(request.functions)
+        planned = {(s, f) for s in request.seeds for f in request.functions}
+        for key, row in journal.load().items():
+            if key in planned and not (request.retry_failed and row["status"] == STATUS_FAILED):
+                table.add(row)
+        done_before = len(table)
+        missing = {s: [f for f in request.functions if (s, f) not in table.rows] for s in request.seeds}
+        missing = {s: fs for s, fs in missing.items() if fs}
+        ran, last_write = 0, 0.0
+        bar = _progress(request, len(planned), done_before)
+
+        def on_row(row: dict[str, object]) -> None:
+            nonlocal ran, last_write
+            journal.write(row)
+            table.add(row)
+            ran += 1
+            bar.update(1)
+            bar.set_postfix(failed=sum(r["status"] == STATUS_FAILED for r in table.rows.values()), refresh=False)
+            now = time.monotonic()
+            if now - last_write >= REWRITE_INTERVAL_S:
+                atomic_write_text(out / RUNS_CSV, table.text())
+                last_write = now
+
+        try:
+            with _terminate_as_interrupt():
+                if missing and executor is not None:
+                    executor.run(request.spec, missing, on_row)
+                elif missing:
+                    from .pool import run_local
+
+                    run_local(request.spec, missing, request.workers, on_row)
+        finally:
+            bar.close()
+            atomic_write_text(out / RUNS_CSV, table.text())
+    finally:
+        if executor is not None:
+            executor.close()
+    complete = len(table) == len(planned)
+    if complete:
+        rows = table.ordered_rows()
+        comparison = comparison_frame(rows, request.functions)
+        atomic_write_text(out / COMPARISON_CSV, frame_to_csv(comparison))
+        if request.figures:
+            from .figures import write_batch_figures
+
+            write_batch_figures(out, rows, request.functions, comparison)
+    failures = sum(r["status"] == STATUS_FAILED for r in table.rows.values())
+    return BatchOutcome(len(planned), done_before, ran, failures, complete)
+
+
+__all__ = ["BatchOutcome", "BatchRequest", "run_batch"]

@@ -1,0 +1,165 @@
+"""The two kinds of work in a batch, as run inside a worker process.
+
+* ``warm_up_task(spec, seed)``: the seed's traffic warm-up; returns SUMO's saved
+  state as bytes (a few hundred kB), so that it can travel to any worker.
+* ``run_task(spec, seed, function, warm)``: one function's run from that state;
+  returns its runs.csv row.
+
+Neither raises for a failing run: the error becomes a failed row. libsumo runs
+one simulation per process, so each process keeps one ``SumoSession`` and a
+lock around it: a Dask worker with several threads still runs one simulation
+at a time, and each process reuses its simulation (``load``, not a new start).
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+import threading
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from ..config import AttractiveKind
+from ..in_traffic import TrafficRun, TrafficSetup, run_from_state, warm_up
+from ..sumo.launch import SumoSession
+from .io import METRIC_COLUMNS, STATUS_FAILED, STATUS_OK, run_id
+
+FAULT_EXIT_STATUS = 17
+"""Exit status of a worker that a Fault of mode 'exit' kills."""
+
+
+@dataclass(frozen=True)
+class Fault:
+    """Test hook: make the run of (``seed``, ``function``) fail on purpose.
+
+    mode 'raise' raises inside the run; mode 'exit' ends the worker process at
+    once (``os._exit``), as a crash of SUMO would.
+    """
+
+    seed: int
+    function: str
+    mode: str
+
+    def __post_init__(self) -> None:
+        if self.mode not in ("raise", "exit"):
+            raise ValueError(f"fault mode must be 'raise' or 'exit', got {self.mode!r}")
+
+
+@dataclass(frozen=True)
+class BatchSpec:
+    """What every worker needs, sent once per worker (picklable)."""
+
+    setup: TrafficSetup
+    fault: Fault | None = None
+
+
+@dataclass(frozen=True)
+class WarmUp:
+    """A seed's warm-up: SUMO's saved state, or why it failed."""
+
+    seed: int
+    state: bytes = b""
+    error: str = ""
+
+
+class _ProcessSimulation:
+    """This process's one libsumo simulation, its lock and a folder for state files."""
+
+    def __init__(self) -> None:
+        self.lock = threading.Lock()
+        self.session = SumoSession()
+        self._folder: tempfile.TemporaryDirectory | None = None
+
+    def state_file(self, name: str) -> Path:
+        if self._folder is None:
+            self._folder = tempfile.TemporaryDirectory(prefix="odgpf-batch-")
+        return Path(self._folder.name) / name
+
+
+_PROCESS = _ProcessSimulation()
+"""libsumo allows one simulation per process, so it lives at module level (nothing starts on import)."""
+
+
+def describe_error(exc: BaseException) -> str:
+    """One line for runs.csv's error column: the exception's type and first message line."""
+    text = str(exc).strip().splitlines()
+    return f"{type(exc).__name__}: {text[0]}" if text else type(exc).__name__
+
+
+def _plain(value: object) -> object:
+    """numpy scalars -> Python bool, int or float (for JSON and CSV)."""
+    if isinstance(value, (bool, np.bool_)):
+        return bool(value)
+    if isinstance(value, (int, np.integer)):
+        return int(value)
+    return float(value)
+
+
+def ok_row(spec: BatchSpec, seed: int, run: TrafficRun) -> dict[str, object]:
+    summary = run.result.summary
+    row: dict[str, object] = {
+        "run_id": run_id(seed, run.result.function), "seed": seed, "function": run.result.function,
+        "traffic": spec.setup.demand.label, "mean_vehicles": float(run.mean_vehicles),
+        "status": STATUS_OK, "error": "",
+    }
+    row.update({column: _plain(summary[column]) for column in METRIC_COLUMNS})
+    row["removed_at_start"] = run.removed_at_start
+    return row
+
+
+def failed_row(spec: BatchSpec, seed: int, function: str, error: str) -> dict[str, object]:
+    row: dict[str, object] = {
+        "run_id": run_id(seed, function), "seed": seed, "function": function, "traffic": spec.setup.demand.label,
+        "mean_vehicles": None, "status": STATUS_FAILED, "error": error,
+    }
+    row.update({column: None for column in METRIC_COLUMNS})
+    row["removed_at_start"] = None
+    return row
+
+
+def warm_up_task(spec: BatchSpec, seed: int) -> WarmUp:
+    """Warm up ``seed``'s traffic in this process's simulation; never raises for a SUMO failure."""
+    with _PROCESS.lock:
+        path = _PROCESS.state_file(f"warmup-{seed}.xml")
+        try:
+            warm_up(_PROCESS.session, spec.setup, seed, path)
+            return WarmUp(seed, state=path.read_bytes())
+        except Exception as exc:  # noqa: BLE001 - recorded as the seed's failure
+            _PROCESS.session.close()  # start afresh: the simulation may be broken
+            return WarmUp(seed, error=f"warm-up failed: {describe_error(exc)}")
+        finally:
+            path.unlink(missing_ok=True)
+
+
+def _inject(fault: Fault | None, seed: int, function: str) -> None:
+    if fault is None or (fault.seed, fault.function) != (seed, function):
+        return
+    if fault.mode == "exit":
+        os._exit(FAULT_EXIT_STATUS)
+    raise RuntimeError(f"fault injected into seed {seed}, {function}")
+
+
+def run_task(spec: BatchSpec, seed: int, function: str, warm: WarmUp) -> dict[str, object]:
+    """The runs.csv row of ``function`` in ``seed``'s traffic; a failure gives a failed row."""
+    if warm.error:
+        return failed_row(spec, seed, function, warm.error)
+    with _PROCESS.lock:
+        path = _PROCESS.state_file(f"state-{seed}.xml")
+        try:
+            path.write_bytes(warm.state)
+            _inject(spec.fault, seed, function)
+            run = run_from_state(_PROCESS.session, spec.setup, seed, AttractiveKind(function), path)
+            return ok_row(spec, seed, run)
+        except Exception as exc:  # noqa: BLE001 - a failing run is recorded, the batch goes on
+            _PROCESS.session.close()
+            return failed_row(spec, seed, function, describe_error(exc))
+        finally:
+            path.unlink(missing_ok=True)
+
+
+def close_process_simulation() -> None:
+    """Close this process's simulation (workers call it before they exit)."""
+    with _PROCESS.lock:
+        _PROCESS.session.close()

@@ -1,0 +1,194 @@
+"""Surrounding traffic: a seeded random demand from SUMO's randomTrips, or a given route file.
+
+A random demand for about N vehicles is a stream of trips (SUMO routes each
+when it departs), one every ``period_s`` seconds, each from a random position
+on its first edge. By Little's law the number of vehicles in the network is
+the departure rate times the mean trip time, so ``period_s = T / N``; ``T`` is
+the mean free-flow time of a sample of trips routed by duarouter, times
+``DELAY_FACTOR``. The network fills within about two trip times, which the
+warm-up (at a coarse step, see in_traffic.py) covers.
+
+Each seed's trips are generated once and cached under ``cache_dir``, named by
+a hash of everything that shapes them; an existing file is used as it is.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import importlib.util
+import json
+import math
+import sys
+import tempfile
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass
+from pathlib import Path
+
+from ..errors import ConfigError, NetworkError
+from .launch import sumo_home
+
+GENERATOR_VERSION = 1
+"""Bump when the generated demand changes for the same inputs (invalidates caches)."""
+
+DELAY_FACTOR = 1.6
+"""Mean trip time over mean free-flow trip time. Measured on square_crossroad
+(signalised crossroads, 50 km/h): 122 s / 73 s = 1.67 (docs/batch.md)."""
+
+MIN_DISTANCE_FRACTION = 0.25
+"""A trip's ends are at least this fraction of the network's diagonal apart."""
+
+CALIBRATION_TRIPS = 200
+"""Routed trips in the sample that gives the mean free-flow trip time."""
+
+TRIP_ATTRIBUTES = 'departLane="best" departSpeed="max"'
+"""Trip attributes: insert on the best lane at the highest safe speed."""
+
+
+@dataclass(frozen=True)
+class Demand:
+    """The traffic of one batch: route files per seed and the simulation's begin [s].
+
+    ``vehicles > 0`` is a random demand (one trip file per seed, built on first
+    use); otherwise ``route_file`` serves every seed.
+    """
+
+    label: str
+    """What runs.csv's ``traffic`` column says: the vehicle count, or the route file's name."""
+    begin_s: float
+    net_file: Path
+    vehicles: int = 0
+    period_s: float = 0.0
+    end_s: float = 0.0
+    min_distance_m: float = 0.0
+    cache_dir: Path | None = None
+    route_file: Path | None = None
+
+    def route_files(self, seed: int) -> tuple[Path, ...]:
+        """The route files of ``seed``'s traffic, generated now if not cached."""
+        if self.route_file is not None:
+            return (self.route_file,)
+        return (random_trips(self, seed),)
+
+
+def _file_digest(path: Path) -> str:
+    return hashlib.sha256(path.read_bytes()).hexdigest()
+
+
+def _key(*parts: object) -> str:
+    return hashlib.sha256(json.dumps([str(p) for p in parts]).encode()).hexdigest()[:16]
+
+
+def _random_trips_module():
+    """SUMO's tools/randomTrips.py from the installed eclipse-sumo, imported once per process."""
+    name = "_odgpf_randomTrips"
+    if name in sys.modules:
+        return sys.modules[name]
+    path = sumo_home() / "tools" / "randomTrips.py"
+    spec = importlib.util.spec_from_file_location(name, path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    # randomTrips found "a" duarouter when imported; use the one of this SUMO
+    module.DUAROUTER = str(sumo_home() / "bin" / "duarouter")
+    sys.modules[name] = module
+    return module
+
+
+def _run_random_trips(args: list[str]) -> None:
+    rt = _random_trips_module()
+    try:
+        rt.main(rt.get_options(args))
+    except SystemExit as exc:  # randomTrips exits on bad options or unroutable networks
+        raise NetworkError(f"randomTrips failed (exit {exc.code}) with {' '.join(args)}") from None
+
+
+def _common_args(net_file: Path, min_distance_m: float, seed: int) -> list[str]:
+    return ["-n", str(net_file), "--seed", str(seed), "--vclass", "passenger", "--random-departpos",
+            "--min-distance", repr(float(min_distance_m)), "--trip-attributes", TRIP_ATTRIBUTES,
+            "--threads", "1"]
+
+
+def network_diagonal_m(net) -> float:
+    """Length of the diagonal of the network's bounding box [m]."""
+    (x0, y0), (x1, y1) = net.getBBoxXY()
+    return math.hypot(x1 - x0, y1 - y0)
+
+
+def free_flow_trip_time_s(net_file: Path, net, min_distance_m: float) -> float:
+    """Mean free-flow time [s] of CALIBRATION_TRIPS trips (seed 0) routed by duarouter.
+
+    About 0.3 s on square_crossroad; computed once per command, writes nothing
+    that stays (so a bad command still leaves no files behind).
+    """
+    with tempfile.TemporaryDirectory(prefix="odgpf-calibration-") as tmp:
+        routes = Path(tmp) / "sample.rou.xml"
+        _run_random_trips([*_common_args(net_file, min_distance_m, 0), "-o", str(Path(tmp) / "sample.trips.xml"),
+                           "-r", str(routes), "--validate", "-b", "0", "-e", str(CALIBRATION_TRIPS), "-p", "1"])
+        times = []
+        for route in ET.parse(routes).getroot().iter("route"):
+            edges = [net.getEdge(e) for e in route.get("edges", "").split()]
+            times.append(sum(e.getLength() / e.getSpeed() for e in edges))
+    if not times:
+        raise NetworkError(f"randomTrips found no routable trips in {net_file}")
+    return sum(times) / len(times)
+
+
+def random_demand(net_file: Path, net, vehicles: int, begin_s: float, end_s: float, cache_dir: Path) -> Demand:
+    """A random demand of about ``vehicles`` vehicles, departing from ``begin_s`` to ``end_s`` [s]."""
+    if vehicles <= 0:
+        raise ConfigError("a random demand needs at least one vehicle")
+    if end_s <= begin_s:
+        raise ConfigError("a random demand needs an end after its begin")
+    min_distance = MIN_DISTANCE_FRACTION * network_diagonal_m(net)
+    trip_time = DELAY_FACTOR * free_flow_trip_time_s(net_file, net, min_distance)
+    return Demand(label=str(vehicles), begin_s=float(begin_s), net_file=net_file, vehicles=vehicles,
+                  period_s=trip_time / vehicles, end_s=float(end_s), min_distance_m=min_distance,
+                  cache_dir=cache_dir)
+
+
+def file_demand(net_file: Path, route_file: Path, begin_s: float) -> Demand:
+    """A given demand; a negative ``begin_s`` means its earliest departure."""
+    if not route_file.is_file():
+        raise ConfigError(f"no such route file: {route_file}")
+    begin = earliest_departure_s(route_file) if begin_s < 0 else float(begin_s)
+    return Demand(label=route_file.name, begin_s=begin, net_file=net_file, route_file=route_file.resolve())
+
+
+def earliest_departure_s(route_file: Path) -> float:
+    """The earliest numeric ``depart`` (vehicles, trips) or ``begin`` (flows) in a route file [s]."""
+    earliest = math.inf
+    try:
+        for _, elem in ET.iterparse(route_file):
+            attr = "begin" if elem.tag == "flow" else "depart" if elem.tag in ("vehicle", "trip") else None
+            if attr is not None:
+                try:
+                    earliest = min(earliest, float(elem.get(attr, "nan")))
+                except ValueError:  # 'triggered' and the like
+                    pass
+            elem.clear()
+    except ET.ParseError as exc:
+        raise ConfigError(f"cannot read route file {route_file}: {exc}") from None
+    if not math.isfinite(earliest):
+        raise ConfigError(f"route file {route_file} has no vehicle with a numeric departure time")
+    return earliest
+
+
+def random_trips(demand: Demand, seed: int) -> Path:
+    """The trip file of ``seed``'s random traffic, generated and cached on first use."""
+    from ..report import atomic_write_bytes
+
+    key = _key(GENERATOR_VERSION, _file_digest(demand.net_file), demand.vehicles, demand.period_s,
+               demand.begin_s, demand.end_s, demand.min_distance_m, TRIP_ATTRIBUTES)
+    target = demand.cache_dir / f"traffic-{demand.vehicles}-{key}" / f"seed{seed}.trips.xml"
+    if target.is_file():
+        return target
+    with tempfile.TemporaryDirectory(prefix="odgpf-trips-") as tmp:
+        raw = Path(tmp) / "raw.trips.xml"
+        _run_random_trips([*_common_args(demand.net_file, demand.min_distance_m, seed), "-o", str(raw),
+                           "--no-validate", "--prefix", "t", "-b", repr(demand.begin_s), "-e", repr(demand.end_s),
+                           "-p", repr(demand.period_s)])
+        root = ET.parse(raw).getroot()
+    # written again without randomTrips' header comment, which holds the time of day
+    tree = ET.ElementTree(root)
+    ET.indent(tree)
+    atomic_write_bytes(target, ET.tostring(root, encoding="utf-8", xml_declaration=True) + b"\n")
+    return target
