@@ -9,6 +9,7 @@ time_to_goal_s only exists where the goal was reached), with its interval.
 
 from __future__ import annotations
 
+import math
 from typing import Mapping, Sequence
 
 import pandas as pd
@@ -62,7 +63,7 @@ def comparison_frame(rows: Sequence[Mapping[str, object]], functions: Sequence[s
             key = f"{m}_diff_vs_{BASELINE}"
             if baseline is None or f == BASELINE:
                 rec.update({f"{m}_pairs_vs_{BASELINE}": 0 if baseline is None else None,
-                            f"{key}_mean": None, f"{key}_ci95_low": None, f"{key}_ci95_high": None})
+                            f"{key}_mean": math.nan, f"{key}_ci95_low": math.nan, f"{key}_ci95_high": math.nan})
                 continue
             seeds = sorted(set(good) & set(baseline))
             iv = paired_difference(_metric([good[s] for s in seeds], m), _metric([baseline[s] for s in seeds], m))

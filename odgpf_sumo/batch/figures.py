@@ -11,6 +11,7 @@ import pandas as pd
 from ..plots import COLORS, LABELS, _pyplot, _save
 from .compare import COMPARED_METRICS
 from .io import STATUS_OK
+from .stats import mean_interval
 
 METRIC_LABELS = {
     "min_gap_m": "smallest gap to any vehicle [m]",
@@ -26,7 +27,7 @@ JITTER_SEED = 0
 
 def metric_figure(rows: Sequence[Mapping[str, object]], functions: Sequence[str], metric: str, path: Path) -> Path:
     """Box plot of ``metric`` over the finished runs, one box per function, with every run as a point
-    and the mean with its 95 % interval (from comparison)."""
+    and the mean with its 95 % Student-t interval beside it."""
     plt = _pyplot()
     rng = np.random.default_rng(JITTER_SEED)
     fig, ax = plt.subplots(figsize=(7.5, 4.2))
@@ -40,6 +41,12 @@ def metric_figure(rows: Sequence[Mapping[str, object]], functions: Sequence[str]
     for pos, f, d in zip(positions, functions, data):
         if d.size:
             ax.scatter(pos + rng.uniform(-0.15, 0.15, d.size), d, s=10, alpha=0.5, color=COLORS.get(f, "0.4"))
+            iv = mean_interval(d)
+            err = None if iv.n < 2 else [[iv.mean - iv.low], [iv.high - iv.mean]]
+            ax.errorbar([pos + 0.32], [iv.mean], yerr=err, fmt="D", color="black", ms=4, capsize=3,
+                        label="mean, 95 % interval" if pos == positions[0] else None)
+    if any(d.size for d in data):
+        ax.legend(fontsize=8, loc="best")
     ax.set_xticks(positions, [LABELS.get(f, f) for f in functions])
     ax.set_ylabel(METRIC_LABELS.get(metric, metric))
     ax.set_title(f"{METRIC_LABELS.get(metric, metric)}: distribution over seeds")
@@ -60,11 +67,11 @@ def rates_figure(comparison: pd.DataFrame, path: Path) -> Path:
         ax.bar(x + offset, mean, width=0.36, color=colour, alpha=0.7, label=rate.replace("_", " "),
                yerr=np.vstack([low, high]), capsize=3)
     ax.set_xticks(x, [LABELS.get(f, f) for f in comparison["function"]])
-    ax.set_ylim(0, 1.05)
+    ax.set_ylim(0, 1.2)
     ax.set_ylabel("share of finished runs")
     ax.set_title("Collision and goal rates (95 % Wilson intervals)")
     ax.grid(alpha=0.3, axis="y")
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=8, loc="upper center", ncol=2)
     fig.tight_layout()
     return _save(fig, path)
 

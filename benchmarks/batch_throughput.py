@@ -1,0 +1,86 @@
+#!/usr/bin/env python3
+"""Batch throughput: paired runs in random traffic on 2 workers, against 1 worker in the same invocation.
+
+    python benchmarks/batch_throughput.py [--seeds K] [--traffic N] [--workers W]
+
+Runs K seeds x the four functions (each seed: one warm-up, four runs) with
+about N surrounding vehicles on square_crossroad, first on W worker processes
+and then on one, each batch into a fresh folder, and prints one JSON line:
+runs_per_hour (on W workers), workers, traffic, parallel_efficiency (the W-worker
+rate over W times the 1-worker rate), and the measured details. The wall time
+is the whole of run_batch: starting the workers, generating each seed's trips,
+the warm-ups, the runs, writing the journal, runs.csv and comparison.csv
+(figures are left out). The demand calibration before it is timed apart.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from odgpf_sumo.batch.orchestrate import BatchRequest, run_batch  # noqa: E402
+from odgpf_sumo.batch.tasks import BatchSpec  # noqa: E402
+from odgpf_sumo.cli_batch import traffic_setup  # noqa: E402
+from odgpf_sumo.config import AttractiveKind, load_config  # noqa: E402
+from odgpf_sumo.sumo.network import find_network, place_scenario, read_network  # noqa: E402
+from dataclasses import replace  # noqa: E402
+
+NETWORK = ROOT / "networks" / "square_crossroad"
+
+
+def _batch(setup, seeds: int, workers: int, out: Path) -> tuple[float, int, int]:
+    functions = tuple(k.value for k in AttractiveKind)
+    request = BatchRequest(BatchSpec(setup), functions, 0, seeds, out, workers=workers, progress=False,
+                           figures=False)
+    t0 = time.perf_counter()
+    outcome = run_batch(request)
+    return time.perf_counter() - t0, outcome.ran, outcome.failures
+
+
+def main() -> int:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--seeds", type=int, default=16, help="traffic seeds per batch (x 4 functions)")
+    p.add_argument("--traffic", type=int, default=100, help="surrounding vehicles")
+    p.add_argument("--workers", type=int, default=2, help="workers of the parallel batch")
+    args = p.parse_args()
+    config = load_config(NETWORK / "scenario.toml")
+    config = replace(config, traffic=replace(config.traffic, vehicles=args.traffic))
+    net_file = find_network(NETWORK)
+    net = read_network(net_file)
+    placement = place_scenario(net, config.scenario, config.vehicle)
+    with tempfile.TemporaryDirectory(prefix="odgpf-bench-") as tmp:
+        t0 = time.perf_counter()
+        setup = traffic_setup(net_file, net, placement, config, Path(tmp))
+        calibration_s = time.perf_counter() - t0
+        wall_w, runs_w, failed_w = _batch(setup, args.seeds, args.workers, Path(tmp) / f"w{args.workers}")
+        wall_1, runs_1, failed_1 = _batch(setup, args.seeds, 1, Path(tmp) / "w1")
+    rate_w = runs_w / wall_w * 3600.0
+    rate_1 = runs_1 / wall_1 * 3600.0
+    print(json.dumps({
+        "runs_per_hour": round(rate_w),
+        "workers": args.workers,
+        "traffic": args.traffic,
+        "parallel_efficiency": round(rate_w / (args.workers * rate_1), 3),
+        "runs": runs_w,
+        "failed": failed_w + failed_1,
+        "wall_s": round(wall_w, 2),
+        "runs_per_hour_1_worker": round(rate_1),
+        "wall_s_1_worker": round(wall_1, 2),
+        "calibration_s": round(calibration_s, 2),
+        "cpus": os.cpu_count(),
+        "python": platform.python_version(),
+    }))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,62 @@
+"""comparison.csv from hand-made runs.csv rows."""
+
+import math
+
+import pytest
+
+from odgpf_sumo.batch.compare import comparison_frame
+from odgpf_sumo.batch.io import METRIC_COLUMNS
+
+
+def _row(seed, function, min_gap=None, collided=False, time_to_goal=14.0, status="ok"):
+    row = {c: None for c in METRIC_COLUMNS}
+    row.update(seed=seed, function=function, status=status)
+    if status == "ok":
+        row.update(min_gap_m=min_gap, collided=collided, reached_goal=not collided,
+                   time_to_goal_s=math.nan if collided else time_to_goal, max_abs_lat_acc_mps2=3.0,
+                   max_abs_yaw_rate_dps=30.0, max_lateral_deviation_m=4.0)
+    return row
+
+
+def _row_of(frame, function):
+    """One line of the frame as a dict, each value with its column's own type."""
+    return {c: frame.at[function, c] for c in frame.columns}
+
+
+ROWS = [
+    _row(0, "linear", 1.0), _row(1, "linear", 2.0, collided=True), _row(2, "linear", 3.0),
+    _row(0, "parabola", 2.0, time_to_goal=15.0), _row(1, "parabola", 4.0, time_to_goal=16.0),
+    _row(2, "parabola", status="failed"),
+]
+
+
+def test_counts_rates_and_means():
+    frame = comparison_frame(ROWS, ["linear", "parabola"]).set_index("function")
+    lin, par = _row_of(frame, "linear"), _row_of(frame, "parabola")
+    assert (lin["runs"], lin["failures"], lin["ok_runs"]) == (3, 0, 3)
+    assert (par["runs"], par["failures"], par["ok_runs"]) == (3, 1, 2)
+    assert lin["collision_rate"] == pytest.approx(1 / 3)
+    assert lin["goal_rate"] == pytest.approx(2 / 3)
+    assert lin["min_gap_m_mean"] == pytest.approx(2.0)
+    # linear's time to goal exists only where it reached the goal: seeds 0 and 2
+    assert lin["time_to_goal_s_n"] == 2
+
+
+def test_paired_difference_to_linear_over_shared_seeds():
+    frame = comparison_frame(ROWS, ["linear", "parabola"]).set_index("function")
+    par = _row_of(frame, "parabola")
+    # seeds 0 and 1 ran for both: min gap differences 1 and 2, mean 1.5, half width 6.353102
+    assert par["min_gap_m_pairs_vs_linear"] == 2
+    assert par["min_gap_m_diff_vs_linear_mean"] == pytest.approx(1.5)
+    assert par["min_gap_m_diff_vs_linear_ci95_high"] == pytest.approx(1.5 + 6.353102, abs=1e-5)
+    # time to goal: linear did not reach it in seed 1, so one pair (15 - 14 = 1) and no interval
+    assert par["time_to_goal_s_pairs_vs_linear"] == 1
+    assert par["time_to_goal_s_diff_vs_linear_mean"] == pytest.approx(1.0)
+    assert math.isnan(par["time_to_goal_s_diff_vs_linear_ci95_low"])
+    assert math.isnan(_row_of(frame, "linear")["min_gap_m_diff_vs_linear_mean"])
+
+
+def test_without_linear_there_is_no_difference():
+    frame = comparison_frame([r for r in ROWS if r["function"] == "parabola"], ["parabola"])
+    assert frame.at[0, "min_gap_m_pairs_vs_linear"] == 0
+    assert math.isnan(frame.at[0, "min_gap_m_diff_vs_linear_mean"])

@@ -1,0 +1,155 @@
+"""Runs in surrounding SUMO traffic: warm-up, passing the obstacle, the ego's start, pairing, reloads."""
+
+import math
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from odgpf_sumo.bicycle import BicycleState
+from odgpf_sumo.cli_batch import traffic_setup
+from odgpf_sumo.config import AttractiveKind, load_config
+from odgpf_sumo.episode import place_ego, place_vehicles
+from odgpf_sumo.in_traffic import SCENARIO_VEHICLES, run_from_state, run_functions_in_traffic, start_zone, warm_up
+from odgpf_sumo.sumo import vehicles, world
+from odgpf_sumo.sumo.launch import SumoSession, sumo_args
+from odgpf_sumo.sumo.network import place_scenario, read_network
+
+pytestmark = pytest.mark.sumo
+
+N_VEHICLES = 100
+
+
+@pytest.fixture(scope="module")
+def setup(network_dir, tmp_path_factory):
+    config = load_config(network_dir / "scenario.toml")
+    config = replace(config, traffic=replace(config.traffic, vehicles=N_VEHICLES))
+    net_file = network_dir / "square_crossroad.net.xml"
+    net = read_network(net_file)
+    placement = place_scenario(net, config.scenario, config.vehicle)
+    return traffic_setup(net_file, net, placement, config, tmp_path_factory.mktemp("traffic"))
+
+
+@pytest.fixture(scope="module")
+def session():
+    s = SumoSession()
+    yield s
+    s.close()
+
+
+def test_warm_up_fills_the_network_to_about_n(setup, session, tmp_path):
+    warm_up(session, setup, 0, tmp_path / "state.xml")
+    conn = session.conn
+    assert conn.simulation.getTime() == setup.config.traffic.warmup_s
+    assert 0.7 * N_VEHICLES <= conn.vehicle.getIDCount() - 1 <= 1.3 * N_VEHICLES
+    assert conn.vehicle.getStops(vehicles.OBSTACLE_ID)  # still parked
+
+
+def test_traffic_passes_the_parked_obstacle_by_changing_lanes(setup, session):
+    conn = session.reset(setup.sumo_args(1, 1.0))
+    placement = setup.placement
+    vehicles.add_obstacle(conn, placement, setup.config.vehicle)
+    edge, obstacle_pos = placement.edge_id, placement.obstacle_lane_pos_m
+    behind, moved_over, passed = set(), set(), set()
+    for _ in range(300):
+        conn.simulationStep()
+        for index in (0, 1):
+            for v in conn.lane.getLastStepVehicleIDs(f"{edge}_{index}"):
+                if v == vehicles.OBSTACLE_ID:
+                    continue
+                pos = conn.vehicle.getLanePosition(v)
+                if index == placement.lane_index and pos < obstacle_pos - 3:
+                    behind.add(v)
+                if index != placement.lane_index and v in behind:
+                    moved_over.add(v)
+                if pos > obstacle_pos + 5 and v in moved_over:
+                    passed.add(v)
+    assert len(passed) >= 1
+    assert conn.vehicle.getLanePosition(vehicles.OBSTACLE_ID) == pytest.approx(
+        placement.obstacle_lane_pos_m + 0.5 * setup.config.vehicle.length_m)
+
+
+def test_traffic_brakes_behind_the_ego(setup, session, network_dir):
+    """A SUMO vehicle 40 m behind the ego at 50 km/h follows it: the ego is its leader and it slows down."""
+    config, placement = setup.config, setup.placement
+    conn = session.reset(sumo_args(network_dir / "square_crossroad.net.xml", 0.05, 0))
+    state = place_vehicles(conn, placement, config, placement.ego_route)
+    conn.route.add("follow", placement.ego_route)
+    conn.vehicle.add("follower", "follow", depart="now", departLane=str(placement.lane_index),
+                     departPos=repr(placement.ego_start_lane_pos_m - 40.0), departSpeed="13.89")
+    gaps, crashes = [], 0
+    for _ in range(60):  # 3 s straight on at 5 m/s: the ego stays clear of the obstacle 20 m ahead
+        state = replace(state, x_m=state.x_m + state.speed_mps * 0.05 * math.cos(placement.path.heading_rad),
+                        y_m=state.y_m + state.speed_mps * 0.05 * math.sin(placement.path.heading_rad))
+        vehicles.move_ego(conn, state, config.vehicle)
+        conn.simulationStep()
+        leader = conn.vehicle.getLeader("follower")
+        if leader and leader[0] == vehicles.EGO_ID:
+            gaps.append(leader[1])
+        crashes += sum("follower" in (c.collider, c.victim) for c in conn.simulation.getCollisions())
+    assert len(gaps) == 60  # the ego was its leader throughout
+    assert min(gaps) > 0.0
+    assert conn.vehicle.getSpeed("follower") < 10.0  # down from 13.89 m/s towards the ego's 5 m/s
+    assert crashes == 0 and not world.ego_in_sumo_collision(conn, vehicles.EGO_ID)
+
+
+def test_vehicles_in_the_start_zone_are_removed(setup, session, network_dir):
+    config, placement = setup.config, setup.placement
+    conn = session.reset(sumo_args(network_dir / "square_crossroad.net.xml", 0.05, 0))
+    vehicles.add_obstacle(conn, placement, config.vehicle)
+    conn.route.add("r", [placement.edge_id])
+    # 'inside' stands 8 m behind the ego's start (within clear_behind_m = 15 m), 'beside' in the next lane
+    front = placement.ego_start_lane_pos_m - 8.0
+    for vid, lane in (("inside", placement.lane_index), ("beside", 1 - placement.lane_index)):
+        conn.vehicle.add(vid, "r", depart="now", departLane=str(lane), departPos=repr(front), departSpeed="0")
+    conn.simulationStep()
+    removed = vehicles.remove_overlapping(conn, start_zone(placement, config), (vehicles.OBSTACLE_ID,))
+    assert removed == ("inside",)
+    assert set(conn.vehicle.getIDList()) == {"beside", vehicles.OBSTACLE_ID}
+    place_ego(conn, placement, config, placement.ego_route)
+    assert set(conn.vehicle.getIDList()) == {"beside", vehicles.OBSTACLE_ID, vehicles.EGO_ID}
+
+
+def test_the_functions_of_a_seed_start_in_identical_traffic(setup, session):
+    kinds = [AttractiveKind.LINEAR, AttractiveKind.PARABOLA]
+    runs = run_functions_in_traffic(setup, kinds, 3, session)
+    other = run_functions_in_traffic(setup, kinds[:1], 4, session)[0]
+    first, second = (r.result.obstacle_boxes for r in runs)
+    assert len(first) >= 2  # the obstacle and traffic
+    for name in ("x_m", "y_m", "yaw_rad", "length_m", "width_m"):
+        assert np.array_equal(getattr(first, name), getattr(second, name))
+    assert not np.array_equal(first.x_m, other.result.obstacle_boxes.x_m)
+    assert 0.5 * N_VEHICLES < runs[0].mean_vehicles < 1.5 * N_VEHICLES
+
+
+def test_a_run_from_a_state_does_not_depend_on_what_ran_before(setup, session, tmp_path):
+    state = tmp_path / "s2.xml"
+    warm_up(session, setup, 2, state)
+    after = run_from_state(session, setup, 2, AttractiveKind.EXPONENTIAL, state)
+    fresh_session = SumoSession()
+    try:
+        fresh = run_from_state(fresh_session, setup, 2, AttractiveKind.EXPONENTIAL, state)
+    finally:
+        fresh_session.close()
+    # the process that warmed up (and ran other seeds before) gives the same run as a new one
+    assert after.result.summary == fresh.result.summary
+    assert np.array_equal(after.result.timeseries, fresh.result.timeseries, equal_nan=True)
+
+
+def test_the_lidar_sees_every_vehicle_in_range(setup, session, tmp_path):
+    state = tmp_path / "s5.xml"
+    warm_up(session, setup, 5, state)
+    conn = session.reset(setup.sumo_args(5, setup.config.simulation.step_length_s, state))
+    vehicles.remove_overlapping(conn, start_zone(setup.placement, setup.config), (vehicles.OBSTACLE_ID,))
+    ego = place_ego(conn, setup.placement, setup.config, setup.placement.ego_route)
+    boxes, _ = world.read_surroundings(conn, vehicles.EGO_ID)
+    range_m = setup.config.lidar.range_m
+    near = 0
+    for v in conn.vehicle.getIDList():
+        if v == vehicles.EGO_ID:
+            continue
+        x, y = conn.vehicle.getPosition(v)
+        if math.hypot(x - ego.x_m, y - ego.y_m) < range_m:
+            near += 1
+            assert np.any(np.isclose(boxes.length_m, conn.vehicle.getLength(v)))
+    assert len(boxes) >= near >= SCENARIO_VEHICLES - 1
