@@ -13,3 +13,17 @@ NETWORK_DIR = ROOT / "networks" / "square_crossroad"
 @pytest.fixture(scope="session")
 def network_dir() -> Path:
     return NETWORK_DIR
+
+
+BATCH_ARGS = ["--traffic", "100", "--batch", "3", "--functions", "linear,parabola", "--no-figures"]
+"""The batch the batch tests share: 3 seeds x 2 functions in about 100 vehicles."""
+
+
+@pytest.fixture(scope="session")
+def reference_batch(tmp_path_factory) -> Path:
+    """An uninterrupted batch (BATCH_ARGS on 2 workers): the folder holding its runs.csv."""
+    from odgpf_sumo.cli import main
+
+    out = tmp_path_factory.mktemp("reference") / "batch"
+    assert main([str(NETWORK_DIR), *BATCH_ARGS, "--workers", "2", "--out", str(out)]) == 0
+    return out

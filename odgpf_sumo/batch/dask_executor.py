@@ -1,27 +1,69 @@
 """Running a batch on an existing Dask cluster (``dask.distributed``, the optional extra ``[distributed]``).
 
 The same two tasks as the local pool: one warm-up per seed, whose saved state
-Dask hands to that seed's runs wherever they go, and one task per run. A
-worker process runs one simulation at a time whatever its thread count (the
-lock in tasks.py). Workers must import this package and see the network and
-the output folder at the same paths (a shared file system).
+Dask hands to that seed's runs wherever they go, and one task per run. A Dask
+worker process does not run libsumo itself: it hands each task, under a
+process-wide lock, to its one simulation process (``child.SimulationChild``),
+started on first use and reused. So a worker never runs two simulations at
+once whatever its thread count (start workers with ``--nthreads 1`` and one
+worker per core), and a crashing simulation costs only its run, recorded
+with the same error as in a local batch, while the Dask worker lives on.
 
-A run whose worker dies is retried by Dask on another worker; once Dask gives
-up (KilledWorker) the run is recorded as failed.
+Workers must import this package and see the network and the output folder
+at the same paths (a shared file system).
 """
 
 from __future__ import annotations
 
+import threading
 import uuid
 from typing import Callable
 
 from ..errors import UserError
-from .pool import WORKER_DIED
-from .tasks import BatchSpec, describe_error, failed_row, run_task, warm_up_task
+from .child import WORKER_DIED, ChildDied, SimulationChild
+from .tasks import BatchSpec, WarmUp, describe_error, failed_row
 
 Row = dict[str, object]
 
 CONNECT_TIMEOUT_S = 10
+
+
+class _SimulationHost:
+    """This Dask worker process's simulation process, one task at a time."""
+
+    def __init__(self) -> None:
+        self.lock = threading.Lock()
+        self.child: SimulationChild | None = None
+
+    def call(self, task: tuple) -> object:
+        with self.lock:
+            if self.child is None or not self.child.alive():
+                self.child = SimulationChild()
+            try:
+                return self.child.call(task)
+            except ChildDied:
+                self.child = None
+                raise
+
+
+_HOST = _SimulationHost()
+"""One per Dask worker process (module level, as Dask tasks are plain functions); starts nothing on import."""
+
+
+def dask_warm_up(spec: BatchSpec, seed: int) -> WarmUp:
+    try:
+        return _HOST.call(("warmup", spec, seed))
+    except ChildDied as exc:
+        return WarmUp(seed, error=f"{exc} during the warm-up")
+
+
+def dask_run(spec: BatchSpec, seed: int, function: str, warm: WarmUp) -> Row:
+    if warm.error:
+        return failed_row(spec, seed, function, warm.error)
+    try:
+        return _HOST.call(("run", spec, seed, function, warm))
+    except ChildDied as exc:
+        return failed_row(spec, seed, function, str(exc))
 
 
 def _import_distributed():
@@ -63,19 +105,19 @@ class DaskExecutor:
         for seed in sorted(functions):
             if not functions[seed]:
                 continue
-            warm_ups[seed] = client.submit(warm_up_task, spec_future, seed, key=f"odgpf-warmup-{token}-{seed}",
+            warm_ups[seed] = client.submit(dask_warm_up, spec_future, seed, key=f"odgpf-warmup-{token}-{seed}",
                                            pure=False)
             for function in functions[seed]:
-                future = client.submit(run_task, spec_future, seed, function, warm_ups[seed], pure=False,
+                future = client.submit(dask_run, spec_future, seed, function, warm_ups[seed], pure=False,
                                        key=f"odgpf-run-{token}-{seed}-{function}", priority=1)
                 runs[future] = (seed, function)
         left = {seed: len(f) for seed, f in functions.items() if f}
         try:
-            for future in distributed.as_completed(list(runs)):
+            for future in distributed.as_completed(list(runs), loop=client.loop):
                 seed, function = runs.pop(future)
                 try:
                     row = future.result()
-                except distributed.KilledWorker:
+                except distributed.KilledWorker:  # the Dask worker itself died, again and again
                     row = failed_row(spec, seed, function, f"{WORKER_DIED} (dask: KilledWorker)")
                 except Exception as exc:  # noqa: BLE001 - recorded, the batch goes on
                     row = failed_row(spec, seed, function, describe_error(exc))

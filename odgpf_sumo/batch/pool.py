@@ -1,57 +1,26 @@
-"""A small process pool that survives the death of a worker.
+"""Local worker processes for a batch, surviving the death of any of them.
 
 ``concurrent.futures.ProcessPoolExecutor`` breaks as a whole when one worker
-dies. Here each worker has its own pipe; the parent waits on the pipes and on
-the processes' sentinels together, so a worker that dies is noticed at once:
-its task is recorded as failed, a new worker takes its place and the batch
-goes on. Workers are started with ``spawn`` (no inherited threads or SUMO
-state), ignore Ctrl-C (the parent handles it) and leave when the parent's end
-of their pipe closes, so a killed parent leaves no workers behind.
+dies. Here each worker is a ``SimulationChild`` with its own pipe; the parent
+waits on all pipes at once, and a pipe that closes without a result means its
+worker died: its task is recorded as failed, a new worker takes its place and
+the batch goes on.
 
 Scheduling: a worker that comes free takes a run whose warm-up is done if
-there is one, else the next seed's warm-up; states therefore do not pile up.
+there is one, else the next seed's warm-up; saved states do not pile up.
 """
 
 from __future__ import annotations
 
-import multiprocessing as mp
-import signal
 from collections import deque
 from dataclasses import dataclass, field
 from multiprocessing.connection import wait
 from typing import Callable
 
-from .tasks import BatchSpec, WarmUp, close_process_simulation, failed_row, run_task, warm_up_task
+from .child import ChildDied, SimulationChild
+from .tasks import BatchSpec, WarmUp, failed_row
 
 Row = dict[str, object]
-
-WORKER_DIED = "worker process died"
-
-
-def _worker_main(conn, spec: BatchSpec) -> None:
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
-    try:
-        while True:
-            try:
-                task = conn.recv()
-            except EOFError:  # the parent is gone
-                break
-            if task is None:
-                break
-            if task[0] == "warmup":
-                conn.send(warm_up_task(spec, task[1]))
-            else:
-                _, seed, function, warm = task
-                conn.send(run_task(spec, seed, function, warm))
-    finally:
-        close_process_simulation()
-
-
-@dataclass
-class _Worker:
-    process: mp.Process
-    conn: object
-    task: tuple | None = None
 
 
 @dataclass
@@ -65,33 +34,26 @@ class _Plan:
     def __post_init__(self) -> None:
         self.seeds.extend(sorted(self.functions))
 
-    def next_task(self) -> tuple | None:
+    def next_task(self, spec: BatchSpec) -> tuple | None:
         if self.ready:
-            return ("run", *self.ready.popleft())
+            return ("run", spec, *self.ready.popleft())
         if self.seeds:
-            return ("warmup", self.seeds.popleft())
+            return ("warmup", spec, self.seeds.popleft())
         return None
 
 
 def run_local(spec: BatchSpec, functions: dict[int, list[str]], workers: int, on_row: Callable[[Row], None]) -> None:
     """Run every (seed, function) of ``functions`` on ``workers`` processes; ``on_row`` gets each row.
 
-    Returns when all are done. On KeyboardInterrupt the workers are stopped and
+    Returns when all are done. On KeyboardInterrupt the workers are ended and
     the interrupt goes on to the caller; rows already passed to ``on_row`` stand.
     """
-    ctx = mp.get_context("spawn")
     plan = _Plan({s: list(f) for s, f in functions.items() if f})
-    pool: list[_Worker] = []
+    n = max(1, min(workers, sum(len(f) for f in plan.functions.values())))
+    pool: list[SimulationChild] = []
+    held: dict[int, tuple] = {}  # worker index -> its task
 
-    def spawn() -> _Worker:
-        parent, child = ctx.Pipe()
-        process = ctx.Process(target=_worker_main, args=(child, spec), daemon=True)
-        process.start()
-        child.close()
-        return _Worker(process, parent)
-
-    def finish(worker: _Worker, result: object) -> None:
-        task, worker.task = worker.task, None
+    def finish(task: tuple, result: object) -> None:
         if task[0] == "warmup":
             warm: WarmUp = result
             if warm.error:
@@ -102,64 +64,38 @@ def run_local(spec: BatchSpec, functions: dict[int, list[str]], workers: int, on
         else:
             on_row(result)
 
-    def died(worker: _Worker) -> None:
-        task = worker.task
-        code = worker.process.exitcode
-        how = f"signal {-code}" if code is not None and code < 0 else f"exit status {code}"
-        worker.conn.close()
+    def died(task: tuple, how: str) -> None:
         if task[0] == "warmup":
-            for function in plan.functions[task[1]]:
-                on_row(failed_row(spec, task[1], function, f"{WORKER_DIED} during the warm-up ({how})"))
+            for function in plan.functions[task[2]]:
+                on_row(failed_row(spec, task[2], function, f"{how} during the warm-up"))
         else:
-            on_row(failed_row(spec, task[1], task[2], f"{WORKER_DIED} ({how})"))
+            on_row(failed_row(spec, task[2], task[3], how))
 
+    interrupted = True
     try:
-        n = max(1, min(workers, sum(len(f) for f in plan.functions.values())))
-        pool = [spawn() for _ in range(n)]
+        pool = [SimulationChild() for _ in range(n)]
         while True:
-            for worker in pool:
-                if worker.task is None:
-                    worker.task = plan.next_task()
-                    if worker.task is not None:
-                        worker.conn.send(worker.task)
-            busy = [w for w in pool if w.task is not None]
-            if not busy:
-                break
-            ready = wait([w.conn for w in busy] + [w.process.sentinel for w in busy])
             for i, worker in enumerate(pool):
-                if worker.task is None:
+                if i not in held:
+                    task = plan.next_task(spec)
+                    if task is not None:
+                        held[i] = task
+                        worker.send(task)
+            if not held:
+                break
+            ready = wait([pool[i].conn for i in held])
+            for i in list(held):
+                if pool[i].conn not in ready:
                     continue
-                if worker.conn in ready or worker.process.sentinel in ready:
-                    try:
-                        if worker.conn.poll():
-                            finish(worker, worker.conn.recv())
-                            continue
-                    except (EOFError, OSError):
-                        pass
-                    if not worker.process.is_alive():
-                        worker.process.join()
-                        died(worker)
-                        pool[i] = spawn()
+                task = held.pop(i)
+                try:
+                    result = pool[i].receive()
+                except ChildDied as exc:
+                    died(task, str(exc))
+                    pool[i] = SimulationChild()
+                    continue
+                finish(task, result)
+        interrupted = False
     finally:
-        _stop(pool)
-
-
-def _stop(pool: list[_Worker]) -> None:
-    """Idle workers are asked to leave; busy ones (after an interrupt) are terminated."""
-    for worker in pool:
-        if worker.task is None:
-            try:
-                worker.conn.send(None)
-            except (OSError, ValueError):
-                worker.process.terminate()
-        else:
-            worker.process.terminate()
-    for worker in pool:
-        worker.process.join(timeout=10)
-        if worker.process.is_alive():
-            worker.process.kill()
-            worker.process.join()
-        try:
-            worker.conn.close()
-        except OSError:
-            pass
+        for i, worker in enumerate(pool):
+            worker.stop(force=interrupted and i in held)

@@ -5,10 +5,10 @@
 * ``run_task(spec, seed, function, warm)``: one function's run from that state;
   returns its runs.csv row.
 
+Both run in a simulation process (child.py), locally or under a Dask worker.
 Neither raises for a failing run: the error becomes a failed row. libsumo runs
-one simulation per process, so each process keeps one ``SumoSession`` and a
-lock around it: a Dask worker with several threads still runs one simulation
-at a time, and each process reuses its simulation (``load``, not a new start).
+one simulation per process, so each process keeps one ``SumoSession``, reused
+from task to task (``load``, not a new start), behind a lock.
 """
 
 from __future__ import annotations
