@@ -6,7 +6,6 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from odgpf_sumo.bicycle import BicycleState
 from odgpf_sumo.cli_batch import traffic_setup
 from odgpf_sumo.config import AttractiveKind, load_config
 from odgpf_sumo.episode import place_ego, place_vehicles

@@ -1,7 +1,7 @@
 """comparison.csv: one row per function, from runs.csv's rows.
 
-For each function: how many runs and failures, the collision and goal rates
-with Wilson intervals (over the runs that finished), and for each metric the
+For each function: how many runs and failures, the collision, goal and
+SUMO-reported collision rates with Wilson intervals (over the runs that finished), and for each metric the
 mean with its Student-t 95 % interval, and the paired difference to the linear
 function over the seeds where both ran (and the metric is finite for both:
 time_to_goal_s only exists where the goal was reached), with its interval.
@@ -26,9 +26,16 @@ COMPARED_METRICS = ("min_gap_m", "max_abs_lat_acc_mps2", "max_abs_yaw_rate_dps",
 deviation from the path and time to the goal."""
 
 
+RATES = {"collision_rate": "collided", "goal_rate": "reached_goal",
+         "sumo_reported_collision_rate": "sumo_reported_collision"}
+"""Rates over the finished runs and the runs.csv column each counts. collided is our exact outline
+check or SUMO's report; SUMO's alone is listed too, as SUMO's lane-based check also reports
+vehicles side by side in one lane as colliding (docs/batch.md)."""
+
+
 def comparison_columns() -> list[str]:
     cols = ["function", "runs", "failures", "ok_runs"]
-    for rate in ("collision_rate", "goal_rate"):
+    for rate in RATES:
         cols += [rate, f"{rate}_ci95_low", f"{rate}_ci95_high"]
     for m in COMPARED_METRICS:
         cols += [f"{m}_n", f"{m}_mean", f"{m}_ci95_low", f"{m}_ci95_high"]
@@ -53,7 +60,7 @@ def comparison_frame(rows: Sequence[Mapping[str, object]], functions: Sequence[s
         rec: dict[str, object] = {"function": f, "runs": len(runs),
                                   "failures": sum(r["status"] == STATUS_FAILED for r in runs), "ok_runs": len(good)}
         good_rows = [good[s] for s in sorted(good)]
-        for rate, column in (("collision_rate", "collided"), ("goal_rate", "reached_goal")):
+        for rate, column in RATES.items():
             iv = wilson_interval(sum(bool(r[column]) for r in good_rows), len(good_rows))
             rec.update({rate: iv.mean, f"{rate}_ci95_low": iv.low, f"{rate}_ci95_high": iv.high})
         for m in COMPARED_METRICS:

@@ -56,7 +56,8 @@ def sumo_args(
     factor 0, junctions checked) and jammed vehicles are never teleported.
     With ``route_files`` (surrounding traffic), a trip that cannot be routed is
     dropped instead of ending the simulation, and a saved state carries the
-    random number generators, so that every run loaded from it is the same.
+    random number generators and values to 1e-6 (SUMO's default: 0.01), so
+    that every run loaded from it is the same and starts where the warm-up ended.
     """
     args = [
         "-n", str(net_file),
@@ -73,7 +74,7 @@ def sumo_args(
     ]
     if route_files:
         args += ["-r", ",".join(str(p) for p in route_files),
-                 "--ignore-route-errors", "true", "--save-state.rng", "true"]
+                 "--ignore-route-errors", "true", "--save-state.rng", "true", "--save-state.precision", "6"]
     if additional_files:
         args += ["-a", ",".join(str(p) for p in additional_files)]
     if state_file is not None:
