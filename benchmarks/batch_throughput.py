@@ -7,7 +7,9 @@ Runs K seeds x the four functions (each seed: one warm-up, four runs) with
 about N surrounding vehicles on square_crossroad, first on W worker processes
 and then on one, each batch into a fresh folder, and prints one JSON line:
 runs_per_hour (on W workers), workers, traffic, parallel_efficiency (the W-worker
-rate over W times the 1-worker rate), and the measured details. The wall time
+rate over W times the 1-worker rate), and the measured details: cpu_share is
+the CPU time of the batch's processes over wall time x workers, near 1 when
+the batch had its cores to itself, lower when other work took them. The wall time
 is the whole of run_batch: starting the workers, generating each seed's trips,
 the warm-ups, the runs, writing the journal, runs.csv and comparison.csv
 (figures are left out). The demand calibration before it is timed apart.
@@ -19,6 +21,7 @@ import argparse
 import json
 import os
 import platform
+import resource
 import sys
 import tempfile
 import time
@@ -37,13 +40,22 @@ from dataclasses import replace  # noqa: E402
 NETWORK = ROOT / "networks" / "square_crossroad"
 
 
-def _batch(setup, seeds: int, workers: int, out: Path) -> tuple[float, int, int]:
+def _cpu_s() -> float:
+    """CPU time of this process and of its finished children (the workers) [s]."""
+    own, children = resource.getrusage(resource.RUSAGE_SELF), resource.getrusage(resource.RUSAGE_CHILDREN)
+    return own.ru_utime + own.ru_stime + children.ru_utime + children.ru_stime
+
+
+def _batch(setup, seeds: int, workers: int, out: Path) -> tuple[float, int, int, float]:
+    """Wall time [s], runs, failures and the CPU share: CPU seconds over wall seconds x workers.
+    A share well below 1 means that something else on the machine took the cores."""
     functions = tuple(k.value for k in AttractiveKind)
     request = BatchRequest(BatchSpec(setup), functions, 0, seeds, out, workers=workers, progress=False,
                            figures=False)
-    t0 = time.perf_counter()
+    cpu0, t0 = _cpu_s(), time.perf_counter()
     outcome = run_batch(request)
-    return time.perf_counter() - t0, outcome.ran, outcome.failures
+    wall = time.perf_counter() - t0
+    return wall, outcome.ran, outcome.failures, (_cpu_s() - cpu0) / (wall * workers)
 
 
 def main() -> int:
@@ -57,12 +69,13 @@ def main() -> int:
     net_file = find_network(NETWORK)
     net = read_network(net_file)
     placement = place_scenario(net, config.scenario, config.vehicle)
+    load_before = os.getloadavg()[0]  # other work on the machine lowers both rates
     with tempfile.TemporaryDirectory(prefix="odgpf-bench-") as tmp:
         t0 = time.perf_counter()
         setup = traffic_setup(net_file, net, placement, config, Path(tmp))
         calibration_s = time.perf_counter() - t0
-        wall_w, runs_w, failed_w = _batch(setup, args.seeds, args.workers, Path(tmp) / f"w{args.workers}")
-        wall_1, runs_1, failed_1 = _batch(setup, args.seeds, 1, Path(tmp) / "w1")
+        wall_w, runs_w, failed_w, share_w = _batch(setup, args.seeds, args.workers, Path(tmp) / f"w{args.workers}")
+        wall_1, runs_1, failed_1, share_1 = _batch(setup, args.seeds, 1, Path(tmp) / "w1")
     rate_w = runs_w / wall_w * 3600.0
     rate_1 = runs_1 / wall_1 * 3600.0
     print(json.dumps({
@@ -73,10 +86,13 @@ def main() -> int:
         "runs": runs_w,
         "failed": failed_w + failed_1,
         "wall_s": round(wall_w, 2),
+        "cpu_share": round(share_w, 3),
         "runs_per_hour_1_worker": round(rate_1),
         "wall_s_1_worker": round(wall_1, 2),
+        "cpu_share_1_worker": round(share_1, 3),
         "calibration_s": round(calibration_s, 2),
         "cpus": os.cpu_count(),
+        "load_average_before": round(load_before, 2),
         "python": platform.python_version(),
     }))
     return 0

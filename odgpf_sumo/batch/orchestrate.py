@@ -127,6 +127,7 @@ def run_batch(request: BatchRequest) -> BatchOutcome:
         missing = {s: fs for s, fs in missing.items() if fs}
         ran, last_write = 0, 0.0
         bar = _progress(request, len(planned), done_before)
+        bar.set_postfix(failed=sum(r["status"] == STATUS_FAILED for r in table.rows.values()))
 
         def on_row(row: dict[str, object]) -> None:
             nonlocal ran, last_write
