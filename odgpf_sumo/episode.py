@@ -34,7 +34,7 @@ class EpisodeResult:
     initial_obstacles: Obstacles
     obstacle_boxes: Boxes
     """Every other vehicle's box at t = 0."""
-    mean_vehicles_in_network: float
+    mean_vehicles_in_network: float = math.nan
     """Vehicles in SUMO's network, ego and obstacle included, averaged over the run's steps [-]."""
 
 
