@@ -1,0 +1,101 @@
+"""Local worker processes for a batch, surviving the death of any of them.
+
+``concurrent.futures.ProcessPoolExecutor`` breaks as a whole when one worker
+dies. Here each worker is a ``SimulationChild`` with its own pipe; the parent
+waits on all pipes at once, and a pipe that closes without a result means its
+worker died: its task is recorded as failed, a new worker takes its place and
+the batch goes on.
+
+Scheduling: a worker that comes free takes a run whose warm-up is done if
+there is one, else the next seed's warm-up; saved states do not pile up.
+"""
+
+from __future__ import annotations
+
+from collections import deque
+from dataclasses import dataclass, field
+from multiprocessing.connection import wait
+from typing import Callable
+
+from .child import ChildDied, SimulationChild
+from .tasks import BatchSpec, WarmUp, failed_row
+
+Row = dict[str, object]
+
+
+@dataclass
+class _Plan:
+    """What is left to do: seeds to warm up, and runs whose warm-up is done."""
+
+    functions: dict[int, list[str]]
+    seeds: deque = field(default_factory=deque)
+    ready: deque = field(default_factory=deque)
+
+    def __post_init__(self) -> None:
+        self.seeds.extend(sorted(self.functions))
+
+    def next_task(self, spec: BatchSpec) -> tuple | None:
+        if self.ready:
+            return ("run", spec, *self.ready.popleft())
+        if self.seeds:
+            return ("warmup", spec, self.seeds.popleft())
+        return None
+
+
+def run_local(spec: BatchSpec, functions: dict[int, list[str]], workers: int, on_row: Callable[[Row], None]) -> None:
+    """Run every (seed, function) of ``functions`` on ``workers`` processes; ``on_row`` gets each row.
+
+    Returns when all are done. On KeyboardInterrupt the workers are ended and
+    the interrupt goes on to the caller; rows already passed to ``on_row`` stand.
+    """
+    plan = _Plan({s: list(f) for s, f in functions.items() if f})
+    n = max(1, min(workers, sum(len(f) for f in plan.functions.values())))
+    pool: list[SimulationChild] = []
+    held: dict[int, tuple] = {}  # worker index -> its task
+
+    def finish(task: tuple, result: object) -> None:
+        if task[0] == "warmup":
+            warm: WarmUp = result
+            if warm.error:
+                for function in plan.functions[warm.seed]:
+                    on_row(failed_row(spec, warm.seed, function, warm.error))
+            else:
+                plan.ready.extend((warm.seed, f, warm) for f in plan.functions[warm.seed])
+        else:
+            on_row(result)
+
+    def died(task: tuple, how: str) -> None:
+        if task[0] == "warmup":
+            for function in plan.functions[task[2]]:
+                on_row(failed_row(spec, task[2], function, f"{how} during the warm-up"))
+        else:
+            on_row(failed_row(spec, task[2], task[3], how))
+
+    interrupted = True
+    try:
+        pool = [SimulationChild() for _ in range(n)]
+        while True:
+            for i, worker in enumerate(pool):
+                if i not in held:
+                    task = plan.next_task(spec)
+                    if task is not None:
+                        held[i] = task
+                        worker.send(task)
+            if not held:
+                break
+            ready = wait([pool[i].conn for i in held])
+            for i in list(held):
+                if pool[i].conn not in ready:
+                    continue
+                task = held.pop(i)
+                try:
+                    result = pool[i].receive()
+                except ChildDied as exc:
+                    died(task, str(exc))
+                    pool[i] = SimulationChild()
+                    continue
+                finish(task, result)
+        interrupted = False
+    finally:
+        for i, worker in enumerate(pool):
+            worker.stop(force=interrupted and i in held)
