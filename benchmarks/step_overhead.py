@@ -269,10 +269,12 @@ def sumo_side(bench: Bench, name: str, args: list[str], sumo_steps: int = 1143) 
 
 
 def lidar_scene(bench: Bench):
-    """20 car-sized boxes around the origin (fixed seed), for work that only has to be realistic."""
-    import lidar_scaling
+    """20 car-sized boxes 4-68 m around the origin (fixed seed), for work that only has to be realistic."""
+    from odgpf_sumo.geometry import Boxes
 
-    return lidar_scaling.random_scene(np.random.default_rng(bench.seed), 20)
+    rng = np.random.default_rng(bench.seed)
+    r, a = rng.uniform(4.0, 68.0, 20), rng.uniform(-math.pi, math.pi, 20)
+    return Boxes.of(r * np.cos(a), r * np.sin(a), rng.uniform(-math.pi, math.pi, 20), np.full(20, 4.79), np.full(20, 2.16))
 
 
 def _rss_kib() -> dict[str, int]:
