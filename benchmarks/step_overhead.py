@@ -26,13 +26,11 @@ from __future__ import annotations
 
 import argparse
 import json
-import math
 import os
 import statistics
 import sys
 import tempfile
 import time
-import tracemalloc
 from dataclasses import replace
 from pathlib import Path
 
@@ -44,11 +42,13 @@ for p in (str(ROOT), str(Path(__file__).resolve().parent)):
         sys.path.insert(0, p)
 
 from random_traffic import generate_trips  # noqa: E402
+from memory_checks import memory_growth, memory_peak  # noqa: E402
 from stage_timing import STAGES, TimedConnection, stage_timers  # noqa: E402
+from sumo_side import sumo_side  # noqa: E402
 
 from odgpf_sumo.config import AttractiveKind, load_config  # noqa: E402
 from odgpf_sumo.episode import place_vehicles, run_episode  # noqa: E402
-from odgpf_sumo.lidar import cast_rays  # noqa: E402
+from odgpf_sumo.lidar import beam_angles_deg, cast_rays  # noqa: E402
 from odgpf_sumo.metrics import TIMESERIES_COLUMNS  # noqa: E402
 from odgpf_sumo.sumo.launch import SumoSession, sumo_args  # noqa: E402
 from odgpf_sumo.sumo.network import find_network, place_scenario, read_network  # noqa: E402
@@ -180,8 +180,9 @@ def _boxes_seen(scans: list[tuple], range_m: float, angles: np.ndarray) -> tuple
     return float(np.mean(in_range)), float(np.mean(seen))
 
 
-def stage_breakdown(bench: Bench, name: str, args: list[str]) -> dict:
-    """One pass over the four functions with per-stage timers [us per SUMO step]; boxes counted outside the timers."""
+def stage_breakdown(bench: Bench, name: str, args: list[str], passes: int = 2) -> dict:
+    """Passes over the four functions with per-stage timers [us per SUMO step], the smallest of the passes
+    for each stage (a single pass is easily disturbed); boxes counted outside the timers, in the first pass."""
     scans = []
     subscribed = []
 
@@ -192,154 +193,32 @@ def stage_breakdown(bench: Bench, name: str, args: list[str]) -> dict:
     def on_read(call_args, result):
         subscribed.append(len(result[0]))
 
-    total_ns = sumo_ns = steps = 0
-    with stage_timers({"lidar_rays": on_ranges, "read_surroundings": on_read}) as totals:
-        for kind in AttractiveKind:
-            conn = bench.fresh(args)
-            state = place_vehicles(conn, bench.placement, bench.config, [bench.placement.edge_id])
-            timed = TimedConnection(conn)
-            t = time.perf_counter_ns()
-            run_episode(timed, bench.placement, kind, bench.config, state)
-            total_ns += time.perf_counter_ns() - t
-            sumo_ns += timed.step_ns
-            steps += timed.steps
-    stages = {stage: round(totals[stage] / steps / 1e3, 2) for stage, _, _ in STAGES}
-    stages["simulationStep"] = round(sumo_ns / steps / 1e3, 2)
-    stages["loop_rest"] = round((total_ns - sumo_ns - sum(totals.values())) / steps / 1e3, 2)
-    in_range, seen = _boxes_seen(scans, bench.config.lidar.range_m,
-                                 __import__("odgpf_sumo.lidar", fromlist=["beam_angles_deg"]).beam_angles_deg(
-                                     bench.config.lidar.fov_deg, bench.config.lidar.resolution_deg))
-    return {"kind": "stages", "level": name, "us_per_step": stages,
-            "total_us_per_step": round(total_ns / steps / 1e3, 1),
+    best: dict[str, float] = {}
+    for p in range(passes):
+        observe = {"lidar_rays": on_ranges, "read_surroundings": on_read} if p == 0 else {}
+        total_ns = sumo_ns = steps = 0
+        with stage_timers(observe) as totals:
+            for kind in AttractiveKind:
+                conn = bench.fresh(args)
+                state = place_vehicles(conn, bench.placement, bench.config, [bench.placement.edge_id])
+                timed = TimedConnection(conn)
+                t = time.perf_counter_ns()
+                run_episode(timed, bench.placement, kind, bench.config, state)
+                total_ns += time.perf_counter_ns() - t
+                sumo_ns += timed.step_ns
+                steps += timed.steps
+        stages = {stage: totals[stage] / steps / 1e3 for stage, _, _ in STAGES}
+        stages["simulationStep"] = sumo_ns / steps / 1e3
+        stages["loop_rest"] = (total_ns - sumo_ns - sum(totals.values())) / steps / 1e3
+        stages["total"] = total_ns / steps / 1e3
+        best = stages if not best else {k: min(v, stages[k]) for k, v in best.items()}
+    total = best.pop("total")
+    lidar_cfg = bench.config.lidar
+    in_range, seen = _boxes_seen(scans, lidar_cfg.range_m, beam_angles_deg(lidar_cfg.fov_deg, lidar_cfg.resolution_deg))
+    return {"kind": "stages", "level": name, "us_per_step": {k: round(v, 2) for k, v in best.items()},
+            "total_us_per_step": round(total, 1), "passes": passes,
             "subscribed_vehicles_mean": round(float(np.mean(subscribed)), 2),
             "boxes_in_lidar_range_mean": round(in_range, 2), "boxes_seen_by_lidar_mean": round(seen, 2)}
-
-
-def sumo_side(bench: Bench, name: str, args: list[str], sumo_steps: int = 1143) -> dict:
-    """What the co-simulation costs inside SUMO's own step, one cause at a time [us per SUMO step].
-
-    From the same saved state: bare; with the parked obstacle; with the obstacle
-    and a context subscription around it (the episode's radius); and bare with
-    about the controller's amount of numpy work between the steps (not timed),
-    which shows how much SUMO slows down when its data no longer sits in the cache.
-    """
-    from odgpf_sumo.episode import CONTEXT_MARGIN_M
-    from odgpf_sumo.sumo import vehicles, world
-
-    scene = lidar_scene(bench)
-    lidar = __import__("odgpf_sumo.lidar", fromlist=["Lidar"]).Lidar.from_config(bench.config.lidar)
-
-    def run(setup, between) -> float:
-        conn = bench.fresh(args)
-        setup(conn)
-        conn.simulationStep()
-        conn.simulationStep()
-        total = 0
-        for _ in range(sumo_steps):
-            between()
-            t = time.perf_counter_ns()
-            conn.simulationStep()
-            total += time.perf_counter_ns() - t
-        return total / sumo_steps / 1e3
-
-    def obstacle(conn):
-        vehicles.add_obstacle(conn, bench.placement, bench.config.vehicle)
-
-    def subscribed(conn):
-        obstacle(conn)
-        world.subscribe_surroundings(conn, vehicles.OBSTACLE_ID, bench.config.lidar.range_m + CONTEXT_MARGIN_M)
-
-    def numpy_work():
-        for _ in range(4):
-            lidar.scan(0.0, 0.0, 0.0, scene)
-
-    nothing = lambda *a: None  # noqa: E731
-    t0 = time.perf_counter_ns()
-    numpy_work()
-    work_us = (time.perf_counter_ns() - t0) / 1e3
-    rows = {"bare": [], "obstacle": [], "obstacle_and_subscription": [], "bare_with_numpy_between_steps": []}
-    for _ in range(2):
-        rows["bare"].append(run(nothing, nothing))
-        rows["obstacle"].append(run(obstacle, nothing))
-        rows["obstacle_and_subscription"].append(run(subscribed, nothing))
-        rows["bare_with_numpy_between_steps"].append(run(nothing, numpy_work))
-    out = {"kind": "sumo_side", "level": name, "sumo_steps": sumo_steps, "numpy_work_between_steps_us": round(work_us, 1)}
-    out.update({f"{k}_us_per_step": round(min(v), 1) for k, v in rows.items()})
-    return out
-
-
-def lidar_scene(bench: Bench):
-    """20 car-sized boxes 4-68 m around the origin (fixed seed), for work that only has to be realistic."""
-    from odgpf_sumo.geometry import Boxes
-
-    rng = np.random.default_rng(bench.seed)
-    r, a = rng.uniform(4.0, 68.0, 20), rng.uniform(-math.pi, math.pi, 20)
-    return Boxes.of(r * np.cos(a), r * np.sin(a), rng.uniform(-math.pi, math.pi, 20), np.full(20, 4.79), np.full(20, 2.16))
-
-
-def _rss_kib() -> dict[str, int]:
-    out = {}
-    with open("/proc/self/status") as f:
-        for line in f:
-            if line.startswith(("VmRSS:", "VmHWM:")):
-                key, value = line.split(":")
-                out[key] = int(value.split()[0])
-    return out
-
-
-def memory_peak(bench: Bench, name: str, args: list[str]) -> dict:
-    """tracemalloc peak of one episode (linear function), and the process RSS around it."""
-    before = _rss_kib()
-    tracemalloc.start()
-    base = tracemalloc.get_traced_memory()[0]
-    tracemalloc.reset_peak()
-    _, _, steps, result = bench.cosim(args, AttractiveKind.LINEAR)
-    current, peak = tracemalloc.get_traced_memory()
-    tracemalloc.stop()
-    del result
-    after = _rss_kib()
-    return {"kind": "memory_peak", "level": name, "steps": steps, "traced_peak_kib": round((peak - base) / 1024, 1),
-            "traced_held_after_kib": round((current - base) / 1024, 1),
-            "rss_before_kib": before.get("VmRSS"), "rss_after_kib": after.get("VmRSS"), "rss_peak_kib": after.get("VmHWM")}
-
-
-def memory_growth(bench: Bench, args: list[str]) -> dict:
-    """Traced memory sampled every 100 steps in long episodes (ego at 0.5 m/s, until max_time).
-
-    Two run lengths: the recorder holds max_steps rows from the start, so traced
-    memory should stay flat while running, and the peaks should differ by the
-    recorded rows only (the preallocated block and the copy handed back).
-    """
-    out = {"kind": "memory_growth"}
-    peaks = {}
-    for max_time in (30.0, 120.0):
-        cfg = replace(bench.config, scenario=replace(bench.config.scenario, speed_mps=0.5, max_time_s=max_time))
-        samples = np.zeros((int(max_time / bench.dt) // 100 + 2, 2))  # allocated before tracing starts
-        filled = [0]
-        tracemalloc.start()
-        base = tracemalloc.get_traced_memory()[0]
-        tracemalloc.reset_peak()
-
-        def on_step(k, samples=samples, filled=filled):
-            if k % 100 == 0 and filled[0] < samples.shape[0]:
-                samples[filled[0]] = (k, tracemalloc.get_traced_memory()[0] - base)
-                filled[0] += 1
-
-        _, _, steps, result = bench.cosim(args, AttractiveKind.LINEAR, cfg, on_step)
-        peaks[max_time] = (steps, tracemalloc.get_traced_memory()[1] - base)
-        tracemalloc.stop()
-        ks, vs = samples[1:filled[0], 0], samples[1:filled[0], 1]  # skip the first sample: warm-up allocations
-        slope = float(np.polyfit(ks, vs, 1)[0]) if ks.size >= 2 else math.nan
-        out[f"steps_{int(max_time)}s"] = steps
-        out[f"traced_bytes_per_step_{int(max_time)}s"] = round(slope, 2)
-        out[f"traced_kib_first_last_{int(max_time)}s"] = [round(vs[0] / 1024, 1), round(vs[-1] / 1024, 1)] if vs.size else []
-        del result
-    (s_short, p_short), (s_long, p_long) = peaks[30.0], peaks[120.0]
-    row_bytes = len(TIMESERIES_COLUMNS) * 8
-    out["peak_difference_kib"] = round((p_long - p_short) / 1024, 1)
-    out["recorded_rows_difference_kib"] = round(2 * (s_long - s_short) * row_bytes / 1024, 1)
-    out["note"] = "recorded rows = 2 x (steps difference) x columns x 8 B: the preallocated block and the copy returned"
-    return out
 
 
 def busy_cores(window_s: float = 2.0) -> float:

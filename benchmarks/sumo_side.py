@@ -1,0 +1,74 @@
+"""SUMO's own step in the co-simulation's conditions, one cause at a time (used by step_overhead.py)."""
+
+from __future__ import annotations
+
+import math
+import time
+
+import numpy as np
+
+
+def sumo_side(bench, name: str, args: list[str], sumo_steps: int = 1143) -> dict:
+    """What the co-simulation costs inside SUMO's own step, one cause at a time [us per SUMO step].
+
+    From the same saved state: bare; with the parked obstacle; with the obstacle
+    and a context subscription around it (the episode's radius); and bare with
+    about the controller's amount of numpy work between the steps (not timed),
+    which shows how much SUMO slows down when its data no longer sits in the cache.
+    """
+    from odgpf_sumo.episode import CONTEXT_MARGIN_M
+    from odgpf_sumo.lidar import Lidar
+    from odgpf_sumo.sumo import vehicles, world
+
+    scene = lidar_scene(bench)
+    lidar = Lidar.from_config(bench.config.lidar)
+
+    def run(setup, between) -> float:
+        conn = bench.fresh(args)
+        setup(conn)
+        conn.simulationStep()
+        conn.simulationStep()
+        total = 0
+        for _ in range(sumo_steps):
+            between()
+            t = time.perf_counter_ns()
+            conn.simulationStep()
+            total += time.perf_counter_ns() - t
+        return total / sumo_steps / 1e3
+
+    def obstacle(conn):
+        vehicles.add_obstacle(conn, bench.placement, bench.config.vehicle)
+
+    def subscribed(conn):
+        obstacle(conn)
+        world.subscribe_surroundings(conn, vehicles.OBSTACLE_ID, bench.config.lidar.range_m + CONTEXT_MARGIN_M)
+
+    work_ns = [0, 0]  # total, calls
+
+    def numpy_work():
+        t = time.perf_counter_ns()
+        for _ in range(4):
+            lidar.scan(0.0, 0.0, 0.0, scene)
+        work_ns[0] += time.perf_counter_ns() - t
+        work_ns[1] += 1
+
+    nothing = lambda *a: None  # noqa: E731
+    rows = {"bare": [], "obstacle": [], "obstacle_and_subscription": [], "bare_with_numpy_between_steps": []}
+    for _ in range(2):
+        rows["bare"].append(run(nothing, nothing))
+        rows["obstacle"].append(run(obstacle, nothing))
+        rows["obstacle_and_subscription"].append(run(subscribed, nothing))
+        rows["bare_with_numpy_between_steps"].append(run(nothing, numpy_work))
+    out = {"kind": "sumo_side", "level": name, "sumo_steps": sumo_steps,
+           "numpy_work_between_steps_us": round(work_ns[0] / max(work_ns[1], 1) / 1e3, 1)}
+    out.update({f"{k}_us_per_step": round(min(v), 1) for k, v in rows.items()})
+    return out
+
+
+def lidar_scene(bench):
+    """20 car-sized boxes 4-68 m around the origin (fixed seed), for work that only has to be realistic."""
+    from odgpf_sumo.geometry import Boxes
+
+    rng = np.random.default_rng(bench.seed)
+    r, a = rng.uniform(4.0, 68.0, 20), rng.uniform(-math.pi, math.pi, 20)
+    return Boxes.of(r * np.cos(a), r * np.sin(a), rng.uniform(-math.pi, math.pi, 20), np.full(20, 4.79), np.full(20, 2.16))
