@@ -14,9 +14,10 @@ import tomllib
 from dataclasses import dataclass, fields, replace
 from dataclasses import field as dc_field
 from pathlib import Path
-from typing import Any, get_type_hints
+from typing import Any
 
 from .errors import ConfigError
+from .tomlio import dict_to_toml, section_from_dict
 
 
 class AttractiveKind(enum.Enum):
@@ -320,39 +321,6 @@ def _enum_value(name: str, kind: type[enum.Enum], value: Any) -> None:
         raise ConfigError(f"{name} must be one of {', '.join(allowed)}, got {value!r}")
 
 
-def _coerce(name: str, annotation: Any, value: Any) -> Any:
-    """Check a TOML value against a field's annotation; ints are accepted for floats."""
-    if annotation is float:
-        if isinstance(value, bool) or not isinstance(value, (int, float)):
-            raise ConfigError(f"{name} must be a number, got {value!r}")
-        return float(value)
-    if annotation is int:
-        if isinstance(value, bool) or not isinstance(value, int):
-            raise ConfigError(f"{name} must be an integer, got {value!r}")
-        return value
-    if annotation is str:
-        if not isinstance(value, str):
-            raise ConfigError(f"{name} must be a string, got {value!r}")
-        return value
-    if annotation is bool:
-        if not isinstance(value, bool):
-            raise ConfigError(f"{name} must be true or false, got {value!r}")
-        return value
-    raise ConfigError(f"{name}: unsupported type")  # pragma: no cover - schema bug
-
-
-def _section_from_dict(cls: type, data: dict[str, Any], prefix: str) -> Any:
-    if not isinstance(data, dict):
-        raise ConfigError(f"[{prefix}] must be a table")
-    hints = get_type_hints(cls)
-    names = {f.name for f in fields(cls)}
-    unknown = sorted(set(data) - names)
-    if unknown:
-        raise ConfigError(f"unknown key {prefix}.{unknown[0]} (known: {', '.join(sorted(names))})")
-    kwargs = {k: _coerce(f"{prefix}.{k}", hints[k], v) for k, v in data.items()}
-    return cls(**kwargs)
-
-
 def config_from_dict(data: dict[str, Any], base: Config | None = None) -> Config:
     """Build a Config from nested dicts, on top of ``base`` (defaults when None)."""
     base = base or Config()
@@ -366,7 +334,7 @@ def config_from_dict(data: dict[str, Any], base: Config | None = None) -> Config
         if not isinstance(value, dict):
             raise ConfigError(f"[{name}] must be a table")
         current.update(value)
-        updates[name] = _section_from_dict(type(getattr(base, name)), current, name)
+        updates[name] = section_from_dict(type(getattr(base, name)), current, name)
     return replace(base, **updates)
 
 
@@ -388,30 +356,6 @@ def load_config(path: Path, base: Config | None = None) -> Config:
 def config_to_dict(config: Config) -> dict[str, dict[str, Any]]:
     """The configuration as nested plain dicts."""
     return {f.name: dataclasses.asdict(getattr(config, f.name)) for f in fields(Config)}
-
-
-def _toml_value(value: Any) -> str:
-    if isinstance(value, bool):
-        return "true" if value else "false"
-    if isinstance(value, int):
-        return str(value)
-    if isinstance(value, float):
-        return repr(value)
-    if isinstance(value, str):
-        escaped = value.replace("\\", "\\\\").replace('"', '\\"')
-        return f'"{escaped}"'
-    raise TypeError(f"cannot write {value!r} as TOML")
-
-
-def dict_to_toml(data: dict[str, dict[str, Any]], header: str = "") -> str:
-    """Write one level of tables of scalars as TOML text."""
-    lines = [f"# {line}" for line in header.splitlines()]
-    for section, values in data.items():
-        if lines:
-            lines.append("")
-        lines.append(f"[{section}]")
-        lines.extend(f"{key} = {_toml_value(value)}" for key, value in values.items())
-    return "\n".join(lines) + "\n"
 
 
 def config_to_toml(config: Config, header: str = "") -> str:

@@ -20,36 +20,33 @@ SQRT_E = math.exp(0.5)
 """The exp(1/2) factor of Eq. 12."""
 
 
-def attractive(kind: AttractiveKind, delta_deg: np.ndarray, cfg: FieldConfig) -> np.ndarray:
-    """Attractive potential of Eqs. 6-9 at angles ``delta_deg`` from the target [deg].
+def _exp_power(base: float, exponent: np.ndarray) -> np.ndarray:
+    """base^exponent as exp(exponent ln base): agrees with ``np.power`` to a few units in the last
+    place and is several times faster."""
+    return np.exp(exponent * math.log(base))
 
-    gamma^|x| is evaluated as exp(|x| ln gamma): it agrees with ``np.power`` to a
-    few units in the last place and is several times faster.
-    """
+
+def _attractive(kind: AttractiveKind, delta_deg: np.ndarray, cfg: FieldConfig, power) -> np.ndarray:
     a = np.abs(delta_deg)
     if kind is AttractiveKind.LINEAR:
         return cfg.gamma_linear * a
     if kind is AttractiveKind.PARABOLA:
         return cfg.gamma_parabola * a * a
     if kind is AttractiveKind.EXPONENTIAL:
-        return np.exp(a * math.log(cfg.gamma_exponential))
+        return power(cfg.gamma_exponential, a)
     if kind is AttractiveKind.MODIFIED:
-        return cfg.gamma_modified_linear * a + np.exp(a * math.log(cfg.gamma_modified_exponential))
+        return cfg.gamma_modified_linear * a + power(cfg.gamma_modified_exponential, a)
     raise ValueError(f"unknown attractive function {kind!r}")
+
+
+def attractive(kind: AttractiveKind, delta_deg: np.ndarray, cfg: FieldConfig) -> np.ndarray:
+    """Attractive potential of Eqs. 6-9 at angles ``delta_deg`` from the target [deg]."""
+    return _attractive(kind, delta_deg, cfg, _exp_power)
 
 
 def attractive_reference(kind: AttractiveKind, delta_deg: np.ndarray, cfg: FieldConfig) -> np.ndarray:
-    """Eqs. 6-9 written out literally (with ``np.power``); the fast version is compared with it."""
-    a = np.abs(delta_deg)
-    if kind is AttractiveKind.LINEAR:
-        return cfg.gamma_linear * a
-    if kind is AttractiveKind.PARABOLA:
-        return cfg.gamma_parabola * a * a
-    if kind is AttractiveKind.EXPONENTIAL:
-        return np.power(cfg.gamma_exponential, a)
-    if kind is AttractiveKind.MODIFIED:
-        return cfg.gamma_modified_linear * a + np.power(cfg.gamma_modified_exponential, a)
-    raise ValueError(f"unknown attractive function {kind!r}")
+    """Eqs. 6-9 with ``np.power`` as written; the fast version is compared with it."""
+    return _attractive(kind, delta_deg, cfg, np.power)
 
 
 def half_width_deg(obstacles: Obstacles, track_width_m: float, width_margin: str) -> np.ndarray:
