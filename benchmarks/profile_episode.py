@@ -40,7 +40,7 @@ def main(argv=None) -> int:
     try:
         for kind in AttractiveKind:
             conn = session.reset(sumo_args(net_file, config.simulation.step_length_s, config.simulation.seed))
-            state = place_vehicles(conn, placement, config, [placement.edge_id])
+            state = place_vehicles(conn, placement, config)
             profile.enable()
             result = run_episode(conn, placement, kind, config, state)
             profile.disable()

@@ -113,7 +113,7 @@ class Bench:
         """One episode: (mean time per SUMO step [us], time in simulationStep per step [us], steps, result)."""
         config = config or self.config
         conn = self.fresh(args)
-        state = place_vehicles(conn, self.placement, config, [self.placement.edge_id])
+        state = place_vehicles(conn, self.placement, config)
         timed = TimedConnection(conn, on_step)
         t = time.perf_counter_ns()
         result = run_episode(timed, self.placement, kind, config, state)
@@ -200,7 +200,7 @@ def stage_breakdown(bench: Bench, name: str, args: list[str], passes: int = 2) -
         with stage_timers(observe) as totals:
             for kind in AttractiveKind:
                 conn = bench.fresh(args)
-                state = place_vehicles(conn, bench.placement, bench.config, [bench.placement.edge_id])
+                state = place_vehicles(conn, bench.placement, bench.config)
                 timed = TimedConnection(conn)
                 t = time.perf_counter_ns()
                 run_episode(timed, bench.placement, kind, bench.config, state)

@@ -100,16 +100,20 @@ def parse_functions(text: str) -> list[AttractiveKind]:
     return [k for k in AttractiveKind if k.value in names]
 
 
+_SCENARIO_FLAGS = {
+    "obstacle_distance": ("obstacle_distance_m", "--obstacle-distance"),
+    "obstacle_offset": ("obstacle_offset_m", "--obstacle-offset"),
+    "goal_distance": ("goal_distance_m", "--goal-distance"),
+    "speed": ("speed_mps", "--speed"),
+}
+"""argparse destination -> (scenario key it overrides, the flag named in error messages)."""
+
+
 def effective_config(args: argparse.Namespace, network_dir: Path) -> Config:
     """Defaults <- the folder's scenario.toml (or --config) <- command-line overrides, validated."""
     source = args.config if args.config is not None else network_dir / SCENARIO_FILE
     config = load_config(source) if (args.config is not None or source.is_file()) else Config()
-    scen = {}
-    for attr, key in (("obstacle_distance", "obstacle_distance_m"), ("obstacle_offset", "obstacle_offset_m"),
-                      ("goal_distance", "goal_distance_m"), ("speed", "speed_mps")):
-        value = getattr(args, attr)
-        if value is not None:
-            scen[key] = value
+    scen = {key: getattr(args, attr) for attr, (key, _) in _SCENARIO_FLAGS.items() if getattr(args, attr) is not None}
     try:
         if scen:
             config = replace(config, scenario=replace(config.scenario, **scen))
@@ -119,11 +123,9 @@ def effective_config(args: argparse.Namespace, network_dir: Path) -> Config:
             config = replace(config, field=replace(config.field, minimum_rule=args.minimum_rule))
         config = replace(config, traffic=_traffic_overrides(args, config.traffic, source.parent))
     except ConfigError as exc:
-        flag = {"obstacle_distance_m": "--obstacle-distance", "obstacle_offset_m": "--obstacle-offset",
-                "goal_distance_m": "--goal-distance", "speed_mps": "--speed"}
         message = str(exc)
-        for key, name in flag.items():
-            message = message.replace(f"scenario.{key}", name)
+        for key, flag in _SCENARIO_FLAGS.values():
+            message = message.replace(f"scenario.{key}", flag)
         raise ConfigError(message) from None
     return config
 

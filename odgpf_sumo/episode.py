@@ -38,13 +38,13 @@ class EpisodeResult:
     """Vehicles in SUMO's network, ego and obstacle included, averaged over the run's steps [-]."""
 
 
-def place_vehicles(conn, placement: Placement, config: Config, route_edges: list[str]) -> BicycleState:
+def place_vehicles(conn, placement: Placement, config: Config) -> BicycleState:
     """Add the obstacle and the ego, put the ego on its start pose; return that pose."""
     vehicles.add_obstacle(conn, placement, config.vehicle)
-    return place_ego(conn, placement, config, route_edges)
+    return place_ego(conn, placement, config)
 
 
-def place_ego(conn, placement: Placement, config: Config, route_edges: list[str]) -> BicycleState:
+def place_ego(conn, placement: Placement, config: Config) -> BicycleState:
     """Add the ego at its start pose beside an obstacle already added; return that pose.
 
     ``moveToXY`` before the first step inserts the ego exactly there, whatever
@@ -53,7 +53,7 @@ def place_ego(conn, placement: Placement, config: Config, route_edges: list[str]
     """
     path = placement.path
     state = BicycleState(path.x0_m, path.y0_m, path.heading_rad, config.scenario.speed_mps)
-    vehicles.add_ego(conn, placement, config.vehicle, route_edges)
+    vehicles.add_ego(conn, placement, config.vehicle)
     vehicles.move_ego(conn, state, config.vehicle)
     conn.simulationStep()
     vehicles.check_inserted(conn, (vehicles.OBSTACLE_ID, vehicles.EGO_ID))

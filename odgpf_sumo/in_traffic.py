@@ -83,7 +83,7 @@ def run_from_state(session: SumoSession, setup: TrafficSetup, seed: int, kind: A
     """One run of ``kind`` from the warm-up saved in ``state_file``."""
     conn = session.reset(setup.sumo_args(seed, setup.config.simulation.step_length_s, state_file))
     removed = vehicles.remove_overlapping(conn, start_zone(setup.placement, setup.config), (vehicles.OBSTACLE_ID,))
-    state = place_ego(conn, setup.placement, setup.config, setup.placement.ego_route)
+    state = place_ego(conn, setup.placement, setup.config)
     return TrafficRun(run_episode(conn, setup.placement, kind, setup.config, state), len(removed))
 
 

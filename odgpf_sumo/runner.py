@@ -26,7 +26,7 @@ def run_functions(
     try:
         for kind in kinds:
             conn = session.reset(args)
-            state = place_vehicles(conn, placement, config, placement.ego_route)
+            state = place_vehicles(conn, placement, config)
             results.append(run_episode(conn, placement, kind, config, state))
     finally:
         if own:

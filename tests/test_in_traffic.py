@@ -72,7 +72,7 @@ def test_traffic_brakes_behind_the_ego(setup, session, network_dir):
     """A SUMO vehicle 40 m behind the ego at 50 km/h follows it: the ego is its leader and it slows down."""
     config, placement = setup.config, setup.placement
     conn = session.reset(sumo_args(network_dir / "square_crossroad.net.xml", 0.05, 0))
-    state = place_vehicles(conn, placement, config, placement.ego_route)
+    state = place_vehicles(conn, placement, config)
     conn.route.add("follow", placement.ego_route)
     conn.vehicle.add("follower", "follow", depart="now", departLane=str(placement.lane_index),
                      departPos=repr(placement.ego_start_lane_pos_m - 40.0), departSpeed="13.89")
@@ -105,7 +105,7 @@ def test_vehicles_in_the_start_zone_are_removed(setup, session, network_dir):
     removed = vehicles.remove_overlapping(conn, start_zone(placement, config), (vehicles.OBSTACLE_ID,))
     assert removed == ("inside",)
     assert set(conn.vehicle.getIDList()) == {"beside", vehicles.OBSTACLE_ID}
-    place_ego(conn, placement, config, placement.ego_route)
+    place_ego(conn, placement, config)
     assert set(conn.vehicle.getIDList()) == {"beside", vehicles.OBSTACLE_ID, vehicles.EGO_ID}
 
 
@@ -140,7 +140,7 @@ def test_the_lidar_sees_every_vehicle_in_range(setup, session, tmp_path):
     warm_up(session, setup, 5, state)
     conn = session.reset(setup.sumo_args(5, setup.config.simulation.step_length_s, state))
     vehicles.remove_overlapping(conn, start_zone(setup.placement, setup.config), (vehicles.OBSTACLE_ID,))
-    ego = place_ego(conn, setup.placement, setup.config, setup.placement.ego_route)
+    ego = place_ego(conn, setup.placement, setup.config)
     boxes, _ = world.read_surroundings(conn, vehicles.EGO_ID)
     range_m = setup.config.lidar.range_m
     near = 0

@@ -41,11 +41,11 @@ def add_obstacle(conn, placement: Placement, vehicle: VehicleConfig) -> None:
                          duration=PARKED_DURATION_S, flags=STOP_ON_LANE)
 
 
-def add_ego(conn, placement: Placement, vehicle: VehicleConfig, route_edges: list[str]) -> None:
-    """Insert the ego on its lane; SUMO's own driver model is switched off for it."""
+def add_ego(conn, placement: Placement, vehicle: VehicleConfig) -> None:
+    """Insert the ego on its lane with the placement's route; SUMO's own driver model is switched off for it."""
     add_vehicle_type(conn, EGO_TYPE, vehicle, (40, 120, 220, 255))
     route_id = f"{EGO_ID}_route"
-    conn.route.add(route_id, route_edges)
+    conn.route.add(route_id, placement.ego_route)
     front = placement.ego_start_lane_pos_m + 0.5 * vehicle.length_m
     # departSpeed 0: SUMO would refuse a fast insertion close behind the parked obstacle; moveToXY
     # sets the ego's pose from the first step on, and SUMO derives its speed from the displacement
