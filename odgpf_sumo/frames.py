@@ -8,7 +8,11 @@ These functions work on floats and on numpy arrays alike.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
+
+from .jit import kernel
 
 
 def navi_deg_to_yaw_rad(angle_deg):
@@ -45,3 +49,31 @@ def pose_to_sumo(x_m, y_m, yaw_rad, length_m):
     """Controller (centre x, centre y, yaw rad) -> SUMO (front x, front y, navigation angle)."""
     fx, fy = centre_to_front(x_m, y_m, yaw_rad, length_m)
     return fx, fy, yaw_rad_to_navi_deg(yaw_rad)
+
+
+@kernel
+def sumo_rows_to_boxes(rows):
+    """Rows of SUMO (front x, front y, navigation angle, length, width) -> (5, n) box arrays.
+
+    The output rows are centre x [m], centre y [m], yaw [rad], length [m], width [m]:
+    ``sumo_to_pose`` per row, compiled, for the context subscription's read-out.
+    """
+    n = rows.shape[0]
+    out = np.empty((5, n))
+    for i in range(n):
+        yaw = np.deg2rad(90.0 - rows[i, 2])
+        yaw = -((-yaw + np.pi) % (2.0 * np.pi) - np.pi)
+        half = 0.5 * rows[i, 3]
+        out[0, i] = rows[i, 0] - half * np.cos(yaw)
+        out[1, i] = rows[i, 1] - half * np.sin(yaw)
+        out[2, i] = yaw
+        out[3, i] = rows[i, 3]
+        out[4, i] = rows[i, 4]
+    return out
+
+
+def pose_to_sumo_scalar(x_m: float, y_m: float, yaw_rad: float, length_m: float) -> tuple[float, float, float]:
+    """``pose_to_sumo`` for one pose in plain floats (the ego's per-step move; no numpy call)."""
+    half = 0.5 * length_m
+    return (x_m + half * math.cos(yaw_rad), y_m + half * math.sin(yaw_rad),
+            (90.0 - math.degrees(yaw_rad)) % 360.0)

@@ -12,6 +12,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .jit import kernel
+
 
 @dataclass(frozen=True)
 class Boxes:
@@ -156,17 +158,13 @@ def outline_gaps(one: Boxes, others: Boxes) -> np.ndarray:
     return np.where(sep, np.minimum(d_b_in_a, d_a_in_b), 0.0)
 
 
-_CORNERS = ((1.0, 1.0), (-1.0, 1.0), (-1.0, -1.0), (1.0, -1.0))
-
-SCALAR_GAP_MAX_BOXES = 4
-"""Up to this many candidate boxes, ``min_outline_gap`` measures each with plain floats
-(a numpy call costs more than the whole scalar computation for so few)."""
-
-
+@kernel
 def _corners_to_box(cu: float, cv: float, exu: float, exv: float, eyu: float, eyv: float, hx: float, hy: float) -> float:
     """Smallest distance from the corners (cu, cv) +- (exu, exv) +- (eyu, eyv) to the box |u|<=hx, |v|<=hy [m]."""
     best = math.inf
-    for sx, sy in _CORNERS:
+    for corner in range(4):
+        sx = 1.0 if corner == 0 or corner == 3 else -1.0
+        sy = 1.0 if corner < 2 else -1.0
         du = abs(cu + sx * exu + sy * eyu) - hx
         dv = abs(cv + sx * exv + sy * eyv) - hy
         d = math.hypot(du if du > 0.0 else 0.0, dv if dv > 0.0 else 0.0)
@@ -175,9 +173,10 @@ def _corners_to_box(cu: float, cv: float, exu: float, exv: float, eyu: float, ey
     return best
 
 
+@kernel
 def pair_gap(ax: float, ay: float, ayaw: float, ahx: float, ahy: float,
              bx: float, by: float, byaw: float, bhx: float, bhy: float) -> float:
-    """``outline_gaps`` for one pair of boxes given as centre, yaw and half extents, in plain floats [m]."""
+    """``outline_gaps`` for one pair of boxes given as centre, yaw and half extents [m] (compiled)."""
     ac, as_ = math.cos(ayaw), math.sin(ayaw)
     dx, dy = bx - ax, by - ay
     cu, cv = ac * dx + as_ * dy, -as_ * dx + ac * dy
@@ -192,36 +191,35 @@ def pair_gap(ax: float, ay: float, ayaw: float, ahx: float, ahy: float,
                _corners_to_box(du, dv, ahx * c, -ahx * s, ahy * s, ahy * c, bhx, bhy))
 
 
+@kernel
+def _min_gap_kernel(x, y, yaw, ahx, ahy, xs, ys, yaws, lengths, widths):
+    n = xs.shape[0]
+    a_radius = math.hypot(ahx, ahy)
+    lower = np.empty(n)
+    first = 0
+    for i in range(n):  # a lower bound of each gap (bounding circles)
+        lower[i] = math.hypot(xs[i] - x, ys[i] - y) - 0.5 * math.hypot(lengths[i], widths[i]) - a_radius
+        if lower[i] < lower[first]:
+            first = i
+    best = pair_gap(x, y, yaw, ahx, ahy, xs[first], ys[first], yaws[first], 0.5 * lengths[first], 0.5 * widths[first])
+    for i in range(n):
+        if i != first and lower[i] < best + 1e-9:  # slack for rounding in the bound
+            g = pair_gap(x, y, yaw, ahx, ahy, xs[i], ys[i], yaws[i], 0.5 * lengths[i], 0.5 * widths[i])
+            if g < best:
+                best = g
+    return best
+
+
 def min_outline_gap(x_m: float, y_m: float, yaw_rad: float, length_m: float, width_m: float, others: Boxes) -> float:
     """Smallest outline-to-outline distance from the box at (x, y, yaw, length, width) to ``others`` [m].
 
     Equals ``outline_gaps(Boxes.of(...), others).min()`` (inf without others; 0 on
     overlap), but only boxes that can hold the minimum are measured exactly: the
     box with the smallest bounding-circle distance is measured first, and then
-    only the boxes whose bounding-circle distance is below that gap.
+    only the boxes whose bounding-circle distance is below the smallest gap so far.
+    One compiled call.
     """
-    n = len(others)
-    if n == 0:
+    if len(others) == 0:
         return math.inf
-    ahx, ahy = 0.5 * length_m, 0.5 * width_m
-    xs, ys, yaws = others.x_m.tolist(), others.y_m.tolist(), others.yaw_rad.tolist()
-    ls, ws = others.length_m.tolist(), others.width_m.tolist()
-
-    def gap(i: int) -> float:
-        return pair_gap(x_m, y_m, yaw_rad, ahx, ahy, xs[i], ys[i], yaws[i], 0.5 * ls[i], 0.5 * ws[i])
-
-    if n == 1:
-        return gap(0)
-    lower = np.hypot(others.x_m - x_m, others.y_m - y_m)
-    lower -= 0.5 * np.hypot(others.length_m, others.width_m)
-    lower -= math.hypot(ahx, ahy)  # a lower bound of each gap (bounding circles)
-    first = int(lower.argmin())
-    best = gap(first)
-    lower[first] = math.inf
-    rest = (lower < best + 1e-9).nonzero()[0]  # slack for rounding in the bound
-    if rest.shape[0] > SCALAR_GAP_MAX_BOXES:
-        one = Boxes.of(float(x_m), float(y_m), float(yaw_rad), float(length_m), float(width_m))
-        return min(best, float(outline_gaps(one, others.select(rest)).min()))
-    for i in rest.tolist():
-        best = min(best, gap(i))
-    return best
+    return float(_min_gap_kernel(float(x_m), float(y_m), float(yaw_rad), 0.5 * length_m, 0.5 * width_m,
+                                 others.x_m, others.y_m, others.yaw_rad, others.length_m, others.width_m))

@@ -6,13 +6,13 @@ A beam that hits nothing returns exactly the range limit d_max.
 
 from __future__ import annotations
 
-import bisect
 import math
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from .geometry import Boxes
+from .jit import kernel
 
 
 def beam_angles_deg(fov_deg: float, resolution_deg: float) -> np.ndarray:
@@ -30,15 +30,6 @@ def beam_angles_deg(fov_deg: float, resolution_deg: float) -> np.ndarray:
 _EDGE_RAD = 1e-9
 """Each box's beam interval is widened by this much [rad], so that a beam through its edge is still tested."""
 
-_NO_PAIRS = (np.zeros(0, dtype=np.intp), np.zeros(0, dtype=np.intp))
-_ZERO_INDEX = np.zeros(1, dtype=np.intp)
-
-SCALAR_BOX_LIMIT = 20
-"""Up to this many boxes (before the range cull), each box's beam interval is worked out
-with plain floats: for scenes like the context subscription's (boxes up to ~90 m, most
-within range) that is cheaper than the two dozen numpy calls of the vectorised setup
-(benchmarks/lidar_scaling.py). The beams are intersected with numpy either way."""
-
 _TWO_PI = 2.0 * math.pi
 
 
@@ -54,8 +45,6 @@ class BeamTable:
     angles_deg: np.ndarray
     angles_rad: np.ndarray
     two_turns_rad: np.ndarray
-    two_turns_list: tuple[float, ...]
-    """``two_turns_rad`` as plain floats, for bisect."""
 
     @staticmethod
     def of(angles_deg: np.ndarray) -> "BeamTable":
@@ -66,26 +55,7 @@ class BeamTable:
             raise ValueError("beam angles must be ascending and within [-180, 180] deg")
         rad = np.deg2rad(angles_deg)
         turns = np.concatenate((rad, rad + 2.0 * np.pi))
-        return BeamTable(angles_deg, rad, turns, tuple(turns.tolist()))
-
-
-def _beam_pairs(two_turns_rad: np.ndarray, n_beams: int, lo_rad: np.ndarray, hi_rad: np.ndarray):
-    """(box, beam) index pairs: every beam whose angle lies in its box's interval [lo, hi] [rad].
-
-    ``lo`` is in [-pi, pi) and ``hi - lo`` at most 2 pi (plus a little); a beam may
-    appear twice for one box.
-    """
-    first = two_turns_rad.searchsorted(lo_rad, side="left")
-    counts = two_turns_rad.searchsorted(hi_rad, side="right") - first
-    ends = counts.cumsum()
-    total = int(ends[-1])
-    if total == 0:
-        return _NO_PAIRS
-    box = np.arange(lo_rad.shape[0]).repeat(counts)
-    beam = np.arange(total)
-    beam += (first - (ends - counts))[box]
-    beam %= n_beams
-    return box, beam
+        return BeamTable(angles_deg, rad, turns)
 
 
 def cast_rays(origin_xy, heading_rad: float, angles_deg, boxes: Boxes, range_m: float) -> np.ndarray:
@@ -104,118 +74,81 @@ def cast_rays(origin_xy, heading_rad: float, angles_deg, boxes: Boxes, range_m: 
     return ranges
 
 
-def _pairs_vectorised(ox, oy, heading_rad, beams: BeamTable, boxes: Boxes, range_m: float):
-    """(beam index, and the yaw and the four slab offsets of its box) for every beam-box pair, or None."""
-    rx, ry = boxes.x_m - ox, boxes.y_m - oy
-    dist = np.hypot(rx, ry)
-    radius = np.hypot(boxes.length_m, boxes.width_m)
-    radius *= 0.5
-    near = dist - radius <= range_m
-    if not near.all():
-        if not near.any():
-            return None
-        boxes, rx, ry, dist, radius = boxes.select(near), rx[near], ry[near], dist[near], radius[near]
-    # half the angle the bounding circle subtends; pi (every beam) from inside it
-    with np.errstate(divide="ignore"):
-        sin_half = radius / dist
-    half = np.arcsin(np.minimum(sin_half, 1.0))
-    if sin_half.max() >= 1.0:
-        half[sin_half >= 1.0] = np.pi
-    half += _EDGE_RAD
-    lo = np.arctan2(ry, rx)
-    lo -= half
-    lo += math.pi - heading_rad
-    lo %= _TWO_PI
-    lo -= math.pi
-    box_i, beam_i = _beam_pairs(beams.two_turns_rad, beams.angles_rad.shape[0], lo, lo + (half + half))
-    if beam_i.shape[0] == 0:
-        return None
-    yaw = boxes.yaw_rad
-    c, s = np.cos(yaw), np.sin(yaw)
-    ox_b = -(c * rx + s * ry)  # sensor in each box's frame (the reference's c * -rx + s * -ry, exactly)
-    oy_b = s * rx - c * ry
-    hx, hy = 0.5 * boxes.length_m, 0.5 * boxes.width_m
-    return (beam_i, yaw[box_i], (-hx - ox_b)[box_i], (hx - ox_b)[box_i], (-hy - oy_b)[box_i], (hy - oy_b)[box_i])
+@kernel
+def _fmin(a: float, b: float) -> float:
+    """np.fmin: the smaller, ignoring a NaN."""
+    if a != a:
+        return b
+    if b != b:
+        return a
+    return a if a < b else b
 
 
-def _pairs_scalar(ox, oy, heading_rad, beams: BeamTable, boxes: Boxes, range_m: float):
-    """``_pairs_vectorised`` with a loop over the (few) boxes in plain floats; same values."""
-    xs, ys, yaws = boxes.x_m.tolist(), boxes.y_m.tolist(), boxes.yaw_rad.tolist()
-    ls, ws = boxes.length_m.tolist(), boxes.width_m.tolist()
-    cs, ss = np.cos(boxes.yaw_rad).tolist(), np.sin(boxes.yaw_rad).tolist()  # numpy's cos, as the reference
-    turns = beams.two_turns_list
-    firsts, counts, consts = [], [], []
-    for i in range(len(xs)):
+@kernel
+def _fmax(a: float, b: float) -> float:
+    """np.fmax: the larger, ignoring a NaN."""
+    if a != a:
+        return b
+    if b != b:
+        return a
+    return a if a > b else b
+
+
+@kernel
+def _cast_kernel(ox, oy, heading_rad, angles_rad, two_turns_rad, xs, ys, yaws, lengths, widths, range_m, ranges):
+    """``cast_rays_table``'s loop, compiled: ``ranges`` (filled with ``range_m``) is lowered in place."""
+    n = angles_rad.shape[0]
+    for i in range(xs.shape[0]):
         rx, ry = xs[i] - ox, ys[i] - oy
         dist = math.hypot(rx, ry)
-        radius = 0.5 * math.hypot(ls[i], ws[i])
+        radius = 0.5 * math.hypot(lengths[i], widths[i])
         if dist - radius > range_m:
             continue
+        # half the angle the bounding circle subtends; pi (every beam) from inside it
         half = (math.asin(radius / dist) if radius < dist else math.pi) + _EDGE_RAD
         lo = (math.atan2(ry, rx) - half + (math.pi - heading_rad)) % _TWO_PI - math.pi
-        first = bisect.bisect_left(turns, lo)
-        count = bisect.bisect_right(turns, lo + (half + half)) - first
-        if count <= 0:
+        first = np.searchsorted(two_turns_rad, lo, side="left")
+        stop = np.searchsorted(two_turns_rad, lo + (half + half), side="right")
+        if stop <= first:
             continue
-        c, s = cs[i], ss[i]
-        ox_b, oy_b = -(c * rx + s * ry), s * rx - c * ry
-        hx, hy = 0.5 * ls[i], 0.5 * ws[i]
-        firsts.append(first)
-        counts.append(count)
-        consts.append((yaws[i], -hx - ox_b, hx - ox_b, -hy - oy_b, hy - oy_b))
-    n = beams.angles_rad.shape[0]
-    if not firsts:
-        return None
-    if len(firsts) == 1:
-        beam_i = np.arange(firsts[0], firsts[0] + counts[0])
-        beam_i %= n
-        return (beam_i, *consts[0])
-    counts_a = np.array(counts)
-    ends = counts_a.cumsum()
-    beam_i = np.arange(int(ends[-1]))
-    beam_i += (np.array(firsts) - (ends - counts_a)).repeat(counts_a)
-    beam_i %= n
-    per_pair = np.array(consts).repeat(counts_a, axis=0)
-    return (beam_i, per_pair[:, 0], per_pair[:, 1], per_pair[:, 2], per_pair[:, 3], per_pair[:, 4])
+        yaw = yaws[i]
+        c, s = math.cos(yaw), math.sin(yaw)
+        ox_b, oy_b = -(c * rx + s * ry), s * rx - c * ry  # the sensor in the box's frame
+        hx, hy = 0.5 * lengths[i], 0.5 * widths[i]
+        near_x, far_x, near_y, far_y = -hx - ox_b, hx - ox_b, -hy - oy_b, hy - oy_b
+        for j in range(first, stop):
+            b = j - n if j >= n else j
+            beam = heading_rad + angles_rad[b] - yaw
+            inv_x, inv_y = 1.0 / math.cos(beam), 1.0 / math.sin(beam)
+            tx1, tx2 = near_x * inv_x, far_x * inv_x
+            ty1, ty2 = near_y * inv_y, far_y * inv_y
+            t_enter = _fmax(_fmin(tx1, tx2), _fmin(ty1, ty2))
+            t_exit = _fmin(_fmax(tx1, tx2), _fmax(ty1, ty2))
+            # a hit leaves the box at or after entering it and not behind the sensor (the reference's test)
+            if t_enter < 0.0:
+                t_enter = 0.0
+            if t_exit < t_enter:
+                continue
+            if not t_enter >= ranges[b]:
+                ranges[b] = t_enter
 
 
-def cast_rays_table(
-    origin_xy, heading_rad: float, beams: BeamTable, boxes: Boxes, range_m: float,
-    scalar_box_limit: int = SCALAR_BOX_LIMIT,
-) -> np.ndarray:
+def cast_rays_table(origin_xy, heading_rad: float, beams: BeamTable, boxes: Boxes, range_m: float) -> np.ndarray:
     """``cast_rays`` with the beam table computed beforehand (the per-step path).
 
     Boxes wholly beyond the range are dropped. A remaining box can only be hit
     by the beams inside the angle its bounding circle subtends (every beam if
     the sensor is inside that circle); only those beams are intersected with
-    it, by the slab method in the box's own frame. This gives exactly the
-    ranges of ``lidar_reference.cast_rays_reference``, which tests every beam
-    against every box with the same arithmetic. ``scalar_box_limit`` picks how
-    the intervals are worked out (see SCALAR_BOX_LIMIT); it does not change the result.
+    it, by the slab method in the box's own frame, with the arithmetic of
+    ``lidar_reference.cast_rays_reference`` (which tests every beam against
+    every box). One compiled loop (``_cast_kernel``).
     """
-    ox, oy = float(origin_xy[0]), float(origin_xy[1])
     ranges = np.empty(beams.angles_rad.shape[0])
     ranges.fill(range_m)
-    m = len(boxes)
-    if m == 0:
-        return ranges
-    find = _pairs_scalar if m <= scalar_box_limit else _pairs_vectorised
-    pairs = find(ox, oy, heading_rad, beams, boxes, range_m)
-    if pairs is None:
-        return ranges
-    beam_i, yaw, near_x, far_x, near_y, far_y = pairs
-    beam = heading_rad + beams.angles_rad[beam_i]
-    beam -= yaw
-    with np.errstate(divide="ignore", invalid="ignore"):
-        inv_x, inv_y = 1.0 / np.cos(beam), 1.0 / np.sin(beam)
-        tx1, tx2 = near_x * inv_x, far_x * inv_x
-        ty1, ty2 = near_y * inv_y, far_y * inv_y
-    t_enter = np.fmax(np.fmin(tx1, tx2), np.fmin(ty1, ty2))
-    t_exit = np.fmin(np.fmax(tx1, tx2), np.fmax(ty1, ty2))
-    # a hit leaves the box at or after entering it and not behind the sensor (the reference's test)
-    np.maximum(t_enter, 0.0, out=t_enter)
-    t_enter[t_exit < t_enter] = np.inf
-    np.minimum.at(ranges, beam_i, t_enter)
+    if len(boxes):
+        _cast_kernel(float(origin_xy[0]), float(origin_xy[1]), float(heading_rad), beams.angles_rad,
+                     beams.two_turns_rad, boxes.x_m, boxes.y_m, boxes.yaw_rad, boxes.length_m, boxes.width_m,
+                     float(range_m), ranges)
     return ranges
 
 
@@ -241,6 +174,62 @@ class Obstacles:
         return Obstacles(z, z, z)
 
 
+@kernel
+def _cluster_kernel(angles_deg, ranges_m, range_m, resolution_deg, gap_m, full_circle):
+    """``cluster_returns``'s loop, compiled: (d_k, phi_k, theta_k) arrays."""
+    n = ranges_m.shape[0]
+    distance = np.empty(n)
+    count = np.empty(n, dtype=np.int64)
+    first = np.empty(n)
+    last = np.empty(n)
+    start = np.empty(n, dtype=np.int64)
+    k = 0
+    prev = -2
+    prev_r = 0.0
+    no_return = -1  # the first beam without a return
+    for i in range(n):
+        r = ranges_m[i]
+        if not r < range_m:
+            if no_return < 0:
+                no_return = i
+            continue
+        if prev == i - 1 and not abs(r - prev_r) > gap_m:
+            if r < distance[k - 1]:
+                distance[k - 1] = r
+            count[k - 1] += 1
+            last[k - 1] = angles_deg[i]
+        else:
+            distance[k], count[k], first[k], last[k], start[k] = r, 1, angles_deg[i], angles_deg[i], i
+            k += 1
+        prev, prev_r = i, r
+    lo = 0
+    if (full_circle and k > 0 and no_return >= 0 and ranges_m[0] < range_m and ranges_m[n - 1] < range_m
+            and not abs(ranges_m[0] - ranges_m[n - 1]) > gap_m):
+        # the last obstacle runs on into the first; list from the first beam without a return,
+        # counting the beams before it one turn later (+360 deg), as the reference does
+        if distance[0] < distance[k - 1]:
+            distance[k - 1] = distance[0]
+        count[k - 1] += count[0]
+        last[k - 1] = last[0] + 360.0
+        lo = 1
+    m = k - lo
+    out_d, out_sweep, out_centre = np.empty(m), np.empty(m), np.empty(m)
+    early = 0  # obstacles inside the leading run of returns, which go last
+    if lo == 1:
+        while lo + early < k and start[lo + early] < no_return:
+            early += 1
+    for j in range(m):
+        src = lo + early + j if j < m - early else lo + j - (m - early)
+        f, e = first[src], last[src]
+        if j >= m - early:
+            f += 360.0
+            e += 360.0
+        out_d[j] = distance[src]
+        out_sweep[j] = count[src] * resolution_deg
+        out_centre[j] = ((f + e) * 0.5 + 180.0) % 360.0 - 180.0
+    return out_d, out_sweep, out_centre
+
+
 def cluster_returns(
     angles_deg: np.ndarray, ranges_m: np.ndarray, range_m: float, resolution_deg: float, gap_m: float, full_circle: bool
 ) -> Obstacles:
@@ -251,43 +240,12 @@ def cluster_returns(
     first and last beam is one obstacle, and the obstacles are listed from the
     first beam without a return on.
 
-    Works on the beams with a return only; gives what
+    One compiled pass over the beams; gives what
     ``lidar_reference.cluster_returns_reference`` gives, in the same order.
     """
-    idx = (ranges_m < range_m).nonzero()[0]
-    n_hit = idx.shape[0]
-    if n_hit == 0:
-        return Obstacles.empty()
-    r = ranges_m[idx]
-    breaks = ((idx[1:] - idx[:-1] != 1) | (np.abs(r[1:] - r[:-1]) > gap_m)).nonzero()[0]
-    breaks += 1
-    starts = np.concatenate((_ZERO_INDEX, breaks))
-    ends = np.concatenate((breaks, (n_hit,)))
-    distance = np.minimum.reduceat(r, starts)
-    count = ends - starts
-    first = angles_deg[idx[starts]]
-    last = angles_deg[idx[ends - 1]]
-    n = ranges_m.shape[0]
-    if full_circle and n_hit < n and idx[0] == 0 and idx[-1] == n - 1 and abs(r[0] - r[-1]) <= gap_m:
-        # the last obstacle runs on into the first; list from the first beam without a return,
-        # counting the beams before it one turn later (+360 deg), as the reference does
-        shift = int((idx != np.arange(n_hit)).argmax())  # the first beam without a return
-        distance[-1] = min(distance[-1], distance[0])
-        count[-1] += count[0]
-        last[-1] = last[0] + 360.0
-        distance, count, first, last = distance[1:], count[1:], first[1:], last[1:]
-        early = int(np.count_nonzero(idx[starts[1:]] < shift))  # obstacles inside the leading run
-        if early:
-            first[:early] += 360.0
-            last[:early] += 360.0
-            order = np.roll(np.arange(first.shape[0]), -early)
-            distance, count, first, last = distance[order], count[order], first[order], last[order]
-    centre = first + last
-    centre *= 0.5
-    centre += 180.0
-    centre %= 360.0
-    centre -= 180.0
-    return Obstacles(distance_m=distance, sweep_deg=count * float(resolution_deg), centre_deg=centre)
+    distance, sweep, centre = _cluster_kernel(angles_deg, ranges_m, float(range_m), float(resolution_deg),
+                                              float(gap_m), bool(full_circle))
+    return Obstacles(distance_m=distance, sweep_deg=sweep, centre_deg=centre)
 
 
 @dataclass(frozen=True)

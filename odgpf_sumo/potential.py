@@ -14,39 +14,61 @@ from dataclasses import dataclass
 import numpy as np
 
 from .config import AttractiveKind, FieldConfig, MinimumRule
+from .jit import kernel
 from .lidar import Obstacles
 
 SQRT_E = math.exp(0.5)
 """The exp(1/2) factor of Eq. 12."""
 
 
-def _exp_power(base: float, exponent: np.ndarray) -> np.ndarray:
-    """base^exponent as exp(exponent ln base): agrees with ``np.power`` to a few units in the last
-    place and is several times faster."""
-    return np.exp(exponent * math.log(base))
+_KIND_CODE = {AttractiveKind.LINEAR: 0, AttractiveKind.PARABOLA: 1, AttractiveKind.EXPONENTIAL: 2,
+              AttractiveKind.MODIFIED: 3}
+"""The kernels' integer code of each attractive function."""
 
 
-def _attractive(kind: AttractiveKind, delta_deg: np.ndarray, cfg: FieldConfig, power) -> np.ndarray:
+@kernel
+def _attractive_into(code, theta_deg, target_deg, g_lin, g_par, ln_g_exp, g_mod_lin, ln_g_mod_exp, out):
+    """Eqs. 6-9 at |theta - target| into ``out``; gamma^|x| as exp(|x| ln gamma)."""
+    for i in range(theta_deg.shape[0]):
+        a = abs(theta_deg[i] - target_deg)
+        if code == 0:
+            out[i] = g_lin * a
+        elif code == 1:
+            out[i] = g_par * a * a
+        elif code == 2:
+            out[i] = math.exp(a * ln_g_exp)
+        else:
+            out[i] = g_mod_lin * a + math.exp(a * ln_g_mod_exp)
+
+
+def _attractive_args(kind: AttractiveKind, cfg: FieldConfig) -> tuple:
+    if kind not in _KIND_CODE:
+        raise ValueError(f"unknown attractive function {kind!r}")
+    return (_KIND_CODE[kind], cfg.gamma_linear, cfg.gamma_parabola, math.log(cfg.gamma_exponential),
+            cfg.gamma_modified_linear, math.log(cfg.gamma_modified_exponential))
+
+
+def attractive(kind: AttractiveKind, delta_deg: np.ndarray, cfg: FieldConfig) -> np.ndarray:
+    """Attractive potential of Eqs. 6-9 at angles ``delta_deg`` from the target [deg]."""
+    delta = np.ascontiguousarray(delta_deg, dtype=float)
+    out = np.empty_like(delta)
+    code, g_lin, g_par, ln_exp, g_mod, ln_mod = _attractive_args(kind, cfg)
+    _attractive_into(code, delta.reshape(-1), 0.0, g_lin, g_par, ln_exp, g_mod, ln_mod, out.reshape(-1))
+    return out
+
+
+def attractive_reference(kind: AttractiveKind, delta_deg: np.ndarray, cfg: FieldConfig) -> np.ndarray:
+    """Eqs. 6-9 with ``np.power`` as written; the compiled version is compared with it."""
     a = np.abs(delta_deg)
     if kind is AttractiveKind.LINEAR:
         return cfg.gamma_linear * a
     if kind is AttractiveKind.PARABOLA:
         return cfg.gamma_parabola * a * a
     if kind is AttractiveKind.EXPONENTIAL:
-        return power(cfg.gamma_exponential, a)
+        return np.power(cfg.gamma_exponential, a)
     if kind is AttractiveKind.MODIFIED:
-        return cfg.gamma_modified_linear * a + power(cfg.gamma_modified_exponential, a)
+        return cfg.gamma_modified_linear * a + np.power(cfg.gamma_modified_exponential, a)
     raise ValueError(f"unknown attractive function {kind!r}")
-
-
-def attractive(kind: AttractiveKind, delta_deg: np.ndarray, cfg: FieldConfig) -> np.ndarray:
-    """Attractive potential of Eqs. 6-9 at angles ``delta_deg`` from the target [deg]."""
-    return _attractive(kind, delta_deg, cfg, _exp_power)
-
-
-def attractive_reference(kind: AttractiveKind, delta_deg: np.ndarray, cfg: FieldConfig) -> np.ndarray:
-    """Eqs. 6-9 with ``np.power`` as written; the fast version is compared with it."""
-    return _attractive(kind, delta_deg, cfg, np.power)
 
 
 def half_width_deg(obstacles: Obstacles, track_width_m: float, width_margin: str) -> np.ndarray:
@@ -56,58 +78,56 @@ def half_width_deg(obstacles: Obstacles, track_width_m: float, width_margin: str
     sigma_k = atan((d_k tan(phi_k / 2) + margin) / d_k), with margin = T
     ('full_track', which reproduces Table I) or T/2 ('half_track', Fig. 3's words).
     """
-    margin = track_width_m if width_margin == "full_track" else 0.5 * track_width_m
+    margin = _margin_m(track_width_m, width_margin)
     d = np.maximum(obstacles.distance_m, 1e-3)
     # (d tan(phi/2) + margin) / d, with the d cancelled
     return np.rad2deg(np.arctan(np.tan(np.deg2rad(0.5 * obstacles.sweep_deg)) + margin / d))
 
 
 NEGLIGIBLE_REPULSION = 1e-12
-"""An obstacle whose Gaussian stays below this on every candidate heading is left out of the sum."""
+"""A Gaussian term below this at a candidate heading is left out of the sum (it is never computed)."""
+
+
+def _margin_m(track_width_m: float, width_margin: str) -> float:
+    return track_width_m if width_margin == "full_track" else 0.5 * track_width_m
+
+
+@kernel
+def _repulsive_into(theta_deg, distance_m, sweep_deg, centre_deg, range_m, margin_m, out):
+    """Eq. 12 into ``out``, leaving out terms below NEGLIGIBLE_REPULSION (before their exp)."""
+    out[:] = 0.0
+    for k in range(distance_m.shape[0]):
+        d = distance_m[k]
+        height = max(range_m - d, 0.0) * SQRT_E
+        if not height >= NEGLIGIBLE_REPULSION:
+            continue
+        sigma = math.degrees(math.atan(math.tan(math.radians(0.5 * sweep_deg[k])) + margin_m / max(d, 1e-3)))
+        scale = -0.5 / (sigma * sigma)
+        floor = math.log(NEGLIGIBLE_REPULSION / height)  # height * exp(e) < NEGLIGIBLE_REPULSION below this e
+        c = centre_deg[k]
+        for i in range(theta_deg.shape[0]):
+            diff = c - theta_deg[i]
+            e = diff * diff * scale
+            if e >= floor:
+                out[i] += height * math.exp(e)
 
 
 def repulsive(
     theta_deg: np.ndarray, obstacles: Obstacles, range_m: float, track_width_m: float, width_margin: str
 ) -> np.ndarray:
-    """Repulsive potential of Eq. 12 at candidate headings ``theta_deg`` (ascending).
+    """Repulsive potential of Eq. 12 at candidate headings ``theta_deg``.
 
     Each obstacle adds a Gaussian of height (d_max - d_k) exp(1/2) (Eq. 11) centred
-    on theta_k with standard deviation sigma_k. Obstacles whose Gaussian stays below
-    NEGLIGIBLE_REPULSION over the whole span of ``theta_deg`` (typically those
-    behind the vehicle) are skipped, so the sum differs from the full one by less
-    than that per skipped obstacle.
+    on theta_k with standard deviation sigma_k (``half_width_deg``). A term that
+    would be below NEGLIGIBLE_REPULSION at a heading (far from the obstacle's
+    centre, e.g. an obstacle behind) is left out, so each heading's sum differs
+    from the full one by less than that per obstacle.
     """
-    theta_deg = np.asarray(theta_deg, dtype=float)
-    k = len(obstacles)
-    if k == 0:
-        return np.zeros_like(theta_deg)
-    if k == 1:  # the common case, in plain floats: a handful of numpy calls fewer
-        distance = float(obstacles.distance_m[0])
-        margin = track_width_m if width_margin == "full_track" else 0.5 * track_width_m
-        sigma = math.degrees(math.atan(math.tan(math.radians(0.5 * float(obstacles.sweep_deg[0])))
-                                       + margin / max(distance, 1e-3)))
-        g = theta_deg - float(obstacles.centre_deg[0])
-        g *= g
-        g *= -0.5 / (sigma * sigma)
-        np.exp(g, out=g)
-        g *= max(range_m - distance, 0.0) * SQRT_E
-        return g
-    sigma = half_width_deg(obstacles, track_width_m, width_margin)
-    height = np.maximum(range_m - obstacles.distance_m, 0.0)
-    height *= SQRT_E
-    centre = obstacles.centre_deg
-    scale = -0.5 / (sigma * sigma)
-    # the Gaussian's largest value on the candidate headings, at the one nearest its centre
-    outside = np.maximum(np.maximum(theta_deg.min() - centre, centre - theta_deg.max()), 0.0)
-    keep = height * np.exp(outside * outside * scale) >= NEGLIGIBLE_REPULSION
-    if not keep.all():
-        if not keep.any():
-            return np.zeros_like(theta_deg)
-        centre, height, scale = centre[keep], height[keep], scale[keep]
-    diff = centre[:, None] - theta_deg
-    diff *= diff
-    diff *= scale[:, None]
-    return np.dot(height, np.exp(diff, out=diff))
+    theta = np.ascontiguousarray(theta_deg, dtype=float)
+    out = np.empty_like(theta)
+    _repulsive_into(theta, obstacles.distance_m, obstacles.sweep_deg, obstacles.centre_deg, float(range_m),
+                    _margin_m(track_width_m, width_margin), out)
+    return out
 
 
 def repulsive_reference(
@@ -141,29 +161,57 @@ class Field:
     global_min_deg: float
 
 
-def _refine(theta: np.ndarray, total: np.ndarray, i: int) -> float:
+@kernel
+def _refine(theta, total, i):
     """Sub-grid position of the minimum at index i by a parabola through its neighbours."""
-    if i <= 0 or i >= len(total) - 1:
-        return float(theta[i])
+    if i <= 0 or i >= total.shape[0] - 1:
+        return theta[i]
     f0, f1, f2 = total[i - 1], total[i], total[i + 1]
     denom = f0 - 2.0 * f1 + f2
     if denom <= 0:
-        return float(theta[i])
+        return theta[i]
     step = theta[1] - theta[0]
-    return float(theta[i] + 0.5 * step * (f0 - f2) / denom)
+    return theta[i] + 0.5 * step * (f0 - f2) / denom
 
 
-def _nearest_local_index(total: np.ndarray, start: int) -> int:
+@kernel
+def _nearest_local_index(total, start):
     """Index reached by walking downhill from ``start`` (ties stop the walk)."""
+    n = total.shape[0]
     left = total[start - 1] if start > 0 else np.inf
-    right = total[start + 1] if start < len(total) - 1 else np.inf
-    if left >= total[start] and right >= total[start]:
-        return start
+    right = total[start + 1] if start < n - 1 else np.inf
+    i = start
     if right < left:
-        rises = np.diff(total[start:]) >= 0
-        return start + (int(np.argmax(rises)) if rises.any() else len(total) - 1 - start)
-    rises = np.diff(total[: start + 1][::-1]) >= 0
-    return start - (int(np.argmax(rises)) if rises.any() else start)
+        while i + 1 < n and total[i + 1] < total[i]:
+            i += 1
+    elif left < total[start]:
+        while i > 0 and total[i - 1] < total[i]:
+            i -= 1
+    return i
+
+
+@kernel
+def _field_kernel(code, theta, target_deg, g_lin, g_par, ln_exp, g_mod, ln_mod,
+                  distance_m, sweep_deg, centre_deg, range_m, margin_m, nearest_local):
+    """Attractive, repulsive and total field, the heading the rule picks and the global minimum."""
+    n = theta.shape[0]
+    att, rep, total = np.empty(n), np.empty(n), np.empty(n)
+    _attractive_into(code, theta, target_deg, g_lin, g_par, ln_exp, g_mod, ln_mod, att)
+    _repulsive_into(theta, distance_m, sweep_deg, centre_deg, range_m, margin_m, rep)
+    best = 0
+    for i in range(n):
+        total[i] = att[i] + rep[i]
+        if total[i] < total[best]:
+            best = i
+    global_min = _refine(theta, total, best)
+    chosen = global_min
+    if nearest_local:
+        start = 0
+        for i in range(n):
+            if abs(theta[i]) < abs(theta[start]):
+                start = i
+        chosen = _refine(theta, total, _nearest_local_index(total, start))
+    return att, rep, total, chosen, global_min
 
 
 def evaluate_field(
@@ -178,17 +226,12 @@ def evaluate_field(
     """Total field (attractive + repulsive) and the heading the selection rule picks.
 
     ``target_deg`` is the direction the attractive field pulls towards, relative
-    to the current heading [deg].
+    to the current heading [deg]. One compiled call (``_field_kernel``).
     """
-    theta = candidate_headings_deg(cfg) if theta_deg is None else theta_deg
-    att = attractive(kind, theta - target_deg, cfg)
-    rep = repulsive(theta, obstacles, range_m, track_width_m, cfg.width_margin)
-    total = att + rep
-    i_global = int(total.argmin())
-    global_min = _refine(theta, total, i_global)
-    if cfg.minimum_rule == MinimumRule.GLOBAL.value:
-        chosen = global_min
-    else:
-        start = int(np.argmin(np.abs(theta)))
-        chosen = _refine(theta, total, _nearest_local_index(total, start))
-    return Field(theta, att, rep, total, chosen, global_min)
+    theta = candidate_headings_deg(cfg) if theta_deg is None else np.ascontiguousarray(theta_deg, dtype=float)
+    code, g_lin, g_par, ln_exp, g_mod, ln_mod = _attractive_args(kind, cfg)
+    att, rep, total, chosen, global_min = _field_kernel(
+        code, theta, float(target_deg), g_lin, g_par, ln_exp, g_mod, ln_mod, obstacles.distance_m,
+        obstacles.sweep_deg, obstacles.centre_deg, float(range_m), _margin_m(track_width_m, cfg.width_margin),
+        cfg.minimum_rule != MinimumRule.GLOBAL.value)
+    return Field(theta, att, rep, total, float(chosen), float(global_min))

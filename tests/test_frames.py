@@ -28,3 +28,26 @@ def test_round_trip_on_arrays():
     back = frames.pose_to_sumo(*frames.sumo_to_pose(x, y, angle, length), length)
     assert np.allclose(back[0], x) and np.allclose(back[1], y)
     assert np.allclose((back[2] - angle + 180) % 360 - 180, 0.0, atol=1e-9)
+
+
+def test_rows_kernel_equals_the_array_functions():
+    rng = np.random.default_rng(2)
+    rows = np.column_stack([rng.uniform(-500, 500, 40), rng.uniform(-500, 500, 40), rng.uniform(0, 360, 40),
+                            rng.uniform(2, 15, 40), rng.uniform(1, 3, 40)])
+    rows[0, 2], rows[1, 2] = 0.0, 270.0  # north, and due west (yaw pi, the edge of (-pi, pi])
+    out = frames.sumo_rows_to_boxes(rows)
+    cx, cy, yaw = frames.sumo_to_pose(rows[:, 0], rows[:, 1], rows[:, 2], rows[:, 3])
+    np.testing.assert_allclose(out[0], cx, rtol=0, atol=1e-9)
+    np.testing.assert_allclose(out[1], cy, rtol=0, atol=1e-9)
+    np.testing.assert_allclose(out[2], yaw, rtol=0, atol=1e-12)
+    assert out[2, 1] == pytest.approx(math.pi)
+    assert np.array_equal(out[3:], rows[:, 3:].T)
+    assert frames.sumo_rows_to_boxes(np.zeros((0, 5))).shape == (5, 0)
+
+
+def test_scalar_pose_to_sumo_equals_the_array_function():
+    for yaw in (-3.0, -math.pi / 2, 0.0, 0.3, math.pi / 2, math.pi, 7.0):
+        fast = frames.pose_to_sumo_scalar(12.5, -3.25, yaw, 4.79)
+        ref = frames.pose_to_sumo(12.5, -3.25, yaw, 4.79)
+        assert fast == pytest.approx(tuple(float(v) for v in ref), abs=1e-12)
+        assert all(isinstance(v, float) for v in fast)

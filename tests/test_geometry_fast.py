@@ -1,4 +1,4 @@
-"""Fast outline gaps (vectorised and scalar) against the corner-edge reference.
+"""Fast outline gaps (vectorised, and the compiled minimum) against the corner-edge reference.
 
 Tolerance: every gap within GAP_TOL_M of ``outline_gaps_reference``, and exactly
 zero where the reference reports an overlap.
@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 from odgpf_sumo.geometry import (
-    SCALAR_GAP_MAX_BOXES, Boxes, min_outline_gap, outline_gaps, outline_gaps_reference, pair_gap,
+    Boxes, min_outline_gap, outline_gaps, outline_gaps_reference, pair_gap,
 )
 
 GAP_TOL_M = 1e-9
@@ -41,25 +41,18 @@ def test_outline_gaps_match_reference_on_random_scenes():
             assert g == pytest.approx(ref[i], abs=GAP_TOL_M)
 
 
-def test_both_paths_of_min_outline_gap_are_exercised_and_agree(monkeypatch):
-    import odgpf_sumo.geometry as geometry
-
-    calls = []
-    monkeypatch.setattr(geometry, "outline_gaps", lambda one, others: calls.append(len(others)) or outline_gaps(one, others))
+def test_min_outline_gap_with_many_candidates_and_with_one_nearest():
     one = Boxes.of(0.0, 0.0, 0.0, 4.79, 2.16)
     # a ring of cars 8 m around the ego: every bounding-circle bound is below the nearest gap,
-    # so more than SCALAR_GAP_MAX_BOXES candidates go to the vectorised path
+    # so all eight are measured exactly
     a = np.linspace(0.0, 2.0 * math.pi, 9)[:-1]
     ring = Boxes.of(8.0 * np.cos(a), 8.0 * np.sin(a), a, np.full(8, 4.79), np.full(8, 2.16))
     assert min_outline_gap(0.0, 0.0, 0.0, 4.79, 2.16, ring) == pytest.approx(outline_gaps_reference(one, ring).min(),
                                                                              abs=GAP_TOL_M)
-    assert calls and calls[-1] > SCALAR_GAP_MAX_BOXES
-    # a row of cars alongside: the nearest is found first and the rest are plain floats
-    calls.clear()
+    # a row of cars alongside, 3.2 m to the left: the gap is 3.2 - 2.16 (side to side)
     n = 7
     row = Boxes.of(np.arange(n) * 5.5 - 15.0, np.full(n, 3.2), np.zeros(n), np.full(n, 4.79), np.full(n, 2.16))
-    assert min_outline_gap(0.0, 0.0, 0.0, 4.79, 2.16, row) == pytest.approx(1.04)  # 3.2 - 2.16
-    assert not calls
+    assert min_outline_gap(0.0, 0.0, 0.0, 4.79, 2.16, row) == pytest.approx(1.04)
 
 
 def test_gaps_worked_by_hand():

@@ -53,8 +53,7 @@ def test_ranges_and_clusters_match_reference_on_random_scenes(fov_deg, res_deg):
                                   cluster_returns_reference(angles, ref, D_MAX, res_deg, gap, full))
 
 
-@pytest.mark.parametrize("scalar_box_limit", [0, 10**6], ids=["vectorised", "scalar"])
-def test_both_interval_paths_match_reference(scalar_box_limit):
+def test_precomputed_beam_table_matches_reference():
     rng = np.random.default_rng(99)
     for fov_deg, res_deg in ((360.0, 0.5), (300.0, 1.0)):
         beams = BeamTable.of(beam_angles_deg(fov_deg, res_deg))
@@ -63,7 +62,7 @@ def test_both_interval_paths_match_reference(scalar_box_limit):
             origin = rng.uniform(-3.0, 3.0, 2)
             heading = float(rng.uniform(-math.pi, math.pi))
             np.testing.assert_allclose(
-                cast_rays_table(origin, heading, beams, boxes, D_MAX, scalar_box_limit=scalar_box_limit),
+                cast_rays_table(origin, heading, beams, boxes, D_MAX),
                 cast_rays_reference(origin, heading, beams.angles_deg, boxes, D_MAX), rtol=0, atol=RANGE_TOL_M)
 
 

@@ -84,5 +84,5 @@ def check_inserted(conn, ids: tuple[str, ...]) -> None:
 
 def move_ego(conn, state: BicycleState, vehicle: VehicleConfig) -> None:
     """Place the ego at ``state`` exactly; SUMO shows it there after the next step."""
-    x, y, angle = frames.pose_to_sumo(state.x_m, state.y_m, state.yaw_rad, vehicle.length_m)
-    conn.vehicle.moveToXY(EGO_ID, "", -1, float(x), float(y), float(angle), KEEP_ROUTE_ANY_POSITION)
+    x, y, angle = frames.pose_to_sumo_scalar(state.x_m, state.y_m, state.yaw_rad, vehicle.length_m)
+    conn.vehicle.moveToXY(EGO_ID, "", -1, x, y, angle, KEEP_ROUTE_ANY_POSITION)

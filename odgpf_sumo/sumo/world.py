@@ -30,7 +30,7 @@ def read_surroundings(conn, ego_id: str) -> tuple[Boxes, tuple[float, float, flo
     Poses are in the controller's convention (box centre, yaw in radians); the
     ego's pose is (x_m, y_m, yaw_rad), or None if SUMO does not report it.
     The others keep the subscription's order. All rows, the ego's last, are
-    converted in one vectorised call.
+    converted in one compiled call (``frames.sumo_rows_to_boxes``).
     """
     tc = conn.constants
     pos, ang, length, width = tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_LENGTH, tc.VAR_WIDTH
@@ -42,10 +42,9 @@ def read_surroundings(conn, ego_id: str) -> tuple[Boxes, tuple[float, float, flo
         rows.append((*ego[pos], ego[ang], ego[length], 0.0))
     if not rows:
         return Boxes.empty(), None
-    data = np.array(rows, dtype=float).reshape(-1, 5).T  # (5, rows): x, y, angle, length, width
-    cx, cy, yaw = frames.sumo_to_pose(data[0], data[1], data[2], data[3])
-    boxes = Boxes(cx[:n], cy[:n], yaw[:n], data[3, :n], data[4, :n])
-    ego_pose = (float(cx[n]), float(cy[n]), float(yaw[n])) if ego else None
+    data = frames.sumo_rows_to_boxes(np.array(rows, dtype=float))
+    boxes = Boxes(data[0, :n], data[1, :n], data[2, :n], data[3, :n], data[4, :n])
+    ego_pose = (float(data[0, n]), float(data[1, n]), float(data[2, n])) if ego else None
     return boxes, ego_pose
 
 
