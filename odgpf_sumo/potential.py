@@ -26,9 +26,49 @@ _KIND_CODE = {AttractiveKind.LINEAR: 0, AttractiveKind.PARABOLA: 1, AttractiveKi
 """The kernels' integer code of each attractive function."""
 
 
+ANCHOR_EVERY = 32
+"""On a uniform grid the exponentials are stepped by multiplication (gamma^(x + d) = gamma^x gamma^d,
+exp(s (u + d)^2) = exp(s u^2) exp(s (2 u d + d^2)), ...) and taken exactly by ``exp`` at every
+ANCHOR_EVERY-th heading, so rounding cannot build up over more than that many steps (a relative
+error below 1e-13; tests/test_potential_fast.py holds it to the literal equations)."""
+
+
 @kernel
-def _attractive_into(code, theta_deg, target_deg, g_lin, g_par, ln_g_exp, g_mod_lin, ln_g_mod_exp, out):
-    """Eqs. 6-9 at |theta - target| into ``out``; gamma^|x| as exp(|x| ln gamma)."""
+def _uniform_step(theta_deg):
+    """The spacing of ``theta_deg`` if it is ascending and uniform to rounding, else 0."""
+    n = theta_deg.shape[0]
+    if n < 2:
+        return 0.0
+    step = theta_deg[1] - theta_deg[0]
+    if not step > 0.0:
+        return 0.0
+    tol = 8.0 * np.finfo(np.float64).eps * max(abs(theta_deg[0]), abs(theta_deg[n - 1]), step)
+    for i in range(1, n - 1):
+        if abs(theta_deg[i + 1] - theta_deg[i] - step) > tol:
+            return 0.0
+    return step
+
+
+@kernel
+def _add_power(theta_deg, target_deg, ln_gamma, step, out):
+    """out += gamma^|theta - target| (Eqs. 8-9), stepped by multiplication where ``step`` > 0."""
+    up, down = math.exp(step * ln_gamma), math.exp(-step * ln_gamma)
+    value = 0.0
+    side = -1
+    for i in range(theta_deg.shape[0]):
+        x = theta_deg[i] - target_deg
+        new_side = 1 if x >= 0.0 else 0
+        if step == 0.0 or i % ANCHOR_EVERY == 0 or new_side != side:
+            value = math.exp(abs(x) * ln_gamma)
+        else:
+            value *= up if new_side == 1 else down
+        side = new_side
+        out[i] += value
+
+
+@kernel
+def _attractive_into(code, theta_deg, target_deg, g_lin, g_par, ln_g_exp, g_mod_lin, ln_g_mod_exp, step, out):
+    """Eqs. 6-9 at |theta - target| into ``out``; gamma^|x| as exp(|x| ln gamma) (``_add_power``)."""
     for i in range(theta_deg.shape[0]):
         a = abs(theta_deg[i] - target_deg)
         if code == 0:
@@ -36,9 +76,13 @@ def _attractive_into(code, theta_deg, target_deg, g_lin, g_par, ln_g_exp, g_mod_
         elif code == 1:
             out[i] = g_par * a * a
         elif code == 2:
-            out[i] = math.exp(a * ln_g_exp)
+            out[i] = 0.0
         else:
-            out[i] = g_mod_lin * a + math.exp(a * ln_g_mod_exp)
+            out[i] = g_mod_lin * a
+    if code == 2:
+        _add_power(theta_deg, target_deg, ln_g_exp, step, out)
+    elif code == 3:
+        _add_power(theta_deg, target_deg, ln_g_mod_exp, step, out)
 
 
 def _attractive_args(kind: AttractiveKind, cfg: FieldConfig) -> tuple:
@@ -53,7 +97,8 @@ def attractive(kind: AttractiveKind, delta_deg: np.ndarray, cfg: FieldConfig) ->
     delta = np.ascontiguousarray(delta_deg, dtype=float)
     out = np.empty_like(delta)
     code, g_lin, g_par, ln_exp, g_mod, ln_mod = _attractive_args(kind, cfg)
-    _attractive_into(code, delta.reshape(-1), 0.0, g_lin, g_par, ln_exp, g_mod, ln_mod, out.reshape(-1))
+    flat = delta.reshape(-1)
+    _attractive_into(code, flat, 0.0, g_lin, g_par, ln_exp, g_mod, ln_mod, _uniform_step(flat), out.reshape(-1))
     return out
 
 
@@ -93,8 +138,10 @@ def _margin_m(track_width_m: float, width_margin: str) -> float:
 
 
 @kernel
-def _repulsive_into(theta_deg, distance_m, sweep_deg, centre_deg, range_m, margin_m, out):
-    """Eq. 12 into ``out``, leaving out terms below NEGLIGIBLE_REPULSION (before their exp)."""
+def _repulsive_into(theta_deg, distance_m, sweep_deg, centre_deg, range_m, margin_m, step, out):
+    """Eq. 12 into ``out``, leaving out terms below NEGLIGIBLE_REPULSION (never computed); each
+    Gaussian stepped by multiplication from its exact value at every ANCHOR_EVERY-th heading
+    where ``step`` > 0 (``theta_deg`` ascending and uniform; see ``_uniform_step``)."""
     out[:] = 0.0
     for k in range(distance_m.shape[0]):
         d = distance_m[k]
@@ -103,13 +150,27 @@ def _repulsive_into(theta_deg, distance_m, sweep_deg, centre_deg, range_m, margi
             continue
         sigma = math.degrees(math.atan(math.tan(math.radians(0.5 * sweep_deg[k])) + margin_m / max(d, 1e-3)))
         scale = -0.5 / (sigma * sigma)
-        floor = math.log(NEGLIGIBLE_REPULSION / height)  # height * exp(e) < NEGLIGIBLE_REPULSION below this e
+        # height * exp(scale u^2) >= NEGLIGIBLE_REPULSION only for |u| <= reach
+        reach = math.sqrt(math.log(NEGLIGIBLE_REPULSION / height) / scale)
         c = centre_deg[k]
-        for i in range(theta_deg.shape[0]):
-            diff = c - theta_deg[i]
-            e = diff * diff * scale
-            if e >= floor:
-                out[i] += height * math.exp(e)
+        if step == 0.0:  # any grid: every heading, exactly
+            for i in range(theta_deg.shape[0]):
+                u = theta_deg[i] - c
+                if abs(u) <= reach:
+                    out[i] += height * math.exp(scale * u * u)
+            continue
+        lo = np.searchsorted(theta_deg, c - reach, side="left")
+        hi = np.searchsorted(theta_deg, c + reach, side="right")
+        g = ratio = growth = 0.0
+        for i in range(lo, hi):
+            if (i - lo) % ANCHOR_EVERY == 0:
+                u = theta_deg[i] - c
+                g = math.exp(scale * u * u)
+                ratio = math.exp(scale * (2.0 * u * step + step * step))  # g(u + step) / g(u)
+                growth = math.exp(2.0 * scale * step * step)  # how that ratio changes per step
+            out[i] += height * g
+            g *= ratio
+            ratio *= growth
 
 
 def repulsive(
@@ -126,7 +187,7 @@ def repulsive(
     theta = np.ascontiguousarray(theta_deg, dtype=float)
     out = np.empty_like(theta)
     _repulsive_into(theta, obstacles.distance_m, obstacles.sweep_deg, obstacles.centre_deg, float(range_m),
-                    _margin_m(track_width_m, width_margin), out)
+                    _margin_m(track_width_m, width_margin), _uniform_step(theta), out)
     return out
 
 
@@ -196,8 +257,9 @@ def _field_kernel(code, theta, target_deg, g_lin, g_par, ln_exp, g_mod, ln_mod,
     """Attractive, repulsive and total field, the heading the rule picks and the global minimum."""
     n = theta.shape[0]
     att, rep, total = np.empty(n), np.empty(n), np.empty(n)
-    _attractive_into(code, theta, target_deg, g_lin, g_par, ln_exp, g_mod, ln_mod, att)
-    _repulsive_into(theta, distance_m, sweep_deg, centre_deg, range_m, margin_m, rep)
+    step = _uniform_step(theta)
+    _attractive_into(code, theta, target_deg, g_lin, g_par, ln_exp, g_mod, ln_mod, step, att)
+    _repulsive_into(theta, distance_m, sweep_deg, centre_deg, range_m, margin_m, step, rep)
     best = 0
     for i in range(n):
         total[i] = att[i] + rep[i]

@@ -83,3 +83,36 @@ def test_chosen_heading_matches_reference_field(rule):
             assert field.global_min_deg == pytest.approx(_refine(theta, total, int(np.argmin(total))),
                                                          abs=HEADING_TOL_DEG)
             np.testing.assert_allclose(field.total, total, rtol=1e-12, atol=REP_ATOL)
+
+
+def test_uneven_and_unordered_grids_take_the_exact_path():
+    # the multiplicative stepping needs a uniform ascending grid; any other grid gets exp at every heading
+    from odgpf_sumo.potential import _uniform_step
+
+    rng = np.random.default_rng(5)
+    uniform = candidate_headings_deg(FieldConfig())
+    assert _uniform_step(uniform) == pytest.approx(0.1)
+    uneven = np.sort(rng.uniform(-60.0, 60.0, 900))
+    shuffled = rng.permutation(uniform)
+    assert _uniform_step(uneven) == 0.0 and _uniform_step(shuffled) == 0.0
+    obs = random_obstacles(rng, 6)
+    for theta in (uneven, shuffled):
+        np.testing.assert_allclose(repulsive(theta, obs, D_MAX, TRACK_M, "full_track"),
+                                   repulsive_reference(theta, obs, D_MAX, TRACK_M, "full_track"), rtol=0, atol=REP_ATOL)
+        for kind in AttractiveKind:
+            np.testing.assert_allclose(attractive(kind, theta - 7.3, FieldConfig()),
+                                       attractive_reference(kind, theta - 7.3, FieldConfig()), rtol=ATT_RTOL)
+
+
+def test_stepped_exponentials_stay_within_tolerance_on_narrow_and_wide_gaussians():
+    theta = candidate_headings_deg(FieldConfig())
+    # sigma from about 1.7 deg (a thin far obstacle) to about 80 deg (a wide near one)
+    obs = Obstacles(np.array([69.9, 0.6, 35.0]), np.array([0.5, 150.0, 10.0]), np.array([-33.3, 12.345, 59.95]))
+    fast = repulsive(theta, obs, D_MAX, TRACK_M, "full_track")
+    np.testing.assert_allclose(fast, repulsive_reference(theta, obs, D_MAX, TRACK_M, "full_track"), rtol=0,
+                               atol=REP_ATOL)
+    wide = FieldConfig(window_deg=180.0, resolution_deg=0.05)  # 7201 headings, 225 anchors
+    theta = candidate_headings_deg(wide)
+    for kind in (AttractiveKind.EXPONENTIAL, AttractiveKind.MODIFIED):
+        np.testing.assert_allclose(attractive(kind, theta - 0.123, wide), attractive_reference(kind, theta - 0.123, wide),
+                                   rtol=ATT_RTOL)
