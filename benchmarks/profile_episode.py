@@ -38,13 +38,17 @@ def main(argv=None) -> int:
     profile = cProfile.Profile()
     steps = 0
     try:
-        for kind in AttractiveKind:
-            conn = session.reset(sumo_args(net_file, config.simulation.step_length_s, config.simulation.seed))
-            state = place_vehicles(conn, placement, config)
-            profile.enable()
-            result = run_episode(conn, placement, kind, config, state)
-            profile.disable()
-            steps += int(result.summary["steps"])
+        for warm_up in (True, False):  # the first, unprofiled pass loads (or compiles) the numba kernels
+            for kind in AttractiveKind:
+                conn = session.reset(sumo_args(net_file, config.simulation.step_length_s, config.simulation.seed))
+                state = place_vehicles(conn, placement, config)
+                if warm_up:
+                    run_episode(conn, placement, kind, config, state)
+                    continue
+                profile.enable()
+                result = run_episode(conn, placement, kind, config, state)
+                profile.disable()
+                steps += int(result.summary["steps"])
     finally:
         session.close()
     stats = pstats.Stats(profile)

@@ -13,7 +13,11 @@ interleaved:
 Both runs step SUMO the same number of times from the same saved state.
 ``ratio`` = cosim / bare; ``controller_us_per_step`` = cosim - bare (everything the
 co-simulation adds, SUMO's share for the ego and the subscription included);
-``python_us_per_step`` is the part spent outside ``simulationStep``. Medians over
+``python_us_per_step`` is the part spent outside ``simulationStep``. A third run,
+replay, drives the ego along the cosim run's recorded poses with only the
+subscription read-out, ``move_ego`` and SUMO's step: ``replay_us_per_step`` is what
+any externally moved ego costs in SUMO and libsumo, and ``own_controller_us_per_step``
+= cosim - replay is what our sensing, planning and recording add on top. Medians over
 the repeats; min and max are given too. Then a pass with per-stage timers, a
 tracemalloc pass, a run-length memory check and the lidar/field scaling tables.
 
@@ -26,6 +30,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import os
 import statistics
 import sys
@@ -46,11 +51,13 @@ from memory_checks import memory_growth, memory_peak  # noqa: E402
 from stage_timing import STAGES, TimedConnection, stage_timers  # noqa: E402
 from sumo_side import sumo_side  # noqa: E402
 
+from odgpf_sumo.bicycle import BicycleState  # noqa: E402
 from odgpf_sumo.config import AttractiveKind, load_config  # noqa: E402
 from odgpf_sumo.episode import place_vehicles, run_episode  # noqa: E402
 from odgpf_sumo.lidar import beam_angles_deg, cast_rays  # noqa: E402
 from odgpf_sumo.metrics import TIMESERIES_COLUMNS  # noqa: E402
 from odgpf_sumo.sumo.launch import SumoSession, sumo_args  # noqa: E402
+from odgpf_sumo.sumo import vehicles, world  # noqa: E402
 from odgpf_sumo.sumo.network import find_network, place_scenario, read_network  # noqa: E402
 
 NETWORK_DIR = ROOT / "networks" / "square_crossroad"
@@ -109,6 +116,26 @@ class Bench:
             conn.simulationStep()
         return (time.perf_counter_ns() - t) / sumo_steps / 1e3
 
+    def replay(self, args: list[str], result) -> float:
+        """Mean time of one SUMO step [us] with the ego driven along ``result``'s recorded poses and
+        nothing else: the subscription read-out, ``move_ego`` and SUMO's step, as ``run_episode``
+        calls them, but no lidar, field, bicycle or recording. What any external ego costs."""
+        conn = self.fresh(args)
+        place_vehicles(conn, self.placement, self.config)
+        ts = result.timeseries
+        cols = TIMESERIES_COLUMNS
+        x, y, heading = (ts[1:, cols.index(c)] for c in ("x_m", "y_m", "heading_deg"))
+        base = self.placement.path.heading_rad
+        speed = self.config.scenario.speed_mps
+        poses = [BicycleState(float(a), float(b), base + math.radians(float(h)), speed) for a, b, h in zip(x, y, heading)]
+        veh = self.config.vehicle
+        t = time.perf_counter_ns()
+        for pose in poses:
+            world.read_surroundings(conn, vehicles.EGO_ID)
+            vehicles.move_ego(conn, pose, veh)
+            conn.simulationStep()
+        return (time.perf_counter_ns() - t) / max(len(poses), 1) / 1e3
+
     def cosim(self, args: list[str], kind: AttractiveKind, config=None, on_step=None):
         """One episode: (mean time per SUMO step [us], time in simulationStep per step [us], steps, result)."""
         config = config or self.config
@@ -126,32 +153,39 @@ def measure_level(bench: Bench, name: str, args: list[str], vehicles: int, repea
     """Interleaved bare/cosim repeats over the four functions; medians per SUMO step."""
     per_rep = []
     n_obstacles, outcomes = [], []
+    bench.cosim(args, AttractiveKind.MODIFIED)  # untimed: loads (or compiles) the numba kernels
     for _ in range(repeats):
-        bare_total = cosim_total = sumo_total = 0.0
+        bare_total = cosim_total = sumo_total = replay_total = 0.0
         steps_total = 0
         for kind in AttractiveKind:
             c_us, s_us, steps, result = bench.cosim(args, kind)
             if steps == 0:
                 continue
             b_us = bench.bare(args, steps)
+            replay_total += bench.replay(args, result) * steps
             bare_total += b_us * steps
             cosim_total += c_us * steps
             sumo_total += s_us * steps
             steps_total += steps
             n_obstacles.append(result.timeseries[:, TIMESERIES_COLUMNS.index("n_obstacles")].mean())
             outcomes.append((kind.value, result.summary["reached_goal"], result.summary["collided"]))
-        per_rep.append((bare_total / steps_total, cosim_total / steps_total, sumo_total / steps_total, steps_total))
+        per_rep.append((bare_total / steps_total, cosim_total / steps_total, sumo_total / steps_total, steps_total,
+                        replay_total / steps_total))
     bare = [r[0] for r in per_rep]
     cosim = [r[1] for r in per_rep]
     ctrl = [r[1] - r[0] for r in per_rep]
     python = [r[1] - r[2] for r in per_rep]
     med_bare, med_cosim = statistics.median(bare), statistics.median(cosim)
+    replay = [r[4] for r in per_rep]
     return {
         "kind": "step_overhead", "level": name, "vehicles": vehicles,
         "bare_us_per_step": round(med_bare, 1), "cosim_us_per_step": round(med_cosim, 1),
         "ratio": round(med_cosim / med_bare, 3), "controller_us_per_step": round(statistics.median(ctrl), 1),
         "python_us_per_step": round(statistics.median(python), 1),
         "sumo_in_cosim_us_per_step": round(statistics.median([r[2] for r in per_rep]), 1),
+        "replay_us_per_step": round(statistics.median(replay), 1),
+        "replay_ratio": round(statistics.median(replay) / med_bare, 3),
+        "own_controller_us_per_step": round(statistics.median([r[1] - r[4] for r in per_rep]), 1),
         "controller_min_max_us": [round(min(ctrl), 1), round(max(ctrl), 1)],
         "bare_min_max_us": [round(min(bare), 1), round(max(bare), 1)],
         "sumo_steps_per_repeat": per_rep[0][3], "repeats": repeats,
@@ -248,11 +282,12 @@ def wait_until_quiet(limit_cores: float, timeout_s: float) -> float:
 
 def print_tables(results: list[dict]) -> None:
     log("\nstep overhead (us per SUMO step, medians)")
-    log(f"{'level':>6} {'vehicles':>8} {'bare':>8} {'cosim':>8} {'ratio':>6} {'controller':>10} {'python':>7} {'clusters':>8}")
+    log(f"{'level':>6} {'vehicles':>8} {'bare':>8} {'replay':>8} {'cosim':>8} {'ratio':>6} {'controller':>10} "
+        f"{'own':>6} {'python':>7} {'clusters':>8}")
     for r in (r for r in results if r["kind"] == "step_overhead"):
-        log(f"{r['level']:>6} {r['vehicles']:>8} {r['bare_us_per_step']:>8.1f} {r['cosim_us_per_step']:>8.1f} "
-            f"{r['ratio']:>6.3f} {r['controller_us_per_step']:>10.1f} {r['python_us_per_step']:>7.1f} "
-            f"{r['clusters_per_step_mean']:>8.2f}")
+        log(f"{r['level']:>6} {r['vehicles']:>8} {r['bare_us_per_step']:>8.1f} {r['replay_us_per_step']:>8.1f} "
+            f"{r['cosim_us_per_step']:>8.1f} {r['ratio']:>6.3f} {r['controller_us_per_step']:>10.1f} "
+            f"{r['own_controller_us_per_step']:>6.1f} {r['python_us_per_step']:>7.1f} {r['clusters_per_step_mean']:>8.2f}")
     stages = [r for r in results if r["kind"] == "stages"]
     if stages:
         log("\nper-stage time (us per SUMO step, with timers)")
