@@ -39,12 +39,10 @@ class TimedConnection:
 
 STAGES = (
     ("read_surroundings", "odgpf_sumo.sumo.world", "read_surroundings"),
-    ("sumo_collisions", "odgpf_sumo.sumo.world", "ego_in_sumo_collision"),
-    ("min_gap", "odgpf_sumo.episode", "min_outline_gap|outline_gaps"),  # the second: code before the speed-up
-    ("lidar_rays", "odgpf_sumo.lidar", "Lidar.ranges"),
-    ("lidar_clusters", "odgpf_sumo.lidar", "Lidar.obstacles"),
     ("target_bearing", "odgpf_sumo.episode", "target_bearing_deg"),
-    ("field_and_minimum", "odgpf_sumo.episode", "evaluate_field"),
+    # one compiled call: outline gap, lidar rays, clustering, field and minimum
+    ("sense_and_plan", "odgpf_sumo.perception", "Perception.step"),
+    ("sumo_collisions", "odgpf_sumo.sumo.world", "ego_in_sumo_collision"),
     ("steering_command", "odgpf_sumo.episode", "command_for"),
     ("bicycle_step", "odgpf_sumo.episode", "step"),
     ("move_ego", "odgpf_sumo.sumo.vehicles", "move_ego"),

@@ -220,16 +220,17 @@ def stage_breakdown(bench: Bench, name: str, args: list[str], passes: int = 2) -
     scans = []
     subscribed = []
 
-    def on_ranges(call_args, ranges):
-        lidar, x, y, yaw, boxes = call_args
-        scans.append((lidar.origin(x, y, yaw), yaw, boxes, ranges))
+    def on_step(call_args, result):
+        perception, x, y, yaw, boxes, _ = call_args
+        lidar = perception.lidar
+        scans.append((lidar.origin(x, y, yaw), yaw, boxes, lidar.ranges(x, y, yaw, boxes)))
 
     def on_read(call_args, result):
         subscribed.append(len(result[0]))
 
     best: dict[str, float] = {}
     for p in range(passes):
-        observe = {"lidar_rays": on_ranges, "read_surroundings": on_read} if p == 0 else {}
+        observe = {"sense_and_plan": on_step, "read_surroundings": on_read} if p == 0 else {}
         total_ns = sumo_ns = steps = 0
         with stage_timers(observe) as totals:
             for kind in AttractiveKind:

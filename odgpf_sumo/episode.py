@@ -10,10 +10,11 @@ import numpy as np
 from .bicycle import BicycleState, lateral_acceleration_mps2, step
 from .config import AttractiveKind, Config
 from .controller import command_for, target_bearing_deg, wrap_deg
-from .geometry import Boxes, min_outline_gap
-from .lidar import Lidar, Obstacles
+from .geometry import Boxes
+from .lidar import Obstacles
 from .metrics import Recorder, RunOutcome, summarize
-from .potential import Field, candidate_headings_deg, evaluate_field
+from .perception import Perception
+from .potential import Field
 from .scenario import Placement
 from .sumo import vehicles, world
 
@@ -69,8 +70,7 @@ def run_episode(conn, placement: Placement, kind: AttractiveKind, config: Config
     ``conn`` holds a simulation in which ``place_vehicles`` has just run.
     """
     veh, scen, dt = config.vehicle, config.scenario, config.simulation.step_length_s
-    lidar = Lidar.from_config(config.lidar)
-    theta = candidate_headings_deg(config.field)
+    perception = Perception.of(kind, config)
     path = placement.path
     max_steps = int(math.ceil(scen.max_time_s / dt)) + 1
     rec = Recorder(max_steps)
@@ -82,23 +82,23 @@ def run_episode(conn, placement: Placement, kind: AttractiveKind, config: Config
         t = round(k * dt, 9)  # no 3.5500000000000003 in the CSV
         vehicle_count += conn.vehicle.getIDCount()
         others, ego_pose = world.read_surroundings(conn, vehicles.EGO_ID)
-        min_gap = min_outline_gap(state.x_m, state.y_m, state.yaw_rad, veh.length_m, veh.width_m, others)
+        target = target_bearing_deg(state, path, config.controller.lookahead_m)
+        min_gap, n_obstacles, chosen = perception.step(state.x_m, state.y_m, state.yaw_rad, others, target)
+        if k == 0:
+            _, initial_obstacles, initial_field = perception.detailed(state.x_m, state.y_m, state.yaw_rad, others,
+                                                                      target)
+            initial_boxes = others
         sumo_collided |= world.ego_in_sumo_collision(conn, vehicles.EGO_ID)
         # our exact outline check decides; SUMO's lane-based check ignores lateral position and reports
         # rear-end "collisions" between side-by-side cars (kept as sumo_reported_collision)
         collided |= min_gap <= 0.0
-        obstacles = lidar.scan(state.x_m, state.y_m, state.yaw_rad, others)
-        target = target_bearing_deg(state, path, config.controller.lookahead_m)
-        field = evaluate_field(kind, obstacles, target, config.field, config.lidar.range_m, veh.track_width_m, theta)
-        if k == 0:
-            initial_field, initial_obstacles, initial_boxes = field, obstacles, others
         s, offset = path.to_path_frame(state.x_m, state.y_m)
         heading = wrap_deg(math.degrees(state.yaw_rad - path.heading_rad))
         sumo_error = math.hypot(ego_pose[0] - state.x_m, ego_pose[1] - state.y_m) if ego_pose else math.nan
         rec.append((
             t, state.x_m, state.y_m, heading, math.degrees(state.yaw_rate_radps), math.degrees(state.steer_rad),
             state.speed_mps, lateral_acceleration_mps2(state.speed_mps, state.yaw_rate_radps),
-            heading + field.chosen_deg, min_gap, len(obstacles), s, offset, sumo_error,
+            heading + chosen, min_gap, n_obstacles, s, offset, sumo_error,
         ))
         if collided:
             break
@@ -107,7 +107,7 @@ def run_episode(conn, placement: Placement, kind: AttractiveKind, config: Config
             break
         if k == max_steps - 1:
             break
-        command = command_for(field.chosen_deg, state, scen.speed_mps, config.controller, veh)
+        command = command_for(chosen, state, scen.speed_mps, config.controller, veh)
         state = step(state, command, veh, dt)
         vehicles.move_ego(conn, state, veh)
         conn.simulationStep()

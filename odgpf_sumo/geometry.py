@@ -192,7 +192,7 @@ def pair_gap(ax: float, ay: float, ayaw: float, ahx: float, ahy: float,
 
 
 @kernel
-def _min_gap_kernel(x, y, yaw, ahx, ahy, xs, ys, yaws, lengths, widths):
+def min_gap_kernel(x, y, yaw, ahx, ahy, xs, ys, yaws, lengths, widths):
     n = xs.shape[0]
     a_radius = math.hypot(ahx, ahy)
     lower = np.empty(n)
@@ -221,5 +221,5 @@ def min_outline_gap(x_m: float, y_m: float, yaw_rad: float, length_m: float, wid
     """
     if len(others) == 0:
         return math.inf
-    return float(_min_gap_kernel(float(x_m), float(y_m), float(yaw_rad), 0.5 * length_m, 0.5 * width_m,
+    return float(min_gap_kernel(float(x_m), float(y_m), float(yaw_rad), 0.5 * length_m, 0.5 * width_m,
                                  others.x_m, others.y_m, others.yaw_rad, others.length_m, others.width_m))

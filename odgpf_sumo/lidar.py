@@ -95,7 +95,7 @@ def _fmax(a: float, b: float) -> float:
 
 
 @kernel
-def _cast_kernel(ox, oy, heading_rad, angles_rad, two_turns_rad, xs, ys, yaws, lengths, widths, range_m, ranges):
+def cast_kernel(ox, oy, heading_rad, angles_rad, two_turns_rad, xs, ys, yaws, lengths, widths, range_m, ranges):
     """``cast_rays_table``'s loop, compiled: ``ranges`` (filled with ``range_m``) is lowered in place."""
     n = angles_rad.shape[0]
     for i in range(xs.shape[0]):
@@ -141,12 +141,12 @@ def cast_rays_table(origin_xy, heading_rad: float, beams: BeamTable, boxes: Boxe
     the sensor is inside that circle); only those beams are intersected with
     it, by the slab method in the box's own frame, with the arithmetic of
     ``lidar_reference.cast_rays_reference`` (which tests every beam against
-    every box). One compiled loop (``_cast_kernel``).
+    every box). One compiled loop (``cast_kernel``).
     """
     ranges = np.empty(beams.angles_rad.shape[0])
     ranges.fill(range_m)
     if len(boxes):
-        _cast_kernel(float(origin_xy[0]), float(origin_xy[1]), float(heading_rad), beams.angles_rad,
+        cast_kernel(float(origin_xy[0]), float(origin_xy[1]), float(heading_rad), beams.angles_rad,
                      beams.two_turns_rad, boxes.x_m, boxes.y_m, boxes.yaw_rad, boxes.length_m, boxes.width_m,
                      float(range_m), ranges)
     return ranges
@@ -175,7 +175,7 @@ class Obstacles:
 
 
 @kernel
-def _cluster_kernel(angles_deg, ranges_m, range_m, resolution_deg, gap_m, full_circle):
+def cluster_kernel(angles_deg, ranges_m, range_m, resolution_deg, gap_m, full_circle):
     """``cluster_returns``'s loop, compiled: (d_k, phi_k, theta_k) arrays."""
     n = ranges_m.shape[0]
     distance = np.empty(n)
@@ -243,7 +243,7 @@ def cluster_returns(
     One compiled pass over the beams; gives what
     ``lidar_reference.cluster_returns_reference`` gives, in the same order.
     """
-    distance, sweep, centre = _cluster_kernel(angles_deg, ranges_m, float(range_m), float(resolution_deg),
+    distance, sweep, centre = cluster_kernel(angles_deg, ranges_m, float(range_m), float(resolution_deg),
                                               float(gap_m), bool(full_circle))
     return Obstacles(distance_m=distance, sweep_deg=sweep, centre_deg=centre)
 

@@ -34,7 +34,7 @@ error below 1e-13; tests/test_potential_fast.py holds it to the literal equation
 
 
 @kernel
-def _uniform_step(theta_deg):
+def uniform_step(theta_deg):
     """The spacing of ``theta_deg`` if it is ascending and uniform to rounding, else 0."""
     n = theta_deg.shape[0]
     if n < 2:
@@ -85,7 +85,8 @@ def _attractive_into(code, theta_deg, target_deg, g_lin, g_par, ln_g_exp, g_mod_
         _add_power(theta_deg, target_deg, ln_g_mod_exp, step, out)
 
 
-def _attractive_args(kind: AttractiveKind, cfg: FieldConfig) -> tuple:
+def attractive_args(kind: AttractiveKind, cfg: FieldConfig) -> tuple:
+    """The kernels' arguments for ``kind``: (code, gamma_l, gamma_p, ln gamma_e, gamma_ml, ln gamma_me)."""
     if kind not in _KIND_CODE:
         raise ValueError(f"unknown attractive function {kind!r}")
     return (_KIND_CODE[kind], cfg.gamma_linear, cfg.gamma_parabola, math.log(cfg.gamma_exponential),
@@ -96,9 +97,9 @@ def attractive(kind: AttractiveKind, delta_deg: np.ndarray, cfg: FieldConfig) ->
     """Attractive potential of Eqs. 6-9 at angles ``delta_deg`` from the target [deg]."""
     delta = np.ascontiguousarray(delta_deg, dtype=float)
     out = np.empty_like(delta)
-    code, g_lin, g_par, ln_exp, g_mod, ln_mod = _attractive_args(kind, cfg)
+    code, g_lin, g_par, ln_exp, g_mod, ln_mod = attractive_args(kind, cfg)
     flat = delta.reshape(-1)
-    _attractive_into(code, flat, 0.0, g_lin, g_par, ln_exp, g_mod, ln_mod, _uniform_step(flat), out.reshape(-1))
+    _attractive_into(code, flat, 0.0, g_lin, g_par, ln_exp, g_mod, ln_mod, uniform_step(flat), out.reshape(-1))
     return out
 
 
@@ -123,7 +124,7 @@ def half_width_deg(obstacles: Obstacles, track_width_m: float, width_margin: str
     sigma_k = atan((d_k tan(phi_k / 2) + margin) / d_k), with margin = T
     ('full_track', which reproduces Table I) or T/2 ('half_track', Fig. 3's words).
     """
-    margin = _margin_m(track_width_m, width_margin)
+    margin = width_margin_m(track_width_m, width_margin)
     d = np.maximum(obstacles.distance_m, 1e-3)
     # (d tan(phi/2) + margin) / d, with the d cancelled
     return np.rad2deg(np.arctan(np.tan(np.deg2rad(0.5 * obstacles.sweep_deg)) + margin / d))
@@ -133,7 +134,8 @@ NEGLIGIBLE_REPULSION = 1e-12
 """A Gaussian term below this at a candidate heading is left out of the sum (it is never computed)."""
 
 
-def _margin_m(track_width_m: float, width_margin: str) -> float:
+def width_margin_m(track_width_m: float, width_margin: str) -> float:
+    """The margin of Eq. 10 [m]: the track width T ('full_track') or T/2 ('half_track')."""
     return track_width_m if width_margin == "full_track" else 0.5 * track_width_m
 
 
@@ -141,7 +143,7 @@ def _margin_m(track_width_m: float, width_margin: str) -> float:
 def _repulsive_into(theta_deg, distance_m, sweep_deg, centre_deg, range_m, margin_m, step, out):
     """Eq. 12 into ``out``, leaving out terms below NEGLIGIBLE_REPULSION (never computed); each
     Gaussian stepped by multiplication from its exact value at every ANCHOR_EVERY-th heading
-    where ``step`` > 0 (``theta_deg`` ascending and uniform; see ``_uniform_step``)."""
+    where ``step`` > 0 (``theta_deg`` ascending and uniform; see ``uniform_step``)."""
     out[:] = 0.0
     for k in range(distance_m.shape[0]):
         d = distance_m[k]
@@ -187,7 +189,7 @@ def repulsive(
     theta = np.ascontiguousarray(theta_deg, dtype=float)
     out = np.empty_like(theta)
     _repulsive_into(theta, obstacles.distance_m, obstacles.sweep_deg, obstacles.centre_deg, float(range_m),
-                    _margin_m(track_width_m, width_margin), _uniform_step(theta), out)
+                    width_margin_m(track_width_m, width_margin), uniform_step(theta), out)
     return out
 
 
@@ -252,12 +254,13 @@ def _nearest_local_index(total, start):
 
 
 @kernel
-def _field_kernel(code, theta, target_deg, g_lin, g_par, ln_exp, g_mod, ln_mod,
+def field_kernel(code, theta, step, target_deg, g_lin, g_par, ln_exp, g_mod, ln_mod,
                   distance_m, sweep_deg, centre_deg, range_m, margin_m, nearest_local):
-    """Attractive, repulsive and total field, the heading the rule picks and the global minimum."""
+    """Attractive, repulsive and total field, the heading the rule picks and the global minimum.
+
+    ``step`` is ``uniform_step(theta)``, worked out once by the caller."""
     n = theta.shape[0]
     att, rep, total = np.empty(n), np.empty(n), np.empty(n)
-    step = _uniform_step(theta)
     _attractive_into(code, theta, target_deg, g_lin, g_par, ln_exp, g_mod, ln_mod, step, att)
     _repulsive_into(theta, distance_m, sweep_deg, centre_deg, range_m, margin_m, step, rep)
     best = 0
@@ -288,12 +291,12 @@ def evaluate_field(
     """Total field (attractive + repulsive) and the heading the selection rule picks.
 
     ``target_deg`` is the direction the attractive field pulls towards, relative
-    to the current heading [deg]. One compiled call (``_field_kernel``).
+    to the current heading [deg]. One compiled call (``field_kernel``).
     """
     theta = candidate_headings_deg(cfg) if theta_deg is None else np.ascontiguousarray(theta_deg, dtype=float)
-    code, g_lin, g_par, ln_exp, g_mod, ln_mod = _attractive_args(kind, cfg)
-    att, rep, total, chosen, global_min = _field_kernel(
-        code, theta, float(target_deg), g_lin, g_par, ln_exp, g_mod, ln_mod, obstacles.distance_m,
-        obstacles.sweep_deg, obstacles.centre_deg, float(range_m), _margin_m(track_width_m, cfg.width_margin),
+    code, g_lin, g_par, ln_exp, g_mod, ln_mod = attractive_args(kind, cfg)
+    att, rep, total, chosen, global_min = field_kernel(
+        code, theta, uniform_step(theta), float(target_deg), g_lin, g_par, ln_exp, g_mod, ln_mod, obstacles.distance_m,
+        obstacles.sweep_deg, obstacles.centre_deg, float(range_m), width_margin_m(track_width_m, cfg.width_margin),
         cfg.minimum_rule != MinimumRule.GLOBAL.value)
     return Field(theta, att, rep, total, float(chosen), float(global_min))

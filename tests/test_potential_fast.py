@@ -87,14 +87,14 @@ def test_chosen_heading_matches_reference_field(rule):
 
 def test_uneven_and_unordered_grids_take_the_exact_path():
     # the multiplicative stepping needs a uniform ascending grid; any other grid gets exp at every heading
-    from odgpf_sumo.potential import _uniform_step
+    from odgpf_sumo.potential import uniform_step
 
     rng = np.random.default_rng(5)
     uniform = candidate_headings_deg(FieldConfig())
-    assert _uniform_step(uniform) == pytest.approx(0.1)
+    assert uniform_step(uniform) == pytest.approx(0.1)
     uneven = np.sort(rng.uniform(-60.0, 60.0, 900))
     shuffled = rng.permutation(uniform)
-    assert _uniform_step(uneven) == 0.0 and _uniform_step(shuffled) == 0.0
+    assert uniform_step(uneven) == 0.0 and uniform_step(shuffled) == 0.0
     obs = random_obstacles(rng, 6)
     for theta in (uneven, shuffled):
         np.testing.assert_allclose(repulsive(theta, obs, D_MAX, TRACK_M, "full_track"),

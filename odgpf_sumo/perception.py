@@ -1,0 +1,95 @@
+"""One compiled call per step: the ego's gap to the others, the lidar scan, its obstacles and the field's choice.
+
+The episode loop needs three numbers a step: the smallest outline gap (for the
+collision check), the number of obstacles and the heading the field picks.
+``Perception.step`` gets them from one kernel that runs the kernels of
+``geometry``, ``lidar`` and ``potential`` one after the other, with no Python
+objects in between (at this size a step's cost is Python's, not the
+arithmetic's). ``Perception.detailed`` returns the full ``Obstacles`` and
+``Field`` through the modules' public functions, which run the same kernels; a
+test holds the two to the same numbers.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .config import AttractiveKind, Config, MinimumRule
+from .geometry import Boxes, min_gap_kernel, min_outline_gap
+from .jit import kernel
+from .lidar import Lidar, Obstacles, cast_kernel, cluster_kernel
+from .potential import Field, attractive_args, candidate_headings_deg, evaluate_field, field_kernel, uniform_step
+from .potential import width_margin_m
+
+
+@kernel
+def _sense_and_plan(x, y, yaw, ahx, ahy, bx, by, byaw, blen, bwid,
+                    ox, oy, angles_deg, angles_rad, two_turns_rad, range_m, resolution_deg, gap_m, full_circle,
+                    code, theta, step, target_deg, g_lin, g_par, ln_exp, g_mod, ln_mod, margin_m, nearest_local):
+    """(smallest outline gap [m], obstacles [-], chosen heading [deg]) for one step."""
+    min_gap = math.inf
+    ranges = np.empty(angles_rad.shape[0])
+    ranges[:] = range_m
+    if bx.shape[0] > 0:
+        min_gap = min_gap_kernel(x, y, yaw, ahx, ahy, bx, by, byaw, blen, bwid)
+        cast_kernel(ox, oy, yaw, angles_rad, two_turns_rad, bx, by, byaw, blen, bwid, range_m, ranges)
+    distance, sweep, centre = cluster_kernel(angles_deg, ranges, range_m, resolution_deg, gap_m, full_circle)
+    chosen = field_kernel(code, theta, step, target_deg, g_lin, g_par, ln_exp, g_mod, ln_mod,
+                          distance, sweep, centre, range_m, margin_m, nearest_local)[3]
+    return min_gap, distance.shape[0], chosen
+
+
+@dataclass(frozen=True)
+class Perception:
+    """The ego's sensing and planning for one attractive function, set up once per run."""
+
+    lidar: Lidar
+    kind: AttractiveKind
+    config: Config
+    theta_deg: np.ndarray
+    """Candidate headings relative to the heading [deg]."""
+    _static: tuple
+    """The kernel's arguments that do not change during a run."""
+
+    @staticmethod
+    def of(kind: AttractiveKind, config: Config) -> "Perception":
+        lidar = Lidar.from_config(config.lidar)
+        theta = candidate_headings_deg(config.field)
+        code, g_lin, g_par, ln_exp, g_mod, ln_mod = attractive_args(kind, config.field)
+        beams = lidar.beams
+        static = (
+            beams.angles_deg, beams.angles_rad, beams.two_turns_rad, float(lidar.range_m), float(lidar.resolution_deg),
+            float(lidar.cluster_gap_m), lidar.fov_deg >= 360.0,
+            code, theta, uniform_step(theta),
+        )
+        field_rest = (g_lin, g_par, ln_exp, g_mod, ln_mod,
+                      width_margin_m(config.vehicle.track_width_m, config.field.width_margin),
+                      config.field.minimum_rule != MinimumRule.GLOBAL.value)
+        return Perception(lidar, kind, config, theta, (static, field_rest))
+
+    def step(self, x_m: float, y_m: float, yaw_rad: float, others: Boxes, target_deg: float) -> tuple[float, int, float]:
+        """(smallest outline gap [m], number of obstacles, chosen heading [deg, relative]) for the ego at (x, y, yaw).
+
+        ``target_deg`` is the attractive field's target direction relative to the heading.
+        """
+        veh = self.config.vehicle
+        ox, oy = self.lidar.origin(x_m, y_m, yaw_rad)
+        static, field_rest = self._static
+        gap, n, chosen = _sense_and_plan(
+            x_m, y_m, yaw_rad, 0.5 * veh.length_m, 0.5 * veh.width_m,
+            others.x_m, others.y_m, others.yaw_rad, others.length_m, others.width_m,
+            ox, oy, *static, target_deg, *field_rest)
+        return float(gap), int(n), float(chosen)
+
+    def detailed(self, x_m: float, y_m: float, yaw_rad: float, others: Boxes,
+                 target_deg: float) -> tuple[float, Obstacles, Field]:
+        """``step``'s numbers in full: (smallest gap [m], the obstacles, the field), from the public functions."""
+        veh = self.config.vehicle
+        gap = min_outline_gap(x_m, y_m, yaw_rad, veh.length_m, veh.width_m, others)
+        obstacles = self.lidar.scan(x_m, y_m, yaw_rad, others)
+        field = evaluate_field(self.kind, obstacles, target_deg, self.config.field, self.lidar.range_m,
+                               veh.track_width_m, self.theta_deg)
+        return gap, obstacles, field
