@@ -7,7 +7,11 @@ numpy is its per-call overhead, not the arithmetic; a compiled loop avoids it.
 
 * ``cache=True``: the machine code is cached beside the module (or in numba's
   user cache), so only the first process after an install pays the compile
-  time (a few seconds for all kernels);
+  time (a few seconds for all kernels). numba checks a cached kernel against
+  its own source file only, not against the files of the kernels it calls, so
+  a kernel that calls kernels of other modules (``composite``) is compiled
+  afresh in every process (about 0.5 s) rather than risk running stale code
+  after an edit to one of them;
 * ``error_model="numpy"``: division by zero gives inf/nan as in numpy (the
   slab test relies on 1/cos(pi/2) being inf), not ZeroDivisionError;
 * no ``fastmath``: IEEE arithmetic, so results are reproducible and match the
@@ -22,3 +26,8 @@ import numba
 def kernel(fn):
     """Compile ``fn`` with the project's numba settings."""
     return numba.njit(cache=True, error_model="numpy", nogil=True)(fn)
+
+
+def composite(fn):
+    """Compile ``fn``, which calls kernels of other modules, without the disk cache (see above)."""
+    return numba.njit(cache=False, error_model="numpy", nogil=True)(fn)

@@ -19,13 +19,13 @@ import numpy as np
 
 from .config import AttractiveKind, Config, MinimumRule
 from .geometry import Boxes, min_gap_kernel, min_outline_gap
-from .jit import kernel
+from .jit import composite
 from .lidar import Lidar, Obstacles, cast_kernel, cluster_kernel
 from .potential import Field, attractive_args, candidate_headings_deg, evaluate_field, field_kernel, uniform_step
 from .potential import width_margin_m
 
 
-@kernel
+@composite
 def _sense_and_plan(x, y, yaw, ahx, ahy, bx, by, byaw, blen, bwid,
                     ox, oy, angles_deg, angles_rad, two_turns_rad, range_m, resolution_deg, gap_m, full_circle,
                     code, theta, step, target_deg, g_lin, g_par, ln_exp, g_mod, ln_mod, margin_m, nearest_local):
