@@ -27,10 +27,12 @@ def main(argv: list[str]) -> int:
     base = {r["level"]: r for r in baseline if r["kind"] == "step_overhead"}
     base_stages = {r["level"]: r for r in baseline if r["kind"] == "stages"}
     over = [r for r in rows if r["kind"] == "step_overhead"]
-    print(table(["level", "vehicles", "bare us/step", "cosim us/step", "ratio", "controller us/step",
-                 "python us/step", "SUMO in cosim us/step", "controller min-max", "clusters/step"],
-                [[r["level"], r["vehicles"], r["bare_us_per_step"], r["cosim_us_per_step"], r["ratio"],
-                  r["controller_us_per_step"], r["python_us_per_step"], r["sumo_in_cosim_us_per_step"],
+    print(table(["level", "vehicles", "bare us/step", "replay us/step", "cosim us/step", "ratio", "replay ratio",
+                 "controller us/step", "own us/step", "python us/step", "SUMO in cosim us/step", "controller min-max",
+                 "clusters/step"],
+                [[r["level"], r["vehicles"], r["bare_us_per_step"], r.get("replay_us_per_step", "-"),
+                  r["cosim_us_per_step"], r["ratio"], r.get("replay_ratio", "-"), r["controller_us_per_step"],
+                  r.get("own_controller_us_per_step", "-"), r["python_us_per_step"], r["sumo_in_cosim_us_per_step"],
                   f"{r['controller_min_max_us'][0]}-{r['controller_min_max_us'][1]}", r["clusters_per_step_mean"]]
                  for r in over]))
     if base:
@@ -49,13 +51,14 @@ def main(argv: list[str]) -> int:
         for key in ("subscribed_vehicles_mean", "boxes_in_lidar_range_mean", "boxes_seen_by_lidar_mean"):
             body.append([key] + [r[key] for r in stages])
         print(table(["stage (us per SUMO step)"] + [r["level"] for r in stages], body))
-    if base_stages and stages:
+    if base_stages and stages:  # the stages of both, by name; "-" where one of them has no such stage
         print()
         levels = [r["level"] for r in stages if r["level"] in base_stages]
         after = {r["level"]: r for r in stages}
-        names = list(stages[0]["us_per_step"])
-        body = [[n] + [f"{base_stages[lv]['us_per_step'][n]} → {after[lv]['us_per_step'][n]}" for lv in levels]
-                for n in names]
+        names = list(base_stages[levels[0]]["us_per_step"]) if levels else []
+        names += [n for n in stages[0]["us_per_step"] if n not in names]
+        body = [[n] + [f"{base_stages[lv]['us_per_step'].get(n, '-')} → {after[lv]['us_per_step'].get(n, '-')}"
+                       for lv in levels] for n in names]
         print(table(["stage, before → after (us per SUMO step)"] + levels, body))
     for kind, cols in (("lidar_vs_boxes", ["boxes", "beams", "fast_rays_us", "fast_scan_us", "reference_scan_us",
                                            "clusters_mean"]),
