@@ -24,8 +24,16 @@ import numba
 
 
 def kernel(fn):
-    """Compile ``fn`` with the project's numba settings."""
-    return numba.njit(cache=True, error_model="numpy", nogil=True)(fn)
+    """Compile ``fn`` with the project's numba settings.
+
+    Where numba finds no writable place for its cache (a read-only install and
+    home directory; ``NUMBA_CACHE_DIR`` names one), it refuses ``cache=True``;
+    the kernel is then compiled in every process instead.
+    """
+    try:
+        return numba.njit(cache=True, error_model="numpy", nogil=True)(fn)
+    except RuntimeError:  # "cannot cache function ...: no locator available"
+        return composite(fn)
 
 
 def composite(fn):
