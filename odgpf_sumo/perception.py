@@ -17,6 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from . import geometry, lidar, potential
 from .config import AttractiveKind, Config, MinimumRule
 from .geometry import Boxes, min_gap_kernel, min_outline_gap
 from .jit import composite
@@ -25,7 +26,7 @@ from .potential import Field, attractive_args, candidate_headings_deg, evaluate_
 from .potential import width_margin_m
 
 
-@composite
+@composite(geometry, lidar, potential)
 def _sense_and_plan(x, y, yaw, ahx, ahy, bx, by, byaw, blen, bwid,
                     ox, oy, angles_deg, angles_rad, two_turns_rad, range_m, resolution_deg, gap_m, full_circle,
                     code, theta, step, target_deg, g_lin, g_par, ln_exp, g_mod, ln_mod, margin_m, nearest_local):
