@@ -258,6 +258,20 @@ def start_box(moves, config: Config) -> Boxes:
                     veh.length_m + tr.clear_ahead_m + tr.clear_behind_m, veh.width_m)
 
 
+def seeded_runs(sims: Sims, scenario: str, setup, seeds: list[int], placement, cfg, state_prefix: str, notes=None):
+    """The controller's four runs on each seed's warmed-up traffic (a generator)."""
+    zone = start_zone(placement, cfg)
+    for seed in seeds:
+        state_file = sims.tmp / f"{state_prefix}_{seed}.xml"
+        warm_up(sims.session, setup, seed, state_file)
+        st = sims.traffic_state(setup, seed, state_file, zone)
+        for kind in AttractiveKind:
+            run = controller_run(scenario, kind, st, placement, cfg, in_traffic=True, zone=zone)
+            run.name = f"s{seed}-{kind.value}"
+            run.notes.update(notes or {})
+            yield run
+
+
 def all_runs(sims: Sims, seeds: list[int], cologne_seeds: list[int], levels: list[int]):
     """Every run, one at a time (a generator: the state files live in the temporary folder)."""
     cfg, pl = sims.config, sims.placement
@@ -267,15 +281,7 @@ def all_runs(sims: Sims, seeds: list[int], cologne_seeds: list[int], levels: lis
     for n in levels:
         cfg_n = replace(cfg, traffic=replace(cfg.traffic, vehicles=n))
         setup_t = traffic_setup(sims.net_file, sims.net, pl, cfg_n, sims.tmp / f"traffic{n}")
-        zone = start_zone(pl, cfg_n)
-        for seed in seeds:
-            state_file = sims.tmp / f"warmup{n}_{seed}.xml"
-            warm_up(sims.session, setup_t, seed, state_file)
-            st = sims.traffic_state(setup_t, seed, state_file, zone)
-            for kind in AttractiveKind:
-                run = controller_run(f"traffic{n}", kind, st, pl, cfg_n, in_traffic=True, zone=zone)
-                run.name = f"s{seed}-{kind.value}"
-                yield run
+        yield from seeded_runs(sims, f"traffic{n}", setup_t, seeds, pl, cfg_n, f"warmup{n}")
     if cologne_seeds:
         from odgpf_sumo.config import TrafficConfig
 
@@ -286,16 +292,8 @@ def all_runs(sims: Sims, seeds: list[int], cologne_seeds: list[int], levels: lis
         cfg_c = replace(base, traffic=TrafficConfig(route_file=str((COLOGNE_DIR / "cologne8.rou.xml").resolve()),
                                                      warmup_s=COLOGNE_WARMUP_S))
         setup_c = traffic_setup(net_file, net, placement, cfg_c, sims.tmp / "cologne")
-        zone = start_zone(placement, cfg_c)
-        for seed in cologne_seeds:
-            state_file = sims.tmp / f"cologne_{seed}.xml"
-            warm_up(sims.session, setup_c, seed, state_file)
-            st = sims.traffic_state(setup_c, seed, state_file, zone)
-            for kind in AttractiveKind:
-                run = controller_run("cologne8", kind, st, placement, cfg_c, in_traffic=True, zone=zone)
-                run.name = f"s{seed}-{kind.value}"
-                run.notes["lane"] = placement.lane_id
-                yield run
+        yield from seeded_runs(sims, "cologne8", setup_c, cologne_seeds, placement, cfg_c, "cologne",
+                               notes={"lane": placement.lane_id})
         wander = cologne_wander(net_file, placement, cfg_c)
         yield Run("adv_cologne_wander", "empty", wander, sims.empty_state(placement, cfg_c, net_file), sims.radius_m)
         seed = cologne_seeds[0]
