@@ -52,37 +52,33 @@ class Perception:
     config: Config
     theta_deg: np.ndarray
     """Candidate headings relative to the heading [deg]."""
-    _static: tuple
-    """The kernel's arguments that do not change during a run."""
+    kernel_args: tuple
+    """``_sense_and_plan``'s arguments that stay the same for the run: (ego half extents, lidar, field)."""
 
     @staticmethod
     def of(kind: AttractiveKind, config: Config) -> "Perception":
         lidar = Lidar.from_config(config.lidar)
         theta = candidate_headings_deg(config.field)
         code, g_lin, g_par, ln_exp, g_mod, ln_mod = attractive_args(kind, config.field)
-        beams = lidar.beams
-        static = (
-            beams.angles_deg, beams.angles_rad, beams.two_turns_rad, float(lidar.range_m), float(lidar.resolution_deg),
-            float(lidar.cluster_gap_m), lidar.fov_deg >= 360.0,
-            code, theta, uniform_step(theta),
-        )
-        field_rest = (g_lin, g_par, ln_exp, g_mod, ln_mod,
-                      width_margin_m(config.vehicle.track_width_m, config.field.width_margin),
-                      config.field.minimum_rule != MinimumRule.GLOBAL.value)
-        return Perception(lidar, kind, config, theta, (static, field_rest))
+        veh, beams = config.vehicle, lidar.beams
+        ego = (0.5 * veh.length_m, 0.5 * veh.width_m)
+        sensor = (beams.angles_deg, beams.angles_rad, beams.two_turns_rad, float(lidar.range_m),
+                  float(lidar.resolution_deg), float(lidar.cluster_gap_m), lidar.fov_deg >= 360.0,
+                  code, theta, uniform_step(theta))
+        field = (g_lin, g_par, ln_exp, g_mod, ln_mod, width_margin_m(veh.track_width_m, config.field.width_margin),
+                 config.field.minimum_rule != MinimumRule.GLOBAL.value)
+        return Perception(lidar, kind, config, theta, (ego, sensor, field))
 
     def step(self, x_m: float, y_m: float, yaw_rad: float, others: Boxes, target_deg: float) -> tuple[float, int, float]:
         """(smallest outline gap [m], number of obstacles, chosen heading [deg, relative]) for the ego at (x, y, yaw).
 
         ``target_deg`` is the attractive field's target direction relative to the heading.
         """
-        veh = self.config.vehicle
+        ego, sensor, field = self.kernel_args
         ox, oy = self.lidar.origin(x_m, y_m, yaw_rad)
-        static, field_rest = self._static
         gap, n, chosen = _sense_and_plan(
-            x_m, y_m, yaw_rad, 0.5 * veh.length_m, 0.5 * veh.width_m,
-            others.x_m, others.y_m, others.yaw_rad, others.length_m, others.width_m,
-            ox, oy, *static, target_deg, *field_rest)
+            x_m, y_m, yaw_rad, *ego, others.x_m, others.y_m, others.yaw_rad, others.length_m, others.width_m,
+            ox, oy, *sensor, target_deg, *field)
         return float(gap), int(n), float(chosen)
 
     def detailed(self, x_m: float, y_m: float, yaw_rad: float, others: Boxes,
