@@ -3,7 +3,7 @@
 A trajectory is the exact list of ``moveToXY`` arguments (front-bumper x, y and
 navigation angle) that an episode issued, one per SUMO step: either captured
 from a real run by ``RecordingConnection`` or made up (``lateral_sweep``,
-``lane_follow``). ``replay`` puts it into a fresh simulation that ``setup``
+``lane_follow`` along ``turn_lanes`` / ``wander_lanes``). ``replay`` puts it into a fresh simulation that ``setup``
 prepares exactly as the run did (load, traffic removed, obstacle, ego added),
 calls ``moveToXY(..., keepRoute=2, matchThreshold)`` and one ``simulationStep``
 per entry, and records after every step what SUMO made of the ego and of every
@@ -223,3 +223,24 @@ def turn_lanes(net, from_lane_id: str, direction: str, to_lane_id: str = "") -> 
         (nxt,) = net.getLane(via).getOutgoing()
         via = nxt.getViaLaneID()
     return ids + [conn.getToLane().getID()]
+
+
+def wander_lanes(net, first_lane_id: str, length_m: float) -> list[str]:
+    """Lanes from ``first_lane_id`` on, through junctions (internal lanes included), for ``length_m``:
+    at each lane a connection onto an edge not visited yet, preferring one that does not lead into a
+    dead end, then single-lane edges (where SUMO has the fewest candidates), then turns, then the lowest id."""
+    ids, seen, total = [first_lane_id], {net.getLane(first_lane_id).getEdge().getID()}, 0.0
+    lane = net.getLane(first_lane_id)
+    while total < length_m:
+        cons = [c for c in lane.getOutgoing() if c.getToLane().getEdge().getID() not in seen
+                and c.getToLane().allows("passenger")]
+        if not cons:
+            break
+        cons.sort(key=lambda c: (not c.getToLane().getOutgoing(), len(c.getToLane().getEdge().getLanes()) > 1,
+                                 c.getDirection() not in "lr", c.getToLane().getID()))
+        chain = turn_lanes(net, lane.getID(), cons[0].getDirection(), cons[0].getToLane().getID())
+        ids.extend(chain[1:])
+        lane = net.getLane(chain[-1])
+        seen.add(lane.getEdge().getID())
+        total += sum(net.getLane(i).getLength() for i in chain[1:])
+    return ids

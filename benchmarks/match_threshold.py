@@ -55,7 +55,7 @@ for p in (str(ROOT), str(Path(__file__).resolve().parent)):
 
 from match_replay import (  # noqa: E402
     SUMO_DEFAULT_THRESHOLD_M, RecordingConnection, first_difference, lane_follow, lateral_sweep,
-    moves_from_poses, replay, turn_lanes,
+    moves_from_poses, replay, turn_lanes, wander_lanes,
 )
 
 from odgpf_sumo import frames  # noqa: E402
@@ -212,27 +212,6 @@ def adversarial_trajectories(sims: Sims) -> dict[str, list]:
         x, y, yaw = lane_follow(net, ids, edge.getLength() - 60.0, 120.0, step_m)
         out[name] = moves_from_poses(x, y, yaw, config.vehicle.length_m)
     return out
-
-
-def wander_lanes(net, first_lane_id: str, length_m: float) -> list[str]:
-    """Lanes from ``first_lane_id`` on, through junctions (internal lanes included), for ``length_m``:
-    at each lane a connection onto an edge not visited yet, preferring one that does not lead into a
-    dead end, then single-lane edges (where SUMO has the fewest candidates), then turns, then the lowest id."""
-    ids, seen, total = [first_lane_id], {net.getLane(first_lane_id).getEdge().getID()}, 0.0
-    lane = net.getLane(first_lane_id)
-    while total < length_m:
-        cons = [c for c in lane.getOutgoing() if c.getToLane().getEdge().getID() not in seen
-                and c.getToLane().allows("passenger")]
-        if not cons:
-            break
-        cons.sort(key=lambda c: (not c.getToLane().getOutgoing(), len(c.getToLane().getEdge().getLanes()) > 1,
-                                 c.getDirection() not in "lr", c.getToLane().getID()))
-        chain = turn_lanes(net, lane.getID(), cons[0].getDirection(), cons[0].getToLane().getID())
-        ids.extend(chain[1:])
-        lane = net.getLane(chain[-1])
-        seen.add(lane.getEdge().getID())
-        total += sum(net.getLane(i).getLength() for i in chain[1:])
-    return ids
 
 
 def cologne_wander(net_file: Path, placement, config: Config) -> list:
