@@ -14,6 +14,7 @@ from dataclasses import replace
 from pathlib import Path
 from typing import Sequence
 
+from .batch import DEFAULT_TASK_TIMEOUT_S
 from .config import MAX_SEED, AttractiveKind, Config, MinimumRule, TrafficConfig, load_config
 from .errors import ConfigError, UserError
 
@@ -73,6 +74,9 @@ def build_parser() -> argparse.ArgumentParser:
     t.add_argument("--workers", type=_positive_int, metavar="W", help="worker processes (default: one per core)")
     t.add_argument("--scheduler", metavar="ADDRESS", help="run the batch on the Dask cluster at ADDRESS instead")
     t.add_argument("--retry-failed", action="store_true", help="run the batch's failed runs again")
+    t.add_argument("--task-timeout", type=_positive_float, metavar="S",
+                   help=f"end a warm-up or run that takes more than S seconds of wall time and record it as failed "
+                        f"(default {DEFAULT_TASK_TIMEOUT_S:g})")
     return p
 
 
@@ -83,6 +87,13 @@ def _non_negative_float(text: str) -> float:
         raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
     if not math.isfinite(value) or value < 0:
         raise argparse.ArgumentTypeError(f"must be a non-negative number: {text}")
+    return value
+
+
+def _positive_float(text: str) -> float:
+    value = _non_negative_float(text)
+    if value == 0:
+        raise argparse.ArgumentTypeError("must be more than 0")
     return value
 
 
@@ -155,7 +166,7 @@ def check_batch_options(args: argparse.Namespace, config: Config) -> None:
     """The batch options' own rules, checked before anything runs."""
     if args.batch is None:
         for flag, value in (("--workers", args.workers), ("--scheduler", args.scheduler),
-                            ("--retry-failed", args.retry_failed or None)):
+                            ("--retry-failed", args.retry_failed or None), ("--task-timeout", args.task_timeout)):
             if value is not None:
                 raise UserError(f"{flag} needs --batch K")
         return

@@ -17,7 +17,7 @@ DEMAND_MARGIN_S = 30.0
 """Random trips keep departing this long after a run's longest possible end [s]."""
 
 FAULT_ENV = "ODGPF_SUMO_FAULT"
-"""Test hook, read when a batch starts: 'MODE:SEED:FUNCTION' (MODE raise or exit) makes that run fail."""
+"""Test hook, read when a batch starts: 'MODE:SEED:FUNCTION' (MODE raise, exit or hang) makes that run fail."""
 
 
 def build_demand(net_file: Path, net, config: Config, cache_dir: Path) -> Demand:
@@ -46,7 +46,7 @@ def fault_from_env():
         mode, seed, function = text.split(":")
         return Fault(int(seed), function, mode)
     except ValueError:
-        raise UserError(f"{FAULT_ENV} must be MODE:SEED:FUNCTION with MODE raise or exit, got {text!r}") from None
+        raise UserError(f"{FAULT_ENV} must be MODE:SEED:FUNCTION with MODE raise, exit or hang, got {text!r}") from None
 
 
 def _command(args: argparse.Namespace, kinds: list[AttractiveKind], config: Config) -> str:
@@ -58,6 +58,7 @@ def _command(args: argparse.Namespace, kinds: list[AttractiveKind], config: Conf
 
 def run_batch_command(args: argparse.Namespace, net_file: Path, net, placement: Placement, config: Config,
                       kinds: list[AttractiveKind], out_dir: Path) -> int:
+    from .batch import DEFAULT_TASK_TIMEOUT_S
     from .batch.orchestrate import BatchRequest, run_batch
     from .batch.tasks import BatchSpec
 
@@ -70,7 +71,7 @@ def run_batch_command(args: argparse.Namespace, net_file: Path, net, placement: 
               f"Repeat with: python run_scenario.py {args.network} --config <this file> --batch {count} "
               f"--seed {first} --functions {','.join(k.value for k in kinds)}")
     request = BatchRequest(
-        spec=BatchSpec(setup, fault), functions=tuple(k.value for k in kinds), first_seed=first, count=count,
+        spec=BatchSpec(setup, fault, args.task_timeout or DEFAULT_TASK_TIMEOUT_S), functions=tuple(k.value for k in kinds), first_seed=first, count=count,
         out_dir=out_dir, workers=args.workers or os.cpu_count() or 1, scheduler=args.scheduler,
         retry_failed=args.retry_failed, figures=not args.no_figures, header=header,
     )

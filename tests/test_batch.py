@@ -70,13 +70,14 @@ def test_a_batch_row_is_the_single_run_of_its_seed(reference_batch, tmp_path):
         assert {k: row[k] for k in single if k != "function"} == {k: v for k, v in single.items() if k != "function"}
 
 
-@pytest.mark.parametrize("mode, seed, function, error", [
-    ("exit", 1, "parabola", "worker process died (exit status 17)"),
-    ("raise", 2, "linear", "RuntimeError: fault injected into seed 2, linear"),
+@pytest.mark.parametrize("mode, seed, function, extra, error", [
+    ("exit", 1, "parabola", (), "worker process died (exit status 17)"),
+    ("raise", 2, "linear", (), "RuntimeError: fault injected into seed 2, linear"),
+    ("hang", 0, "parabola", ("--task-timeout", "8"), "worker process ended: no result within 8 s"),
 ])
-def test_a_failing_run_is_recorded_and_the_rest_finish(reference_batch, tmp_path, mode, seed, function, error):
+def test_a_failing_run_is_recorded_and_the_rest_finish(reference_batch, tmp_path, mode, seed, function, extra, error):
     out = tmp_path / "faulty"
-    process = _cli(out, "--workers", "2", env={"ODGPF_SUMO_FAULT": f"{mode}:{seed}:{function}"})
+    process = _cli(out, "--workers", "2", *extra, env={"ODGPF_SUMO_FAULT": f"{mode}:{seed}:{function}"})
     assert process.wait(timeout=120) == 0, process.communicate()
     reference = {r["run_id"]: r for r in _rows(reference_batch / "runs.csv")}
     rows = _rows(out / "runs.csv")

@@ -56,3 +56,4 @@ def test_journal_of_another_configuration_is_refused_without_writing(tmp_path):
     with pytest.raises(UserError, match="different configuration"):
         Journal(tmp_path, "xyz").check()
     assert sorted(p.name for p in (tmp_path / "journal").iterdir()) == before
+

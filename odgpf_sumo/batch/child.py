@@ -24,6 +24,7 @@ from pathlib import Path
 import odgpf_sumo
 
 WORKER_DIED = "worker process died"
+WORKER_TIMED_OUT = "worker process ended: no result within"
 
 
 class ChildDied(Exception):
@@ -61,8 +62,11 @@ class SimulationChild:
         except (BrokenPipeError, OSError):
             pass  # the child is gone: receive() reports it
 
-    def receive(self) -> object:
-        """The result of the task sent last; raises ChildDied if the child ended instead."""
+    def receive(self, timeout_s: float | None = None) -> object:
+        """The result of the task sent last; raises ChildDied if the child ended instead, or if no
+        result came within ``timeout_s`` (the child is then killed)."""
+        if timeout_s is not None and not self.conn.poll(timeout_s):
+            self.kill_for_timeout(timeout_s)
         try:
             return self.conn.recv()
         except (EOFError, OSError):
@@ -70,9 +74,16 @@ class SimulationChild:
             self.close()
             raise ChildDied(f"{WORKER_DIED} ({_how(code)})") from None
 
-    def call(self, task: tuple) -> object:
+    def call(self, task: tuple, timeout_s: float | None = None) -> object:
         self.send(task)
-        return self.receive()
+        return self.receive(timeout_s)
+
+    def kill_for_timeout(self, timeout_s: float) -> None:
+        """End a child that is stuck in its task; raises ChildDied saying so."""
+        self.process.kill()
+        self.process.wait()
+        self.close()
+        raise ChildDied(f"{WORKER_TIMED_OUT} {timeout_s:g} s")
 
     def alive(self) -> bool:
         return self.process.poll() is None

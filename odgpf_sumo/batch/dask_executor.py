@@ -35,12 +35,12 @@ class _SimulationHost:
         self.lock = threading.Lock()
         self.child: SimulationChild | None = None
 
-    def call(self, task: tuple) -> object:
+    def call(self, task: tuple, timeout_s: float) -> object:
         with self.lock:
             if self.child is None or not self.child.alive():
                 self.child = SimulationChild()
             try:
-                return self.child.call(task)
+                return self.child.call(task, timeout_s)
             except ChildDied:
                 self.child = None
                 raise
@@ -52,7 +52,7 @@ _HOST = _SimulationHost()
 
 def dask_warm_up(spec: BatchSpec, seed: int) -> WarmUp:
     try:
-        return _HOST.call(("warmup", spec, seed))
+        return _HOST.call(("warmup", spec, seed), spec.task_timeout_s)
     except ChildDied as exc:
         return WarmUp(seed, error=f"{exc} during the warm-up")
 
@@ -61,7 +61,7 @@ def dask_run(spec: BatchSpec, seed: int, function: str, warm: WarmUp) -> Row:
     if warm.error:
         return failed_row(spec, seed, function, warm.error)
     try:
-        return _HOST.call(("run", spec, seed, function, warm))
+        return _HOST.call(("run", spec, seed, function, warm), spec.task_timeout_s)
     except ChildDied as exc:
         return failed_row(spec, seed, function, str(exc))
 

@@ -7,11 +7,14 @@ worker died: its task is recorded as failed, a new worker takes its place and
 the batch goes on.
 
 Scheduling: a worker that comes free takes a run whose warm-up is done if
-there is one, else the next seed's warm-up; saved states do not pile up.
+there is one, else the next seed's warm-up; saved states do not pile up. A
+worker that holds one task for longer than ``spec.task_timeout_s`` is killed and
+the task recorded as failed, as if it had died.
 """
 
 from __future__ import annotations
 
+import time
 from collections import deque
 from dataclasses import dataclass, field
 from multiprocessing.connection import wait
@@ -52,6 +55,7 @@ def run_local(spec: BatchSpec, functions: dict[int, list[str]], workers: int, on
     n = max(1, min(workers, sum(len(f) for f in plan.functions.values())))
     pool: list[SimulationChild] = []
     held: dict[int, tuple] = {}  # worker index -> its task
+    deadline: dict[int, float] = {}  # worker index -> when its task times out (time.monotonic)
 
     def finish(task: tuple, result: object) -> None:
         if task[0] == "warmup":
@@ -80,15 +84,20 @@ def run_local(spec: BatchSpec, functions: dict[int, list[str]], workers: int, on
                     task = plan.next_task(spec)
                     if task is not None:
                         held[i] = task
+                        deadline[i] = time.monotonic() + spec.task_timeout_s
                         worker.send(task)
             if not held:
                 break
-            ready = wait([pool[i].conn for i in held])
+            ready = wait([pool[i].conn for i in held], timeout=max(0.0, min(deadline[i] for i in held)
+                                                                   - time.monotonic()))
+            now = time.monotonic()
             for i in list(held):
-                if pool[i].conn not in ready:
+                if pool[i].conn not in ready and now < deadline[i]:
                     continue
                 task = held.pop(i)
                 try:
+                    if pool[i].conn not in ready:
+                        pool[i].kill_for_timeout(spec.task_timeout_s)
                     result = pool[i].receive()
                 except ChildDied as exc:
                     died(task, str(exc))

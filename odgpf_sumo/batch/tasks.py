@@ -16,6 +16,7 @@ from __future__ import annotations
 import os
 import tempfile
 import threading
+import time
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -24,10 +25,12 @@ import numpy as np
 from ..config import AttractiveKind
 from ..in_traffic import TrafficRun, TrafficSetup, run_from_state, warm_up
 from ..sumo.launch import SumoSession
+from . import DEFAULT_TASK_TIMEOUT_S
 from .io import METRIC_COLUMNS, STATUS_FAILED, STATUS_OK, run_id
 
 FAULT_EXIT_STATUS = 17
 """Exit status of a worker that a Fault of mode 'exit' kills."""
+FAULT_MODES = ("raise", "exit", "hang")
 
 
 @dataclass(frozen=True)
@@ -35,7 +38,8 @@ class Fault:
     """Test hook: make the run of (``seed``, ``function``) fail on purpose.
 
     mode 'raise' raises inside the run; mode 'exit' ends the worker process at
-    once (``os._exit``), as a crash of SUMO would.
+    once (``os._exit``), as a crash of SUMO would; mode 'hang' never returns,
+    as a simulation stuck inside SUMO would (the task timeout ends it).
     """
 
     seed: int
@@ -43,8 +47,8 @@ class Fault:
     mode: str
 
     def __post_init__(self) -> None:
-        if self.mode not in ("raise", "exit"):
-            raise ValueError(f"fault mode must be 'raise' or 'exit', got {self.mode!r}")
+        if self.mode not in FAULT_MODES:
+            raise ValueError(f"fault mode must be one of {', '.join(FAULT_MODES)}, got {self.mode!r}")
 
 
 @dataclass(frozen=True)
@@ -53,6 +57,8 @@ class BatchSpec:
 
     setup: TrafficSetup
     fault: Fault | None = None
+    task_timeout_s: float = DEFAULT_TASK_TIMEOUT_S
+    """Wall time a worker may spend on one warm-up or run before it is ended [s]."""
 
 
 @dataclass(frozen=True)
@@ -138,6 +144,9 @@ def _inject(fault: Fault | None, seed: int, function: str) -> None:
         return
     if fault.mode == "exit":
         os._exit(FAULT_EXIT_STATUS)
+    if fault.mode == "hang":
+        while True:
+            time.sleep(3600.0)
     raise RuntimeError(f"fault injected into seed {seed}, {function}")
 
 
