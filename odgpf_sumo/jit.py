@@ -26,12 +26,12 @@ kernels are then compiled in every process instead.
 from __future__ import annotations
 
 import hashlib
-import os
-import tempfile
 from pathlib import Path
 from types import ModuleType
 
 import numba
+
+from .atomic import atomic_write_text
 
 _OPTIONS = {"error_model": "numpy", "nogil": True}
 
@@ -76,11 +76,7 @@ def composite(*depends_on: ModuleType):
             stamp = Path(cache.cache_path) / f"{fn.__module__}.{fn.__qualname__}.sources"
             if not stamp.exists() or stamp.read_text() != digest:
                 cache.flush()
-                stamp.parent.mkdir(parents=True, exist_ok=True)
-                fd, tmp = tempfile.mkstemp(dir=stamp.parent, prefix=stamp.name, suffix=".tmp")
-                with os.fdopen(fd, "w") as f:
-                    f.write(digest)
-                os.replace(tmp, stamp)
+                atomic_write_text(stamp, digest)
             return dispatcher
         except (RuntimeError, AttributeError, OSError):
             return uncached(fn)

@@ -18,7 +18,7 @@ import numpy as np
 import pandas as pd
 
 from .config import load_config
-from .report import atomic_write_text
+from .atomic import atomic_write_text
 
 REFERENCE = Path(__file__).resolve().parents[1] / "docs" / "paper_reference.toml"
 BEGIN, END = "<!-- BEGIN GENERATED: python -m odgpf_sumo.paper_comparison -->", "<!-- END GENERATED -->"

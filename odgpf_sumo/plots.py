@@ -14,7 +14,7 @@ from .episode import EpisodeResult
 from .geometry import Boxes, box_corners
 from .metrics import TIMESERIES_COLUMNS
 from .path import StraightPath
-from .report import atomic_write_bytes
+from .atomic import atomic_write_bytes
 
 COLORS = {"linear": "tab:blue", "parabola": "tab:orange", "exponential": "tab:green", "modified": "tab:red"}
 LABELS = {"linear": "linear", "parabola": "parabola", "exponential": "exponential", "modified": "linear + exponential"}

@@ -19,7 +19,8 @@ import pandas as pd
 
 from .config import AttractiveKind, Config, load_config
 from .paper_comparison import REFERENCE
-from .report import atomic_write_text, frame_to_csv
+from .atomic import atomic_write_text
+from .report import frame_to_csv
 from .runner import run_functions
 from .sumo.launch import SumoSession
 from .sumo.network import find_network, place_scenario, read_network

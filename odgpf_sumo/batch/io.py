@@ -18,7 +18,7 @@ from typing import Iterable, Mapping
 
 from ..errors import UserError
 from ..metrics import SUMMARY_COLUMNS
-from ..report import atomic_write_text
+from ..atomic import atomic_write_text
 
 STATUS_OK = "ok"
 STATUS_FAILED = "failed"

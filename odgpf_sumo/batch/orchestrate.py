@@ -17,7 +17,8 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 
 from ..config import Config, config_to_toml
-from ..report import atomic_write_text, frame_to_csv
+from ..atomic import atomic_write_text
+from ..report import frame_to_csv
 from ..sumo.traffic import GENERATOR_VERSION
 from .compare import comparison_frame
 from .io import STATUS_FAILED, Journal, RunsTable

@@ -174,7 +174,7 @@ def earliest_departure_s(route_file: Path) -> float:
 
 def random_trips(demand: Demand, seed: int) -> Path:
     """The trip file of ``seed``'s random traffic, generated and cached on first use."""
-    from ..report import atomic_write_bytes
+    from ..atomic import atomic_write_bytes
 
     key = _key(GENERATOR_VERSION, _file_digest(demand.net_file), demand.vehicles, demand.period_s,
                demand.begin_s, demand.end_s, demand.min_distance_m, TRIP_ATTRIBUTES)
