@@ -1,8 +1,9 @@
 """Oriented boxes in the plane: corners, exact overlap and outline-to-outline gaps.
 
 A box is its centre (x, y) [m], yaw [rad, counter-clockwise from +x], length and
-width [m]. Functions take arrays of boxes, shape (n,), and work without Python
-loops over boxes.
+width [m]. Functions take arrays of boxes, shape (n,): the corners and overlap in
+numpy, the gaps in compiled loops (``pair_gap`` per pair), checked against the
+numpy ``outline_gaps_reference``.
 """
 
 from __future__ import annotations
@@ -109,55 +110,6 @@ def outline_gaps_reference(one: Boxes, others: Boxes) -> np.ndarray:
     return np.where(boxes_overlap(one, others), 0.0, gaps)
 
 
-_SX = np.array([1.0, -1.0, -1.0, 1.0])
-_SY = np.array([1.0, 1.0, -1.0, -1.0])
-
-
-def _corner_to_box_distance(cu, cv, ex_u, ex_v, ey_u, ey_v, hx, hy) -> np.ndarray:
-    """Smallest distance from the 4 corners cu,cv + (+-ex) + (+-ey) to the axis-aligned box |u|<=hx, |v|<=hy [m].
-
-    Inputs have shape (n,) (corners) or broadcast against them (box half extents); output (n,).
-    """
-    u = cu[:, None] + ex_u[:, None] * _SX + ey_u[:, None] * _SY
-    v = cv[:, None] + ex_v[:, None] * _SX + ey_v[:, None] * _SY
-    du = np.maximum(np.abs(u) - hx, 0.0)
-    dv = np.maximum(np.abs(v) - hy, 0.0)
-    return np.hypot(du, dv).min(axis=1)
-
-
-def outline_gaps(one: Boxes, others: Boxes) -> np.ndarray:
-    """Smallest outline-to-outline distance from box ``one`` to each of ``others`` [m].
-
-    Zero where the boxes overlap (touching counts). Shape (n,).
-
-    Each box is expressed in the other's frame once: overlap is the separating-axis
-    test on the two boxes' four axes, and the gap of two disjoint rectangles is the
-    smallest distance from a corner of one to the other (a convex-polygon distance
-    is always reached at a vertex).
-    """
-    if len(others) == 0:
-        return np.zeros(0)
-    ax, ay, ayaw = float(one.x_m[0]), float(one.y_m[0]), float(one.yaw_rad[0])
-    ahx, ahy = 0.5 * float(one.length_m[0]), 0.5 * float(one.width_m[0])
-    ac, as_ = np.cos(ayaw), np.sin(ayaw)
-    dx, dy = others.x_m - ax, others.y_m - ay
-    cu, cv = ac * dx + as_ * dy, -as_ * dx + ac * dy  # centre of each other box in one's frame
-    phi = others.yaw_rad - ayaw
-    c, s = np.cos(phi), np.sin(phi)
-    bhx, bhy = 0.5 * others.length_m, 0.5 * others.width_m
-    ac_, as_abs = np.abs(c), np.abs(s)
-    # separating axes: one's two axes, then the other box's two axes
-    sep = np.abs(cu) > ahx + bhx * ac_ + bhy * as_abs
-    sep |= np.abs(cv) > ahy + bhx * as_abs + bhy * ac_
-    du, dv = -(c * cu + s * cv), -(-s * cu + c * cv)  # one's centre in each other box's frame
-    sep |= np.abs(du) > bhx + ahx * ac_ + ahy * as_abs
-    sep |= np.abs(dv) > bhy + ahx * as_abs + ahy * ac_
-    # corners of the others in one's frame, corners of one in the others' frames
-    d_b_in_a = _corner_to_box_distance(cu, cv, bhx * c, bhx * s, -bhy * s, bhy * c, ahx, ahy)
-    d_a_in_b = _corner_to_box_distance(du, dv, ahx * c, -ahx * s, ahy * s, ahy * c, bhx[:, None], bhy[:, None])
-    return np.where(sep, np.minimum(d_b_in_a, d_a_in_b), 0.0)
-
-
 @kernel
 def _corners_to_box(cu: float, cv: float, exu: float, exv: float, eyu: float, eyv: float, hx: float, hy: float) -> float:
     """Smallest distance from the corners (cu, cv) +- (exu, exv) +- (eyu, eyv) to the box |u|<=hx, |v|<=hy [m]."""
@@ -189,6 +141,31 @@ def pair_gap(ax: float, ay: float, ayaw: float, ahx: float, ahy: float,
         return 0.0  # no separating axis: the boxes overlap or touch
     return min(_corners_to_box(cu, cv, bhx * c, bhx * s, -bhy * s, bhy * c, ahx, ahy),
                _corners_to_box(du, dv, ahx * c, -ahx * s, ahy * s, ahy * c, bhx, bhy))
+
+
+@kernel
+def _gaps_kernel(x, y, yaw, ahx, ahy, xs, ys, yaws, lengths, widths):
+    out = np.empty(xs.shape[0])
+    for i in range(xs.shape[0]):
+        out[i] = pair_gap(x, y, yaw, ahx, ahy, xs[i], ys[i], yaws[i], 0.5 * lengths[i], 0.5 * widths[i])
+    return out
+
+
+def outline_gaps(one: Boxes, others: Boxes) -> np.ndarray:
+    """Smallest outline-to-outline distance from box ``one`` to each of ``others`` [m].
+
+    Zero where the boxes overlap (touching counts). Shape (n,).
+
+    Each box is expressed in the other's frame once: overlap is the separating-axis
+    test on the two boxes' four axes, and the gap of two disjoint rectangles is the
+    smallest distance from a corner of one to the other (a convex-polygon distance
+    is always reached at a vertex).
+    """
+    if len(others) == 0:
+        return np.zeros(0)
+    return _gaps_kernel(float(one.x_m[0]), float(one.y_m[0]), float(one.yaw_rad[0]), 0.5 * float(one.length_m[0]),
+                        0.5 * float(one.width_m[0]), others.x_m, others.y_m, others.yaw_rad, others.length_m,
+                        others.width_m)
 
 
 @kernel

@@ -1,4 +1,4 @@
-"""Fast outline gaps (vectorised, and the compiled minimum) against the corner-edge reference.
+"""The compiled outline gaps (per box, and the minimum) against the corner-edge reference.
 
 Tolerance: every gap within GAP_TOL_M of ``outline_gaps_reference``, and exactly
 zero where the reference reports an overlap.
