@@ -3,7 +3,7 @@
 
 import sys
 
-from odgpf_sumo.cli import main
+from odgpf_sumo.cli.main import main
 
 if __name__ == "__main__":
     sys.exit(main())

@@ -32,7 +32,7 @@ sys.path.insert(0, str(ROOT))
 
 from odgpf_sumo.batch.orchestrate import BatchRequest, run_batch  # noqa: E402
 from odgpf_sumo.batch.tasks import BatchSpec  # noqa: E402
-from odgpf_sumo.cli_batch import traffic_setup  # noqa: E402
+from odgpf_sumo.cli.batch import traffic_setup  # noqa: E402
 from odgpf_sumo.config import AttractiveKind, load_config  # noqa: E402
 from odgpf_sumo.sumo.network import find_network, place_scenario, read_network  # noqa: E402
 from dataclasses import replace  # noqa: E402

@@ -25,10 +25,10 @@ if str(ROOT) not in sys.path:
     sys.path.insert(0, str(ROOT))
 
 from odgpf_sumo.config import AttractiveKind, FieldConfig, LidarConfig  # noqa: E402
-from odgpf_sumo.geometry import Boxes  # noqa: E402
-from odgpf_sumo.lidar import Lidar, Obstacles  # noqa: E402
-from odgpf_sumo.lidar_reference import cast_rays_reference, cluster_returns_reference  # noqa: E402
-from odgpf_sumo.potential import (  # noqa: E402
+from odgpf_sumo.core.geometry import Boxes  # noqa: E402
+from odgpf_sumo.core.lidar import Lidar, Obstacles  # noqa: E402
+from odgpf_sumo.core.reference import cast_rays_reference, cluster_returns_reference  # noqa: E402
+from odgpf_sumo.core.potential import (  # noqa: E402
     attractive_reference, candidate_headings_deg, evaluate_field, repulsive_reference,
 )
 

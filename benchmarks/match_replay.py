@@ -22,7 +22,7 @@ from typing import Callable, Sequence
 
 import numpy as np
 
-from odgpf_sumo import frames
+from odgpf_sumo.sumo import frames
 from odgpf_sumo.sumo import vehicles, world
 from odgpf_sumo.sumo.launch import KEEP_ROUTE_ANY_POSITION
 

@@ -59,12 +59,12 @@ from match_replay import (  # noqa: E402
 )
 
 from odgpf_sumo import frames  # noqa: E402
-from odgpf_sumo.cli_batch import traffic_setup  # noqa: E402
+from odgpf_sumo.cli.batch import traffic_setup  # noqa: E402
 from odgpf_sumo.config import AttractiveKind, Config, load_config  # noqa: E402
-from odgpf_sumo.episode import CONTEXT_MARGIN_M, place_ego, place_vehicles, run_episode  # noqa: E402
-from odgpf_sumo.geometry import Boxes  # noqa: E402
-from odgpf_sumo.in_traffic import start_zone, warm_up  # noqa: E402
-from odgpf_sumo.metrics import TIMESERIES_COLUMNS  # noqa: E402
+from odgpf_sumo.sim.episode import CONTEXT_MARGIN_M, place_ego, place_vehicles, run_episode  # noqa: E402
+from odgpf_sumo.core.geometry import Boxes  # noqa: E402
+from odgpf_sumo.sim.traffic import start_zone, warm_up  # noqa: E402
+from odgpf_sumo.sim.metrics import TIMESERIES_COLUMNS  # noqa: E402
 from odgpf_sumo.sumo import vehicles  # noqa: E402
 from odgpf_sumo.sumo.launch import SumoSession, sumo_args  # noqa: E402
 from odgpf_sumo.sumo.network import find_network, place_scenario, read_network  # noqa: E402

@@ -12,7 +12,7 @@ from dataclasses import replace
 import numpy as np
 
 from odgpf_sumo.config import AttractiveKind
-from odgpf_sumo.metrics import TIMESERIES_COLUMNS
+from odgpf_sumo.sim.metrics import TIMESERIES_COLUMNS
 
 
 def _rss_kib() -> dict[str, int]:

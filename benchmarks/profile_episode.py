@@ -20,7 +20,7 @@ if str(ROOT) not in sys.path:
     sys.path.insert(0, str(ROOT))
 
 from odgpf_sumo.config import AttractiveKind, load_config  # noqa: E402
-from odgpf_sumo.episode import place_vehicles, run_episode  # noqa: E402
+from odgpf_sumo.sim.episode import place_vehicles, run_episode  # noqa: E402
 from odgpf_sumo.sumo.launch import SumoSession, sumo_args  # noqa: E402
 from odgpf_sumo.sumo.network import find_network, place_scenario, read_network  # noqa: E402
 

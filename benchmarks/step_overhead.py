@@ -51,11 +51,11 @@ from memory_checks import memory_growth, memory_peak  # noqa: E402
 from stage_timing import STAGES, TimedConnection, stage_timers  # noqa: E402
 from sumo_side import sumo_side  # noqa: E402
 
-from odgpf_sumo.bicycle import BicycleState  # noqa: E402
+from odgpf_sumo.core.bicycle import BicycleState  # noqa: E402
 from odgpf_sumo.config import AttractiveKind, load_config  # noqa: E402
-from odgpf_sumo.episode import place_vehicles, run_episode  # noqa: E402
-from odgpf_sumo.lidar import beam_angles_deg, cast_rays  # noqa: E402
-from odgpf_sumo.metrics import TIMESERIES_COLUMNS  # noqa: E402
+from odgpf_sumo.sim.episode import place_vehicles, run_episode  # noqa: E402
+from odgpf_sumo.core.lidar import beam_angles_deg, cast_rays  # noqa: E402
+from odgpf_sumo.sim.metrics import TIMESERIES_COLUMNS  # noqa: E402
 from odgpf_sumo.sumo.launch import SumoSession, sumo_args  # noqa: E402
 from odgpf_sumo.sumo import vehicles, world  # noqa: E402
 from odgpf_sumo.sumo.network import find_network, place_scenario, read_network  # noqa: E402

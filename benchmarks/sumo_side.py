@@ -16,8 +16,8 @@ def sumo_side(bench, name: str, args: list[str], sumo_steps: int = 1143) -> dict
     about the controller's amount of numpy work between the steps (not timed),
     which shows how much SUMO slows down when its data no longer sits in the cache.
     """
-    from odgpf_sumo.episode import CONTEXT_MARGIN_M
-    from odgpf_sumo.lidar import Lidar
+    from odgpf_sumo.sim.episode import CONTEXT_MARGIN_M
+    from odgpf_sumo.core.lidar import Lidar
     from odgpf_sumo.sumo import vehicles, world
 
     scene = lidar_scene(bench)
@@ -67,7 +67,7 @@ def sumo_side(bench, name: str, args: list[str], sumo_steps: int = 1143) -> dict
 
 def lidar_scene(bench):
     """20 car-sized boxes 4-68 m around the origin (fixed seed), for work that only has to be realistic."""
-    from odgpf_sumo.geometry import Boxes
+    from odgpf_sumo.core.geometry import Boxes
 
     rng = np.random.default_rng(bench.seed)
     r, a = rng.uniform(4.0, 68.0, 20), rng.uniform(-math.pi, math.pi, 20)

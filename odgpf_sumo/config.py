@@ -16,8 +16,8 @@ from dataclasses import field as dc_field
 from pathlib import Path
 from typing import Any
 
-from .errors import ConfigError
-from .tomlio import dict_to_toml, section_from_dict
+from odgpf_sumo.errors import ConfigError
+from odgpf_sumo.tomlio import dict_to_toml, section_from_dict
 
 
 class AttractiveKind(enum.Enum):

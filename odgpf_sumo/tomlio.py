@@ -10,7 +10,7 @@ from __future__ import annotations
 from dataclasses import fields
 from typing import Any, get_type_hints
 
-from .errors import ConfigError
+from odgpf_sumo.errors import ConfigError
 
 
 def _coerce(name: str, annotation: Any, value: Any) -> Any:

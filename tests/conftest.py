@@ -22,7 +22,7 @@ BATCH_ARGS = ["--traffic", "100", "--batch", "3", "--functions", "linear,parabol
 @pytest.fixture(scope="session")
 def reference_batch(tmp_path_factory) -> Path:
     """An uninterrupted batch (BATCH_ARGS on 2 workers): the folder holding its runs.csv."""
-    from odgpf_sumo.cli import main
+    from odgpf_sumo.cli.main import main
 
     out = tmp_path_factory.mktemp("reference") / "batch"
     assert main([str(NETWORK_DIR), *BATCH_ARGS, "--workers", "2", "--out", str(out)]) == 0

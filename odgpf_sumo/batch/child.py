@@ -111,7 +111,7 @@ class SimulationChild:
 
 def serve(read_fd: int, write_fd: int) -> None:
     """The child's loop: run each task it receives, send back the result."""
-    from .tasks import close_process_simulation, run_task, warm_up_task
+    from odgpf_sumo.batch.tasks import close_process_simulation, run_task, warm_up_task
 
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     inbox, outbox = Connection(read_fd, writable=False), Connection(write_fd, readable=False)

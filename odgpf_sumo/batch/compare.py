@@ -14,8 +14,8 @@ from typing import Mapping, Sequence
 
 import pandas as pd
 
-from .io import STATUS_FAILED, STATUS_OK
-from .stats import mean_interval, paired_difference, wilson_interval
+from odgpf_sumo.batch.io import STATUS_FAILED, STATUS_OK
+from odgpf_sumo.batch.stats import mean_interval, paired_difference, wilson_interval
 
 BASELINE = "linear"
 """Every function is compared with this one, seed by seed."""

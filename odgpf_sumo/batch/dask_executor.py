@@ -19,9 +19,9 @@ import threading
 import uuid
 from typing import Callable
 
-from ..errors import UserError
-from .child import WORKER_DIED, ChildDied, SimulationChild
-from .tasks import BatchSpec, WarmUp, describe_error, failed_row
+from odgpf_sumo.errors import UserError
+from odgpf_sumo.batch.child import WORKER_DIED, ChildDied, SimulationChild
+from odgpf_sumo.batch.tasks import BatchSpec, WarmUp, describe_error, failed_row
 
 Row = dict[str, object]
 

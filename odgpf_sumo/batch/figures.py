@@ -8,10 +8,10 @@ from typing import Mapping, Sequence
 import numpy as np
 import pandas as pd
 
-from ..plots import COLORS, LABELS, _pyplot, _save
-from .compare import COMPARED_METRICS
-from .io import STATUS_OK
-from .stats import mean_interval
+from odgpf_sumo.report.figures import COLORS, LABELS, _pyplot, _save
+from odgpf_sumo.batch.compare import COMPARED_METRICS
+from odgpf_sumo.batch.io import STATUS_OK
+from odgpf_sumo.batch.stats import mean_interval
 
 METRIC_LABELS = {
     "min_gap_m": "smallest gap to any vehicle [m]",

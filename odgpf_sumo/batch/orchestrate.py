@@ -16,13 +16,13 @@ from contextlib import contextmanager
 from dataclasses import dataclass, replace
 from pathlib import Path
 
-from ..config import Config, config_to_toml
-from ..atomic import atomic_write_text
-from ..report import frame_to_csv
-from ..sumo.traffic import GENERATOR_VERSION
-from .compare import comparison_frame
-from .io import STATUS_FAILED, Journal, RunsTable
-from .tasks import BatchSpec
+from odgpf_sumo.config import Config, config_to_toml
+from odgpf_sumo.atomic import atomic_write_text
+from odgpf_sumo.report.tables import frame_to_csv
+from odgpf_sumo.sumo.traffic import GENERATOR_VERSION
+from odgpf_sumo.batch.compare import comparison_frame
+from odgpf_sumo.batch.io import STATUS_FAILED, Journal, RunsTable
+from odgpf_sumo.batch.tasks import BatchSpec
 
 RUNS_CSV = "runs.csv"
 COMPARISON_CSV = "comparison.csv"
@@ -112,7 +112,7 @@ def run_batch(request: BatchRequest) -> BatchOutcome:
     journal.check()
     executor = None
     if request.scheduler is not None:
-        from .dask_executor import DaskExecutor
+        from odgpf_sumo.batch.dask_executor import DaskExecutor
 
         executor = DaskExecutor(request.scheduler).open()  # a bad address fails before anything is written
     try:
@@ -147,7 +147,7 @@ def run_batch(request: BatchRequest) -> BatchOutcome:
                 if missing and executor is not None:
                     executor.run(request.spec, missing, on_row)
                 elif missing:
-                    from .pool import run_local
+                    from odgpf_sumo.batch.pool import run_local
 
                     run_local(request.spec, missing, request.workers, on_row)
         finally:
@@ -162,7 +162,7 @@ def run_batch(request: BatchRequest) -> BatchOutcome:
         comparison = comparison_frame(rows, request.functions)
         atomic_write_text(out / COMPARISON_CSV, frame_to_csv(comparison))
         if request.figures:
-            from .figures import write_batch_figures
+            from odgpf_sumo.batch.figures import write_batch_figures
 
             write_batch_figures(out, rows, request.functions, comparison)
     failures = sum(r["status"] == STATUS_FAILED for r in table.rows.values())

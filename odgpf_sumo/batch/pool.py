@@ -20,8 +20,8 @@ from dataclasses import dataclass, field
 from multiprocessing.connection import wait
 from typing import Callable
 
-from .child import ChildDied, SimulationChild
-from .tasks import BatchSpec, WarmUp, failed_row
+from odgpf_sumo.batch.child import ChildDied, SimulationChild
+from odgpf_sumo.batch.tasks import BatchSpec, WarmUp, failed_row
 
 Row = dict[str, object]
 

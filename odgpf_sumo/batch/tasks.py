@@ -7,7 +7,7 @@
 
 Both run in a simulation process (child.py), locally or under a Dask worker.
 Neither raises for a failing run: the error becomes a failed row. libsumo runs
-one simulation per process, so each process keeps one ``SumoSession``, reused
+one simulation per process, so each process keeps one ``Simulation``, reused
 from task to task (``load``, not a new start), behind a lock.
 """
 
@@ -22,15 +22,18 @@ from pathlib import Path
 
 import numpy as np
 
-from ..config import AttractiveKind
-from ..in_traffic import TrafficRun, TrafficSetup, run_from_state, warm_up
-from ..sumo.launch import SumoSession
-from . import DEFAULT_TASK_TIMEOUT_S
-from .io import METRIC_COLUMNS, STATUS_FAILED, STATUS_OK, run_id
+from odgpf_sumo.config import AttractiveKind
+from odgpf_sumo.errors import UserError
+from odgpf_sumo.sim.driver import FunctionRun, RunSetup, run_from_state, warm_up_seed
+from odgpf_sumo.sumo.simulation import Simulation
+from odgpf_sumo.batch import DEFAULT_TASK_TIMEOUT_S
+from odgpf_sumo.batch.io import METRIC_COLUMNS, STATUS_FAILED, STATUS_OK, run_id
 
 FAULT_EXIT_STATUS = 17
 """Exit status of a worker that a Fault of mode 'exit' kills."""
 FAULT_MODES = ("raise", "exit", "hang")
+FAULT_ENV = "ODGPF_SUMO_FAULT"
+"""Test hook, read when a batch starts: 'MODE:SEED:FUNCTION' (MODE raise, exit or hang) makes that run fail."""
 
 
 @dataclass(frozen=True)
@@ -51,11 +54,23 @@ class Fault:
             raise ValueError(f"fault mode must be one of {', '.join(FAULT_MODES)}, got {self.mode!r}")
 
 
+def fault_from_env(environ=os.environ) -> Fault | None:
+    """The Fault that ODGPF_SUMO_FAULT asks for, or None."""
+    text = environ.get(FAULT_ENV, "")
+    if not text:
+        return None
+    try:
+        mode, seed, function = text.split(":")
+        return Fault(int(seed), function, mode)
+    except ValueError:
+        raise UserError(f"{FAULT_ENV} must be MODE:SEED:FUNCTION with MODE raise, exit or hang, got {text!r}") from None
+
+
 @dataclass(frozen=True)
 class BatchSpec:
     """What every worker needs, sent once per worker (picklable)."""
 
-    setup: TrafficSetup
+    setup: RunSetup
     fault: Fault | None = None
     task_timeout_s: float = DEFAULT_TASK_TIMEOUT_S
     """Wall time a worker may spend on one warm-up or run before it is ended [s]."""
@@ -75,7 +90,7 @@ class _ProcessSimulation:
 
     def __init__(self) -> None:
         self.lock = threading.Lock()
-        self.session = SumoSession()
+        self.sim = Simulation()
         self._folder: tempfile.TemporaryDirectory | None = None
 
     def state_file(self, name: str) -> Path:
@@ -103,7 +118,7 @@ def _plain(value: object) -> object:
     return float(value)
 
 
-def ok_row(spec: BatchSpec, seed: int, run: TrafficRun) -> dict[str, object]:
+def ok_row(spec: BatchSpec, seed: int, run: FunctionRun) -> dict[str, object]:
     summary = run.result.summary
     row: dict[str, object] = {
         "run_id": run_id(seed, run.result.function), "seed": seed, "function": run.result.function,
@@ -130,10 +145,10 @@ def warm_up_task(spec: BatchSpec, seed: int) -> WarmUp:
     with _PROCESS.lock:
         path = _PROCESS.state_file(f"warmup-{seed}.xml")
         try:
-            warm_up(_PROCESS.session, spec.setup, seed, path)
+            warm_up_seed(_PROCESS.sim, spec.setup, seed, path)
             return WarmUp(seed, state=path.read_bytes())
         except Exception as exc:  # noqa: BLE001 - recorded as the seed's failure
-            _PROCESS.session.close()  # start afresh: the simulation may be broken
+            _PROCESS.sim.close()  # start afresh: the simulation may be broken
             return WarmUp(seed, error=f"warm-up failed: {describe_error(exc)}")
         finally:
             path.unlink(missing_ok=True)
@@ -159,10 +174,10 @@ def run_task(spec: BatchSpec, seed: int, function: str, warm: WarmUp) -> dict[st
         try:
             path.write_bytes(warm.state)
             _inject(spec.fault, seed, function)
-            run = run_from_state(_PROCESS.session, spec.setup, seed, AttractiveKind(function), path)
+            run = run_from_state(_PROCESS.sim, spec.setup, seed, AttractiveKind(function), path)
             return ok_row(spec, seed, run)
         except Exception as exc:  # noqa: BLE001 - a failing run is recorded, the batch goes on
-            _PROCESS.session.close()
+            _PROCESS.sim.close()
             return failed_row(spec, seed, function, describe_error(exc))
         finally:
             path.unlink(missing_ok=True)
@@ -171,4 +186,4 @@ def run_task(spec: BatchSpec, seed: int, function: str, warm: WarmUp) -> dict[st
 def close_process_simulation() -> None:
     """Close this process's simulation (workers call it before they exit)."""
     with _PROCESS.lock:
-        _PROCESS.session.close()
+        _PROCESS.sim.close()

@@ -1,15 +1,13 @@
-"""The one place that builds SUMO's command line and starts or reloads a simulation.
+"""The one place that builds SUMO's command line and finds SUMO's binaries.
 
 libsumo runs one simulation per process: a second ``start`` silently replaces the
-first. A process that runs many episodes therefore starts once and then calls
-``load`` with the same kind of arguments. The connection (the libsumo module) is
-passed around as an argument, never kept in a global here.
+first. ``simulation.Simulation`` therefore starts once and then calls ``load``
+with the same kind of arguments.
 """
 
 from __future__ import annotations
 
 import shutil
-import sys
 from pathlib import Path
 from typing import Sequence
 
@@ -79,43 +77,3 @@ def sumo_args(
     if state_file is not None:
         args += ["--load-state", str(state_file)]
     return args
-
-
-def start(args: list[str]):
-    """Start a libsumo simulation with ``args`` and return the connection (the libsumo module)."""
-    import libsumo
-
-    libsumo.start([sumo_binary(), *args])
-    return libsumo
-
-
-def load(conn, args: list[str]) -> None:
-    """Replace the running simulation by a new one with ``args``, reusing the process."""
-    conn.load(args)
-
-
-def close(conn) -> None:
-    try:
-        conn.close()
-    except Exception:  # noqa: BLE001 - closing a dead simulation is not an error
-        print("warning: SUMO did not close cleanly", file=sys.stderr)
-
-
-class SumoSession:
-    """One libsumo simulation per process, started once and reloaded for every run."""
-
-    def __init__(self) -> None:
-        self.conn = None
-
-    def reset(self, args: list[str]):
-        """A fresh simulation with ``args``: start the first time, ``load`` afterwards."""
-        if self.conn is None:
-            self.conn = start(args)
-        else:
-            load(self.conn, args)
-        return self.conn
-
-    def close(self) -> None:
-        if self.conn is not None:
-            close(self.conn)
-            self.conn = None

@@ -6,7 +6,7 @@ on its first edge. By Little's law the number of vehicles in the network is
 the departure rate times the mean trip time, so ``period_s = T / N``; ``T`` is
 the mean free-flow time of a sample of trips routed by duarouter, times
 ``DELAY_FACTOR``. The network fills within about two trip times, which the
-warm-up (at a coarse step, see in_traffic.py) covers.
+warm-up (at a coarse step, see sim/traffic.py) covers.
 
 Each seed's trips are generated once and cached under ``cache_dir``, named by
 a hash of everything that shapes them; an existing file is used as it is.
@@ -24,8 +24,8 @@ import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from pathlib import Path
 
-from ..errors import ConfigError, NetworkError
-from .launch import sumo_home
+from odgpf_sumo.errors import ConfigError, NetworkError
+from odgpf_sumo.sumo.launch import sumo_home
 
 GENERATOR_VERSION = 1
 """Bump when the generated demand changes for the same inputs (invalidates caches)."""
@@ -132,12 +132,15 @@ def free_flow_trip_time_s(net_file: Path, net, min_distance_m: float) -> float:
     return sum(times) / len(times)
 
 
-def random_demand(net_file: Path, net, vehicles: int, begin_s: float, end_s: float, cache_dir: Path) -> Demand:
+def random_demand(net_file: Path, vehicles: int, begin_s: float, end_s: float, cache_dir: Path) -> Demand:
     """A random demand of about ``vehicles`` vehicles, departing from ``begin_s`` to ``end_s`` [s]."""
+    from odgpf_sumo.sumo.network import read_network
+
     if vehicles <= 0:
         raise ConfigError("a random demand needs at least one vehicle")
     if end_s <= begin_s:
         raise ConfigError("a random demand needs an end after its begin")
+    net = read_network(net_file)
     min_distance = MIN_DISTANCE_FRACTION * network_diagonal_m(net)
     trip_time = DELAY_FACTOR * free_flow_trip_time_s(net_file, net, min_distance)
     return Demand(label=str(vehicles), begin_s=float(begin_s), net_file=net_file, vehicles=vehicles,
@@ -174,7 +177,7 @@ def earliest_departure_s(route_file: Path) -> float:
 
 def random_trips(demand: Demand, seed: int) -> Path:
     """The trip file of ``seed``'s random traffic, generated and cached on first use."""
-    from ..atomic import atomic_write_bytes
+    from odgpf_sumo.atomic import atomic_write_bytes
 
     key = _key(GENERATOR_VERSION, _file_digest(demand.net_file), demand.vehicles, demand.period_s,
                demand.begin_s, demand.end_s, demand.min_distance_m, TRIP_ATTRIBUTES)

@@ -1,0 +1,84 @@
+"""The one place that configures numba for the compiled kernels of the pure core.
+
+The per-step kernels (lidar rays and clustering, field, outline gap, the
+subscription's rows) are plain Python loops over numpy arrays, compiled by numba.
+At the sizes of one step (a few boxes, 720 beams, 1201 headings) the cost of
+numpy is its per-call overhead, not the arithmetic; a compiled loop avoids it.
+
+* ``cache=True``: the machine code is cached beside the module (or in numba's
+  user cache), so only the first process after an install pays the compile
+  time (a few seconds for all kernels); later processes load it.
+* numba checks a cached kernel against its own source file only, not against
+  the files of the kernels it calls. A kernel that calls kernels of other
+  modules is declared with ``composite(*modules)``: its cache is flushed
+  whenever the source of one of those modules (or its own) differs from what
+  it was compiled from, so an edit to, say, ``lidar.py`` never runs stale code.
+* ``error_model="numpy"``: division by zero gives inf/nan as in numpy (the
+  slab test relies on 1/cos(pi/2) being inf), not ZeroDivisionError;
+* no ``fastmath``: IEEE arithmetic, so results are reproducible and match the
+  numpy references to a few units in the last place.
+
+Where numba finds no writable place for its cache (a read-only install and
+home directory; ``NUMBA_CACHE_DIR`` names one), it refuses ``cache=True``; the
+kernels are then compiled in every process instead.
+"""
+
+from __future__ import annotations
+
+import hashlib
+from pathlib import Path
+from types import ModuleType
+
+import numba
+
+from odgpf_sumo.atomic import atomic_write_text
+
+_OPTIONS = {"error_model": "numpy", "nogil": True}
+
+
+def uncached(fn):
+    """Compile ``fn`` in every process, without the disk cache."""
+    return numba.njit(cache=False, **_OPTIONS)(fn)
+
+
+def kernel(fn):
+    """Compile ``fn`` with the project's numba settings, cached on disk."""
+    try:
+        return numba.njit(cache=True, **_OPTIONS)(fn)
+    except RuntimeError:  # "cannot cache function ...: no locator available"
+        return uncached(fn)
+
+
+def sources_digest(files: list[str]) -> str:
+    """SHA-256 over the bytes of ``files``, in order."""
+    digest = hashlib.sha256()
+    for name in files:
+        digest.update(Path(name).read_bytes())
+    return digest.hexdigest()
+
+
+def composite(*depends_on: ModuleType):
+    """Decorator for a kernel that calls kernels of the modules ``depends_on``.
+
+    Cached like ``kernel``, but a file beside numba's cache records the digest
+    of the sources the cache was built from (``fn``'s module and
+    ``depends_on``); when it differs, the cache is flushed first, and numba
+    compiles and caches the kernel afresh. If numba's cache object is not what
+    this expects, the kernel is compiled per process instead (always correct).
+    """
+
+    def wrap(fn):
+        try:
+            dispatcher = numba.njit(cache=True, **_OPTIONS)(fn)
+            cache = dispatcher._cache  # numba's disk cache of this function: cache_path, flush()
+            files = [fn.__code__.co_filename] + [m.__file__ for m in depends_on]
+            digest = sources_digest(files)
+            stamp = Path(cache.cache_path) / f"{fn.__module__}.{fn.__qualname__}.sources"
+            if not stamp.exists() or stamp.read_text() != digest:
+                cache.flush()
+                atomic_write_text(stamp, digest)
+            return dispatcher
+        except (RuntimeError, AttributeError, OSError):
+            return uncached(fn)
+
+    return wrap

@@ -1,0 +1,127 @@
+"""Sweep the parameters the paper leaves open and see how Table I and Section V move.
+
+    python -m odgpf_sumo.sensitivity [NETWORK_DIR] [--csv docs/sensitivity.csv] [--doc docs/paper-comparison.md]
+
+One parameter at a time is varied around the committed scenario's configuration
+(d_max, lidar resolution, speed, the minimum-selection rule, steering rate and the
+heading time constant); every point runs all four functions in SUMO.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import tomllib
+from dataclasses import replace
+from pathlib import Path
+
+import pandas as pd
+
+from odgpf_sumo.config import AttractiveKind, Config, load_config
+from odgpf_sumo.report.paper_comparison import REFERENCE
+from odgpf_sumo.atomic import atomic_write_text
+from odgpf_sumo.report.tables import frame_to_csv
+from odgpf_sumo.sim.driver import RunSetup, run_functions
+from odgpf_sumo.sim.scenario import place_scenario
+from odgpf_sumo.sumo.network import find_network, read_road_network
+from odgpf_sumo.sumo.simulation import Simulation
+
+BEGIN, END = "<!-- BEGIN GENERATED: python -m odgpf_sumo.sensitivity -->", "<!-- END GENERATED SENSITIVITY -->"
+
+SWEEPS: dict[str, tuple[str, str, list]] = {
+    "d_max [m]": ("lidar", "range_m", [50.0, 60.0, 68.0, 70.0, 80.0, 100.0]),
+    "lidar resolution [deg]": ("lidar", "resolution_deg", [0.1, 0.25, 0.5, 1.0, 2.0]),
+    "speed [m/s]": ("scenario", "speed_mps", [3.0, 5.0, 8.0, 10.0, 14.0]),
+    "minimum rule": ("field", "minimum_rule", ["global", "nearest_local"]),
+    "steering rate limit [deg/s]": ("vehicle", "max_steer_rate_dps", [20.0, 30.0, 60.0, 120.0]),
+    "heading time constant [s]": ("controller", "heading_time_constant_s", [0.25, 0.5, 1.0]),
+}
+
+
+def _with(config: Config, section: str, key: str, value) -> Config:
+    return replace(config, **{section: replace(getattr(config, section), **{key: value})})
+
+
+def _findings(rows: pd.DataFrame) -> dict[str, object]:
+    by = rows.set_index("function")
+    lat, gap, dev = by["max_abs_lat_acc_mps2"], by["min_gap_m"], by["max_lateral_deviation_m"]
+    ok = ~by["collided"]
+    return {
+        "table_i_max_error_deg": float(rows["table_i_error_deg"].abs().max()),
+        "all_same_side": bool((by["initial_min_angle_deg"] < 0).all() or (by["initial_min_angle_deg"] > 0).all()),
+        "collisions": int(by["collided"].sum()),
+        "exp_highest_lat_acc": bool(lat.idxmax() == "exponential"),
+        "linear_smallest_gap": bool(gap.idxmin() == "linear" and ok.all()),
+        "exp_most_deviation_modified_less": bool(dev.idxmax() == "exponential" and dev["modified"] < dev["exponential"]),
+        "no_rollover": bool((by["rollover_margin"] > 1.0).all()),
+    }
+
+
+def sweep(network_dir: Path) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """(per-run rows, per-point findings) for every sweep point."""
+    table_i = tomllib.loads(REFERENCE.read_text())["table_i_deg"]
+    base = load_config(network_dir / "scenario.toml")
+    net_file = find_network(network_dir)
+    road = read_road_network(net_file)
+    sim = Simulation()
+    runs, points = [], []
+    try:
+        for label, (section, key, values) in SWEEPS.items():
+            for value in values:
+                config = _with(base, section, key, value)
+                placement = place_scenario(road, config.scenario, config.vehicle)
+                results = [r.result for r in run_functions(RunSetup(net_file, placement, config),
+                                                           list(AttractiveKind), sim=sim)]
+                rows = pd.DataFrame([r.summary for r in results])
+                rows.insert(0, "value", value)
+                rows.insert(0, "parameter", label)
+                rows["table_i_error_deg"] = rows["initial_min_angle_deg"] - rows["function"].map(table_i)
+                runs.append(rows)
+                points.append({"parameter": label, "value": value, **_findings(rows),
+                               **{f"{r.function}_deg": r.summary["initial_min_angle_deg"] for r in results}})
+    finally:
+        sim.close()
+    return pd.concat(runs, ignore_index=True), pd.DataFrame(points)
+
+
+def markdown(points: pd.DataFrame, base: Config) -> str:
+    yes = {True: "yes", False: "**no**"}
+    lines = [
+        "| parameter | value | linear [deg] | parabola [deg] | exponential [deg] | modified [deg] | max Table I error [deg] "
+        "| collisions | exp. highest \\|a_c\\| | linear smallest gap | exp. deviates most, modified less | no rollover |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    for p in points.itertuples(index=False):
+        lines.append(
+            f"| {p.parameter} | {p.value} | {p.linear_deg:.2f} | {p.parabola_deg:.2f} | {p.exponential_deg:.2f} | "
+            f"{p.modified_deg:.2f} | {p.table_i_max_error_deg:.2f} | {p.collisions} | {yes[p.exp_highest_lat_acc]} | "
+            f"{yes[p.linear_smallest_gap]} | {yes[p.exp_most_deviation_modified_less]} | {yes[p.no_rollover]} |")
+    lines.append("")
+    lines.append(f"Base point: d_max {base.lidar.range_m} m, resolution {base.lidar.resolution_deg}°, speed "
+                 f"{base.scenario.speed_mps} m/s, rule {base.field.minimum_rule}, steering rate "
+                 f"{base.vehicle.max_steer_rate_dps}°/s, heading time constant {base.controller.heading_time_constant_s} s.")
+    return "\n".join(lines) + "\n"
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(prog="python -m odgpf_sumo.sensitivity", description=__doc__.splitlines()[0])
+    p.add_argument("network", type=Path, nargs="?", default=Path("networks/square_crossroad"))
+    p.add_argument("--csv", type=Path, help="write every run's summary row here")
+    p.add_argument("--doc", type=Path, help="replace the generated sensitivity block of this Markdown file")
+    args = p.parse_args(argv)
+    runs, points = sweep(args.network)
+    block = markdown(points, load_config(args.network / "scenario.toml"))
+    if args.csv:
+        atomic_write_text(args.csv, frame_to_csv(runs))
+    if args.doc:
+        text = args.doc.read_text()
+        head, rest = text.split(BEGIN, 1)
+        _, tail = rest.split(END, 1)
+        atomic_write_text(args.doc, f"{head}{BEGIN}\n{block}{END}{tail}")
+    else:
+        print(block, end="")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

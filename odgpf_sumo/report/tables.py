@@ -1,0 +1,45 @@
+"""Writing results: CSV tables and the effective configuration, each file atomically."""
+
+from __future__ import annotations
+
+import io
+from pathlib import Path
+from typing import Iterable, Sequence
+
+import numpy as np
+import pandas as pd
+
+from odgpf_sumo.atomic import atomic_write_text
+from odgpf_sumo.config import Config, config_to_toml
+from odgpf_sumo.sim.episode import EpisodeResult
+from odgpf_sumo.sim.metrics import SUMMARY_COLUMNS, TIMESERIES_COLUMNS
+
+
+def frame_to_csv(frame: pd.DataFrame) -> str:
+    buf = io.StringIO()
+    frame.to_csv(buf, index=False, lineterminator="\n")
+    return buf.getvalue()
+
+
+def summary_frame(results: Sequence[EpisodeResult]) -> pd.DataFrame:
+    return pd.DataFrame([r.summary for r in results], columns=list(SUMMARY_COLUMNS))
+
+
+def timeseries_frame(results: Iterable[EpisodeResult]) -> pd.DataFrame:
+    """Tidy per-step table: one row per function and step."""
+    parts = []
+    for r in results:
+        part = pd.DataFrame(r.timeseries, columns=list(TIMESERIES_COLUMNS))
+        part.insert(0, "function", r.function)
+        part["n_obstacles"] = part["n_obstacles"].astype(np.int64)
+        parts.append(part)
+    return pd.concat(parts, ignore_index=True)
+
+
+def write_results(out_dir: Path, results: Sequence[EpisodeResult], config: Config, header: str) -> list[Path]:
+    """summary.csv, timeseries.csv and config.toml into ``out_dir``; returns the paths."""
+    paths = [out_dir / "summary.csv", out_dir / "timeseries.csv", out_dir / "config.toml"]
+    atomic_write_text(paths[0], frame_to_csv(summary_frame(results)))
+    atomic_write_text(paths[1], frame_to_csv(timeseries_frame(results)))
+    atomic_write_text(paths[2], config_to_toml(config, header))
+    return paths

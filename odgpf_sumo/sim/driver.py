@@ -1,0 +1,105 @@
+"""The one driver: run a set of attractive functions in one seed's conditions, with or without traffic.
+
+Without traffic, each function runs in a freshly loaded, identically seeded
+simulation. With traffic, the seed's traffic is warmed up once, saved, and every
+function's run starts from that state (``sim.traffic``).
+"""
+
+from __future__ import annotations
+
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Sequence
+
+from odgpf_sumo.config import AttractiveKind, Config
+from odgpf_sumo.sim.episode import EpisodeResult, place_ego, place_vehicles, run_episode
+from odgpf_sumo.sim.scenario import Placement
+from odgpf_sumo.sim.traffic import start_zone, warm_up
+from odgpf_sumo.sumo.launch import sumo_args
+from odgpf_sumo.sumo.simulation import OBSTACLE_ID, Simulation
+from odgpf_sumo.sumo.traffic import Demand
+
+SCENARIO_VEHICLES = 2
+"""The ego and the obstacle: in the network during a run, but not traffic."""
+
+
+@dataclass(frozen=True)
+class RunSetup:
+    """Everything a process needs to run one seed's functions (picklable): the network, the placed
+    scenario, the configuration and, for runs in traffic, the demand."""
+
+    net_file: Path
+    placement: Placement
+    config: Config
+    demand: Demand | None = None
+
+    def sumo_args(self, seed: int, step_length_s: float, state_file: Path | None = None) -> list[str]:
+        if self.demand is None:
+            return sumo_args(self.net_file, step_length_s, seed)
+        return sumo_args(self.net_file, step_length_s, seed, route_files=self.demand.route_files(seed),
+                         begin_s=self.demand.begin_s, state_file=state_file)
+
+    @property
+    def warmup_end_s(self) -> float:
+        return self.demand.begin_s + self.config.traffic.warmup_s
+
+
+@dataclass(frozen=True)
+class FunctionRun:
+    """One function's run in one seed's conditions."""
+
+    result: EpisodeResult
+    removed_at_start: int = 0
+    """Traffic vehicles removed from the ego's start zone when it appeared [-]."""
+
+    @property
+    def mean_vehicles(self) -> float:
+        """Traffic vehicles in the network, averaged over the run's steps [-]."""
+        return self.result.mean_vehicles_in_network - SCENARIO_VEHICLES
+
+    @property
+    def function(self) -> str:
+        return self.result.function
+
+
+def warm_up_seed(sim: Simulation, setup: RunSetup, seed: int, state_file: Path) -> None:
+    """``seed``'s traffic warm-up, saved to ``state_file``."""
+    warm_up(sim, setup.sumo_args(seed, setup.config.traffic.warmup_step_s), setup.placement, setup.config,
+            setup.warmup_end_s, state_file)
+
+
+def run_from_state(sim: Simulation, setup: RunSetup, seed: int, kind: AttractiveKind, state_file: Path) -> FunctionRun:
+    """One run of ``kind`` from the warm-up saved in ``state_file``."""
+    sim.reset(setup.sumo_args(seed, setup.config.simulation.step_length_s, state_file))
+    removed = sim.remove_overlapping(start_zone(setup.placement, setup.config), (OBSTACLE_ID,))
+    state = place_ego(sim, setup.placement, setup.config)
+    return FunctionRun(run_episode(sim, setup.placement, kind, setup.config, state), len(removed))
+
+
+def run_on_empty_road(sim: Simulation, setup: RunSetup, seed: int, kind: AttractiveKind) -> FunctionRun:
+    """One run of ``kind`` with no traffic."""
+    sim.reset(setup.sumo_args(seed, setup.config.simulation.step_length_s))
+    state = place_vehicles(sim, setup.placement, setup.config)
+    return FunctionRun(run_episode(sim, setup.placement, kind, setup.config, state))
+
+
+def run_functions(setup: RunSetup, kinds: Sequence[AttractiveKind], seed: int | None = None,
+                  sim: Simulation | None = None) -> list[FunctionRun]:
+    """Every function of ``kinds`` in ``seed``'s conditions (default: the configuration's seed)."""
+    seed = setup.config.simulation.seed if seed is None else seed
+    own = sim is None
+    sim = sim or Simulation()
+    try:
+        if setup.demand is None:
+            return [run_on_empty_road(sim, setup, seed, kind) for kind in kinds]
+        with tempfile.TemporaryDirectory(prefix="odgpf-state-") as tmp:
+            state_file = Path(tmp) / "warmup.xml"
+            warm_up_seed(sim, setup, seed, state_file)
+            return [run_from_state(sim, setup, seed, kind, state_file) for kind in kinds]
+    finally:
+        if own:
+            sim.close()
+
+
+__all__ = ["FunctionRun", "RunSetup", "run_functions"]

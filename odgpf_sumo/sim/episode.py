@@ -1,0 +1,123 @@
+"""One run in SUMO: sense -> plan -> integrate -> move -> step -> record."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from odgpf_sumo.core.bicycle import BicycleState, lateral_acceleration_mps2, step
+from odgpf_sumo.config import AttractiveKind, Config
+from odgpf_sumo.core.controller import command_for, target_bearing_deg, wrap_deg
+from odgpf_sumo.core.geometry import Boxes
+from odgpf_sumo.core.lidar import Obstacles
+from odgpf_sumo.sim.metrics import Recorder, RunOutcome, summarize
+from odgpf_sumo.core.perception import Perception
+from odgpf_sumo.core.potential import Field
+from odgpf_sumo.sim.scenario import Placement
+from odgpf_sumo.sumo.simulation import EGO_ID, OBSTACLE_ID, LaneSpot, Simulation
+
+CONTEXT_MARGIN_M = 20.0
+"""The context subscription reaches this much beyond d_max [m]: SUMO measures it
+between front bumpers, the lidar from its mount point to the nearest outline."""
+
+
+@dataclass(frozen=True)
+class EpisodeResult:
+    """Everything one run produced."""
+
+    function: str
+    summary: dict[str, object]
+    timeseries: np.ndarray
+    """Rows of metrics.TIMESERIES_COLUMNS."""
+    initial_field: Field
+    initial_obstacles: Obstacles
+    obstacle_boxes: Boxes
+    """Every other vehicle's box at t = 0."""
+    mean_vehicles_in_network: float = math.nan
+    """Vehicles in SUMO's network, ego and obstacle included, averaged over the run's steps [-]."""
+
+
+def obstacle_spot(placement: Placement) -> LaneSpot:
+    return LaneSpot(placement.edge_id, placement.lane_index, placement.obstacle_lane_pos_m)
+
+
+def place_vehicles(sim: Simulation, placement: Placement, config: Config) -> BicycleState:
+    """Add the obstacle and the ego, put the ego on its start pose; return that pose."""
+    sim.add_parked(OBSTACLE_ID, obstacle_spot(placement), config.vehicle)
+    return place_ego(sim, placement, config)
+
+
+def place_ego(sim: Simulation, placement: Placement, config: Config) -> BicycleState:
+    """Add the ego at its start pose beside an obstacle already added; return that pose.
+
+    ``moveToXY`` before the first step inserts the ego exactly there, whatever
+    traffic is near. Two SUMO steps pass: one inserts it, one shows it where
+    ``moveToXY`` put it with its subscription in place.
+    """
+    path, veh = placement.path, config.vehicle
+    state = BicycleState(path.x0_m, path.y0_m, path.heading_rad, config.scenario.speed_mps)
+    sim.add_ego(placement.ego_route, LaneSpot(placement.edge_id, placement.lane_index,
+                                              placement.ego_start_lane_pos_m), veh)
+    sim.move(EGO_ID, state.x_m, state.y_m, state.yaw_rad, veh.length_m)
+    sim.step()
+    sim.check_inserted((OBSTACLE_ID, EGO_ID))
+    sim.subscribe_surroundings(EGO_ID, config.lidar.range_m + CONTEXT_MARGIN_M)
+    sim.move(EGO_ID, state.x_m, state.y_m, state.yaw_rad, veh.length_m)
+    sim.step()
+    return state
+
+
+def run_episode(sim: Simulation, placement: Placement, kind: AttractiveKind, config: Config,
+                state: BicycleState) -> EpisodeResult:
+    """Drive the ego from ``state`` until it reaches the goal, collides or runs out of time.
+
+    ``sim`` holds a simulation in which ``place_vehicles`` (or ``place_ego``) has just run.
+    """
+    veh, scen, dt = config.vehicle, config.scenario, config.simulation.step_length_s
+    perception = Perception.of(kind, config)
+    path = placement.path
+    max_steps = int(math.ceil(scen.max_time_s / dt)) + 1
+    rec = Recorder(max_steps)
+    reached, collided, sumo_collided = False, False, False
+    time_to_goal = math.nan
+    initial_field = initial_obstacles = initial_boxes = None
+    vehicle_count = 0
+    for k in range(max_steps):
+        t = round(k * dt, 9)  # no 3.5500000000000003 in the CSV
+        vehicle_count += sim.vehicle_count()
+        others, ego_pose = sim.read_surroundings(EGO_ID)
+        target = target_bearing_deg(state, path, config.controller.lookahead_m)
+        min_gap, n_obstacles, chosen = perception.step(state.x_m, state.y_m, state.yaw_rad, others, target)
+        if k == 0:
+            _, initial_obstacles, initial_field = perception.detailed(state.x_m, state.y_m, state.yaw_rad, others,
+                                                                      target)
+            initial_boxes = others
+        sumo_collided |= sim.in_collision(EGO_ID)
+        # our exact outline check decides; SUMO's lane-based check ignores lateral position and reports
+        # rear-end "collisions" between side-by-side cars (kept as sumo_reported_collision)
+        collided |= min_gap <= 0.0
+        s, offset = path.to_path_frame(state.x_m, state.y_m)
+        heading = wrap_deg(math.degrees(state.yaw_rad - path.heading_rad))
+        sumo_error = math.hypot(ego_pose[0] - state.x_m, ego_pose[1] - state.y_m) if ego_pose else math.nan
+        rec.append((
+            t, state.x_m, state.y_m, heading, math.degrees(state.yaw_rate_radps), math.degrees(state.steer_rad),
+            state.speed_mps, lateral_acceleration_mps2(state.speed_mps, state.yaw_rate_radps),
+            heading + chosen, min_gap, n_obstacles, s, offset, sumo_error,
+        ))
+        if collided:
+            break
+        if s >= path.length_m - scen.goal_tolerance_m:
+            reached, time_to_goal = True, t
+            break
+        if k == max_steps - 1:
+            break
+        command = command_for(chosen, state, scen.speed_mps, config.controller, veh)
+        state = step(state, command, veh, dt)
+        sim.move(EGO_ID, state.x_m, state.y_m, state.yaw_rad, veh.length_m)
+        sim.step()
+    outcome = RunOutcome(reached, collided, sumo_collided, time_to_goal, initial_field.global_min_deg)
+    summary = summarize(kind.value, rec, outcome, veh.max_lat_acc_mps2)
+    return EpisodeResult(kind.value, summary, rec.array().copy(), initial_field, initial_obstacles, initial_boxes,
+                         vehicle_count / len(rec))

@@ -1,0 +1,211 @@
+"""The facade: one SUMO simulation behind one object, and nothing outside ``odgpf_sumo.sumo`` calls SUMO.
+
+``Simulation`` starts, steps, saves and reloads the simulation, adds and moves
+vehicles, and reads the ego's surroundings with one context subscription per
+step. It converts SUMO's conventions (front bumper, navigation degrees) to the
+controller's through ``frames`` and nowhere else. libsumo runs one simulation
+per process: a ``Simulation`` starts it the first time and ``load``s it after
+that, and the connection is held by the object, never by a module global.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+from typing import NamedTuple
+
+import numpy as np
+
+from odgpf_sumo.config import VehicleConfig
+from odgpf_sumo.core.geometry import Boxes, boxes_overlap
+from odgpf_sumo.errors import ScenarioError
+from odgpf_sumo.sumo import frames
+from odgpf_sumo.sumo.launch import KEEP_ROUTE_ANY_POSITION, STOP_ON_LANE, sumo_binary
+
+EGO_ID = "ego"
+OBSTACLE_ID = "obstacle"
+EGO_TYPE = "odgpf_ego"
+OBSTACLE_TYPE = "odgpf_obstacle"
+EGO_COLOR = (40, 120, 220, 255)
+OBSTACLE_COLOR = (200, 40, 40, 255)
+PARKED_DURATION_S = 1.0e7
+"""A parked obstacle's stop lasts far longer than any run [s]."""
+
+SPEED_MODE_IGNORE_ALL = 0
+"""setSpeedMode 0: SUMO's safe-speed, right-of-way and acceleration checks all off (the ego is ours)."""
+LANE_CHANGE_MODE_NONE = 0
+"""setLaneChangeMode 0: SUMO never changes the ego's lane by itself."""
+
+
+class LaneSpot(NamedTuple):
+    """Where a vehicle is inserted: its edge, lane index and the lane position of its centre [m]."""
+
+    edge_id: str
+    lane_index: int
+    centre_pos_m: float
+
+
+class Simulation:
+    """One libsumo simulation per process, started once and reloaded for every run.
+
+    ``conn`` may be given (a stand-in in tests); otherwise the first ``reset``
+    starts libsumo.
+    """
+
+    def __init__(self, conn=None) -> None:
+        self._conn = conn
+
+    # --- lifecycle ---------------------------------------------------------------------------
+    @property
+    def raw(self):
+        """The underlying connection (the libsumo module), for tests and benchmarks that inspect SUMO."""
+        return self._conn
+
+    @property
+    def running(self) -> bool:
+        return self._conn is not None
+
+    def reset(self, args: list[str]) -> "Simulation":
+        """A fresh simulation with ``args``: start the first time, ``load`` afterwards."""
+        if self._conn is None:
+            import libsumo
+
+            libsumo.start([sumo_binary(), *args])
+            self._conn = libsumo
+        else:
+            self._conn.load(args)
+        return self
+
+    def close(self) -> None:
+        if self._conn is None:
+            return
+        try:
+            self._conn.close()
+        except Exception:  # noqa: BLE001 - closing a dead simulation is not an error
+            print("warning: SUMO did not close cleanly", file=sys.stderr)
+        self._conn = None
+
+    def step(self, until_s: float | None = None) -> None:
+        """One step, or steps until simulation time ``until_s`` [s]."""
+        if until_s is None:
+            self._conn.simulationStep()
+        else:
+            self._conn.simulationStep(until_s)
+
+    @property
+    def time_s(self) -> float:
+        return self._conn.simulation.getTime()
+
+    def save_state(self, path: Path) -> None:
+        self._conn.simulation.saveState(str(path))
+
+    # --- vehicles ----------------------------------------------------------------------------
+    def vehicle_ids(self) -> list[str]:
+        return list(self._conn.vehicle.getIDList())
+
+    def vehicle_count(self) -> int:
+        return self._conn.vehicle.getIDCount()
+
+    def _add_type(self, type_id: str, body: VehicleConfig, color: tuple[int, int, int, int]) -> None:
+        """A passenger-car type with the body's size and no minimum gap."""
+        vt = self._conn.vehicletype
+        vt.copy("DEFAULT_VEHTYPE", type_id)
+        vt.setLength(type_id, body.length_m)
+        vt.setWidth(type_id, body.width_m)
+        vt.setMinGap(type_id, 0.0)
+        vt.setColor(type_id, color)
+
+    def add_parked(self, vehicle_id: str, spot: LaneSpot, body: VehicleConfig,
+                   type_id: str = OBSTACLE_TYPE, color: tuple[int, int, int, int] = OBSTACLE_COLOR) -> None:
+        """Park a vehicle on its lane with a plain lane stop, its centre at ``spot.centre_pos_m``."""
+        self._add_type(type_id, body, color)
+        route_id = f"{vehicle_id}_route"
+        self._conn.route.add(route_id, [spot.edge_id])
+        front = spot.centre_pos_m + 0.5 * body.length_m
+        self._conn.vehicle.add(vehicle_id, route_id, type_id, depart="now", departLane=str(spot.lane_index),
+                               departPos=repr(front), departSpeed="0")
+        self._conn.vehicle.setStop(vehicle_id, spot.edge_id, pos=front, laneIndex=spot.lane_index,
+                                   duration=PARKED_DURATION_S, flags=STOP_ON_LANE)
+
+    def add_ego(self, route_edges: list[str], spot: LaneSpot, body: VehicleConfig) -> None:
+        """Insert the ego on its lane with its route; SUMO's own driver model is switched off for it."""
+        self._add_type(EGO_TYPE, body, EGO_COLOR)
+        route_id = f"{EGO_ID}_route"
+        self._conn.route.add(route_id, list(route_edges))
+        front = spot.centre_pos_m + 0.5 * body.length_m
+        # departSpeed 0: SUMO would refuse a fast insertion close behind the parked obstacle; moveToXY
+        # sets the ego's pose from the first step on, and SUMO derives its speed from the displacement
+        self._conn.vehicle.add(EGO_ID, route_id, EGO_TYPE, depart="now", departLane=str(spot.lane_index),
+                               departPos=repr(front), departSpeed="0")
+        self._conn.vehicle.setSpeedMode(EGO_ID, SPEED_MODE_IGNORE_ALL)
+        self._conn.vehicle.setLaneChangeMode(EGO_ID, LANE_CHANGE_MODE_NONE)
+
+    def move(self, vehicle_id: str, x_m: float, y_m: float, yaw_rad: float, length_m: float) -> None:
+        """Place a vehicle's centre at (x, y) heading ``yaw_rad`` exactly; SUMO shows it there after the next step."""
+        x, y, angle = frames.pose_to_sumo_scalar(x_m, y_m, yaw_rad, length_m)
+        self._conn.vehicle.moveToXY(vehicle_id, "", -1, x, y, angle, KEEP_ROUTE_ANY_POSITION)
+
+    def remove_overlapping(self, zone: Boxes, keep: tuple[str, ...]) -> tuple[str, ...]:
+        """Remove every vehicle but ``keep`` whose box overlaps ``zone`` (one box); return their ids.
+
+        Vehicles are examined in sorted id order, so the same state always loses the
+        same vehicles. This runs once per run, so plain getters are fine here.
+        """
+        v = self._conn.vehicle
+        ids = sorted(set(v.getIDList()) - set(keep))
+        if not ids:
+            return ()
+        data = np.array([(*v.getPosition(i), v.getAngle(i), v.getLength(i), v.getWidth(i)) for i in ids])
+        cx, cy, yaw = frames.sumo_to_pose(data[:, 0], data[:, 1], data[:, 2], data[:, 3])
+        hit = boxes_overlap(zone, Boxes.of(cx, cy, yaw, data[:, 3], data[:, 4]))
+        removed = tuple(i for i, h in zip(ids, hit) if h)
+        for i in removed:
+            v.remove(i, self._conn.constants.REMOVE_VAPORIZED)
+        return removed
+
+    def check_inserted(self, ids: tuple[str, ...]) -> None:
+        """Raise ScenarioError if SUMO could not insert one of ``ids`` (its spot was blocked)."""
+        present = set(self._conn.vehicle.getIDList())
+        missing = [v for v in ids if v not in present]
+        if missing:
+            raise ScenarioError(f"SUMO could not insert {', '.join(missing)} at the scenario's position")
+
+    # --- the ego's surroundings -----------------------------------------------------------------
+    def subscribe_surroundings(self, ego_id: str, radius_m: float) -> None:
+        """Subscribe to position, angle, length and width of every vehicle within ``radius_m`` of the ego.
+
+        SUMO measures the radius from the ego's front bumper to the others' front
+        bumpers, so callers pass the lidar range plus a margin of vehicle lengths.
+        """
+        tc = self._conn.constants
+        self._conn.vehicle.subscribeContext(ego_id, tc.CMD_GET_VEHICLE_VARIABLE, float(radius_m),
+                                            [tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_LENGTH, tc.VAR_WIDTH])
+        # the ego's own pose, separately: SUMO leaves an ego that is off every lane out of its context results
+        self._conn.vehicle.subscribe(ego_id, [tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_LENGTH])
+
+    def read_surroundings(self, ego_id: str) -> tuple[Boxes, tuple[float, float, float] | None]:
+        """Boxes of every subscribed vehicle but the ego, and the ego's own pose as SUMO sees it.
+
+        Poses are in the controller's convention (box centre, yaw in radians); the
+        ego's pose is (x_m, y_m, yaw_rad), or None if SUMO does not report it.
+        The others keep the subscription's order. All rows, the ego's last, are
+        converted in one compiled call (``frames.sumo_rows_to_boxes``).
+        """
+        tc = self._conn.constants
+        pos, ang, length, width = tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_LENGTH, tc.VAR_WIDTH
+        result = self._conn.vehicle.getContextSubscriptionResults(ego_id)
+        rows = [(*v[pos], v[ang], v[length], v[width]) for vid, v in result.items() if vid != ego_id]
+        n = len(rows)
+        ego = self._conn.vehicle.getSubscriptionResults(ego_id)
+        if ego:
+            rows.append((*ego[pos], ego[ang], ego[length], 0.0))
+        if not rows:
+            return Boxes.empty(), None
+        data = frames.sumo_rows_to_boxes(np.array(rows, dtype=float))
+        boxes = Boxes(data[0, :n], data[1, :n], data[2, :n], data[3, :n], data[4, :n])
+        ego_pose = (float(data[0, n]), float(data[1, n]), float(data[2, n])) if ego else None
+        return boxes, ego_pose
+
+    def in_collision(self, vehicle_id: str) -> bool:
+        """Whether SUMO reported a collision involving ``vehicle_id`` in the last step."""
+        return any(vehicle_id in (c.collider, c.victim) for c in self._conn.simulation.getCollisions())
