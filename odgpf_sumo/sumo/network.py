@@ -1,27 +1,188 @@
-"""Finding and reading a network with sumolib, into the plain road model of ``core.road``."""
+"""Finding and reading a network with sumolib, into the plain road model of ``core.road``.
+
+A network argument (``resolve_network``) names a folder, a ``.net.xml`` or
+``.net.xml.gz`` file, a ``.sumocfg`` file, or a network shipped in the package
+(``bundled_networks``).
+"""
 
 from __future__ import annotations
 
+import re
+from dataclasses import dataclass
 from pathlib import Path
 
 from odgpf_sumo.core.road import Lane, RoadNetwork
 from odgpf_sumo.errors import NetworkError
 
+NET_SUFFIXES = (".net.xml", ".net.xml.gz")
+"""The file names that are networks."""
+
+SCENARIO_FILE = "scenario.toml"
+"""A network folder's own scenario settings."""
+
+
+@dataclass(frozen=True)
+class NetworkInput:
+    """What a network argument names: the net file and, from a .sumocfg, its demand, additional files and begin."""
+
+    net_file: Path
+    """The network file, absolute."""
+    name: str
+    """The network's name (the folder's, or the file's without suffix), e.g. for results folder names."""
+    folder: Path | None = None
+    """The folder whose scenario.toml applies: the folder given, or the file's folder if it holds a
+    scenario.toml; None otherwise."""
+    route_files: tuple[Path, ...] = ()
+    """A .sumocfg's <route-files>, absolute."""
+    additional_files: tuple[Path, ...] = ()
+    """A .sumocfg's <additional-files>, absolute."""
+    begin_s: float | None = None
+    """A .sumocfg's <begin> [s]."""
+
+
+def _net_name(path: Path) -> str:
+    for suffix in NET_SUFFIXES:
+        if path.name.endswith(suffix):
+            return path.name[: -len(suffix)]
+    return path.name
+
+
 def find_network(folder: Path) -> Path:
-    """The ``.net.xml`` file in ``folder`` (the one named after the folder if there are several)."""
+    """The ``.net.xml`` or ``.net.xml.gz`` file in ``folder`` (the one named after the folder if there are several)."""
+    folder = Path(folder)
     if not folder.exists():
         raise NetworkError(f"no such folder: {folder}")
     if not folder.is_dir():
         raise NetworkError(f"not a folder: {folder}")
-    nets = sorted(folder.glob("*.net.xml"))
+    nets = sorted(p for suffix in NET_SUFFIXES for p in folder.glob(f"*{suffix}") if p.is_file())
     if not nets:
-        raise NetworkError(f"no .net.xml file in {folder}")
+        raise NetworkError(f"no .net.xml or .net.xml.gz file in {folder}")
     if len(nets) == 1:
         return nets[0]
-    named = folder / f"{folder.resolve().name}.net.xml"
-    if named in nets:
-        return named
-    raise NetworkError(f"several .net.xml files in {folder}: {', '.join(p.name for p in nets)}")
+    named = [folder / f"{folder.resolve().name}{suffix}" for suffix in NET_SUFFIXES]
+    named = [p for p in named if p in nets]
+    if len(named) == 1:
+        return named[0]
+    raise NetworkError(f"several network files in {folder}: {', '.join(p.name for p in nets)}")
+
+
+def bundled_networks() -> dict[str, Path]:
+    """Name -> folder of each network shipped in the package (``odgpf_sumo.networks``; in a source
+    checkout, the repository's ``networks/`` folder)."""
+    root = _bundled_root()
+    if root is None:
+        return {}
+    return {p.name: p for p in sorted(root.iterdir())
+            if p.is_dir() and any(p.glob(f"*{s}") for s in NET_SUFFIXES)}
+
+
+def _bundled_root() -> Path | None:
+    from importlib import resources
+
+    try:
+        root = Path(str(resources.files("odgpf_sumo.networks")))
+        if root.is_dir():
+            return root
+    except (ModuleNotFoundError, TypeError, ValueError):  # a source tree: networks/ is not inside odgpf_sumo/
+        pass
+    checkout = Path(__file__).resolve().parents[2] / "networks"
+    return checkout if checkout.is_dir() else None
+
+
+def resolve_network(spec: str | Path) -> NetworkInput:
+    """What ``spec`` names: a folder with a network file (``find_network``), a ``.net.xml`` or
+    ``.net.xml.gz`` file, a ``.sumocfg`` file, or, when no such path exists, a bundled network's
+    name. NetworkError with one line otherwise."""
+    text = str(spec)
+    if not text.strip():
+        raise NetworkError("no network given")
+    path = Path(text).expanduser()
+    if not path.exists():
+        bundled = bundled_networks()
+        if text in bundled:
+            return _folder_input(bundled[text])
+        names = ", ".join(bundled) or "none"
+        raise NetworkError(f"no such file, folder or bundled network: {text} (bundled networks: {names})")
+    if path.is_dir():
+        return _folder_input(path)
+    path = path.resolve()
+    if path.name.endswith(".sumocfg"):
+        return _sumocfg_input(path)
+    if path.name.endswith(NET_SUFFIXES):
+        return NetworkInput(net_file=path, name=_net_name(path), folder=_scenario_folder(path.parent))
+    raise NetworkError(f"not a network: {path} (give a folder, a .net.xml, .net.xml.gz or .sumocfg file, "
+                       f"or a bundled network's name)")
+
+
+def _folder_input(folder: Path) -> NetworkInput:
+    folder = folder.resolve()
+    return NetworkInput(net_file=find_network(folder).resolve(), name=folder.name, folder=folder)
+
+
+def _scenario_folder(folder: Path) -> Path | None:
+    return folder if (folder / SCENARIO_FILE).is_file() else None
+
+
+SUMOCFG_OPTIONS = {
+    "net-file": "net", "net": "net", "n": "net",
+    "route-files": "routes", "routes": "routes", "r": "routes",
+    "additional-files": "additional", "additional": "additional", "a": "additional",
+    "begin": "begin", "b": "begin",
+}
+"""The options read from a .sumocfg, by their names and SUMO's synonyms."""
+
+
+def _sumocfg_input(cfg: Path) -> NetworkInput:
+    import xml.etree.ElementTree as ET
+
+    try:
+        root = ET.parse(cfg).getroot()
+    except (OSError, ET.ParseError) as exc:
+        raise NetworkError(f"cannot read {cfg}: {exc}") from None
+    values: dict[str, str] = {}
+    for elem in root.iter():
+        key = SUMOCFG_OPTIONS.get(elem.tag)
+        if key is not None and elem.get("value") is not None:
+            values[key] = elem.get("value", "")
+    nets = _file_list(values.get("net", ""), cfg)
+    if not nets:
+        raise NetworkError(f"{cfg} names no net-file")
+    if len(nets) > 1:
+        raise NetworkError(f"{cfg} names several net-files: {values['net']}")
+    begin = None
+    if values.get("begin", "").strip():
+        begin = _sumo_time_s(values["begin"], cfg)
+    return NetworkInput(net_file=nets[0], name=cfg.name[: -len(".sumocfg")] or _net_name(nets[0]),
+                        folder=_scenario_folder(cfg.parent),
+                        route_files=_file_list(values.get("routes", ""), cfg),
+                        additional_files=_file_list(values.get("additional", ""), cfg), begin_s=begin)
+
+
+def _file_list(value: str, cfg: Path) -> tuple[Path, ...]:
+    """A SUMO file list (separated by commas or spaces), relative to the .sumocfg's folder; each must exist."""
+    files = []
+    for item in re.split(r"[,\s]+", value.strip()):
+        if not item:
+            continue
+        path = (cfg.parent / Path(item).expanduser()).resolve()
+        if not path.is_file():
+            raise NetworkError(f"{cfg.name} names a file that does not exist: {item} ({path})")
+        files.append(path)
+    return tuple(files)
+
+
+def _sumo_time_s(value: str, cfg: Path) -> float:
+    """A SUMO time: seconds, or [[D:]H:]M:S."""
+    try:
+        parts = [float(p) for p in value.strip().split(":")]
+        if len(parts) > 4 or any(p < 0 for p in parts[:-1]):
+            raise ValueError
+        seconds = 0.0
+        for part, scale in zip(reversed(parts), (1.0, 60.0, 3600.0, 86400.0)):
+            seconds += part * scale
+        return seconds
+    except ValueError:
+        raise NetworkError(f"{cfg.name}: begin is not a time: {value!r}") from None
 
 
 def read_network(net_file: Path):
