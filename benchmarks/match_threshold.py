@@ -10,7 +10,7 @@ threshold and compares everything SUMO reports with the 100 m replay, exactly:
 * the real controller's runs, every attractive function: (a) the paper's
   scenario on networks/square_crossroad, (b) in random traffic (100 and 200
   vehicles, a few seeds, the package's own warm-up and start), (c) on
-  tests/data/cologne8 with its own demand after a 1500 s warm-up (traffic
+  networks/cologne8 with its own demand after a 1500 s warm-up (traffic
   reaches the ego's stretch; docs/batch.md). Each run's moveToXY arguments are
   captured as the run issues them (``RecordingConnection``), and SUMO's state
   after every step with them, which the 100 m replay must reproduce;
@@ -70,7 +70,7 @@ from odgpf_sumo.sumo.launch import SumoSession, sumo_args  # noqa: E402
 from odgpf_sumo.sumo.network import find_network, place_scenario, read_network  # noqa: E402
 
 NETWORK_DIR = ROOT / "networks" / "square_crossroad"
-COLOGNE_DIR = ROOT / "tests" / "data" / "cologne8"
+COLOGNE_DIR = ROOT / "networks" / "cologne8"
 THRESHOLDS_M = (20.0, 10.0, 6.4, 5.0)
 """The candidates, each compared with SUMO_DEFAULT_THRESHOLD_M."""
 CONTROL_THRESHOLD_M = 2.0

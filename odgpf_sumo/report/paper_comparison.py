@@ -1,4 +1,4 @@
-"""Our results beside the paper's reported numbers (docs/paper_reference.toml).
+"""Our results beside the paper's reported numbers (paper_reference.toml beside this module, package data).
 
     python -m odgpf_sumo.paper_comparison RESULTS_DIR [--doc docs/paper-comparison.md]
 
@@ -12,6 +12,7 @@ from __future__ import annotations
 import argparse
 import sys
 import tomllib
+from importlib import resources
 from pathlib import Path
 
 import numpy as np
@@ -20,7 +21,8 @@ import pandas as pd
 from odgpf_sumo.config import load_config
 from odgpf_sumo.atomic import atomic_write_text
 
-REFERENCE = Path(__file__).resolve().parents[1] / "docs" / "paper_reference.toml"
+REFERENCE = resources.files("odgpf_sumo.report") / "paper_reference.toml"
+"""The paper's reported numbers, shipped in the package (a Path or a package resource: both have read_text)."""
 BEGIN, END = "<!-- BEGIN GENERATED: python -m odgpf_sumo.paper_comparison -->", "<!-- END GENERATED -->"
 HEADING_THRESHOLD_DEG = 1.0
 """The avoidance window is where the heading is turned more than this towards the avoidance side;

@@ -1,4 +1,4 @@
-"""The batch on a real city: cologne8 with its own demand (tests/data/cologne8, see its README)."""
+"""The batch on a real city: cologne8 with its own demand (networks/cologne8, see its README)."""
 
 import csv
 from pathlib import Path
@@ -10,7 +10,7 @@ from odgpf_sumo.config import load_config
 
 pytestmark = [pytest.mark.sumo, pytest.mark.slow]
 
-COLOGNE = Path(__file__).resolve().parents[1] / "data" / "cologne8"
+COLOGNE = Path(__file__).resolve().parents[2] / "networks" / "cologne8"
 
 
 def test_cologne8_batch_with_its_own_demand(tmp_path, capsys):

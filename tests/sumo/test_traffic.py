@@ -11,7 +11,7 @@ from odgpf_sumo.sumo.network import read_network
 from odgpf_sumo.sumo import traffic
 from odgpf_sumo.sumo.traffic import Demand, earliest_departure_s, random_demand, random_trips
 
-COLOGNE = Path(__file__).resolve().parents[1] / "data" / "cologne8"
+COLOGNE = Path(__file__).resolve().parents[2] / "networks" / "cologne8"
 
 
 def test_earliest_departure_of_vehicles_trips_and_flows(tmp_path):
