@@ -17,7 +17,7 @@ from pathlib import Path
 from typing import Any
 
 from odgpf_sumo.errors import ConfigError
-from odgpf_sumo.tomlio import dict_to_toml, section_from_dict
+from odgpf_sumo.tomlio import dict_to_toml, enum_member, section_from_dict
 
 
 class AttractiveKind(enum.Enum):
@@ -38,6 +38,17 @@ class MinimumRule(enum.Enum):
 
     GLOBAL = "global"
     NEAREST_LOCAL = "nearest_local"
+
+
+class WidthMargin(enum.Enum):
+    """What Eq. 10 adds to an obstacle's half extent.
+
+    FULL_TRACK: the track width T (reproduces Table I).
+    HALF_TRACK: T/2 (Fig. 3's words).
+    """
+
+    FULL_TRACK = "full_track"
+    HALF_TRACK = "half_track"
 
 
 def _positive(name: str, value: float) -> None:
@@ -131,11 +142,6 @@ class LidarConfig:
         if self.resolution_deg > self.fov_deg:
             raise ConfigError("lidar.resolution_deg must not exceed lidar.fov_deg")
 
-    @property
-    def n_beams(self) -> int:
-        """Number of beams in one scan."""
-        return max(1, int(round(self.fov_deg / self.resolution_deg)))
-
 
 @dataclass(frozen=True)
 class FieldConfig:
@@ -155,12 +161,15 @@ class FieldConfig:
     """Candidate headings span +-window around the current heading [deg]."""
     resolution_deg: float = 0.1
     """Spacing of the candidate headings [deg]; the minimum is refined below it."""
-    width_margin: str = "full_track"
-    """What Eq. 10 adds to the obstacle's half extent: 'full_track' (T) or 'half_track' (T/2)."""
-    minimum_rule: str = MinimumRule.GLOBAL.value
-    """'global' or 'nearest_local' (see MinimumRule)."""
+    width_margin: WidthMargin = WidthMargin.FULL_TRACK
+    """What Eq. 10 adds to the obstacle's half extent (see WidthMargin); TOML: 'full_track' or 'half_track'."""
+    minimum_rule: MinimumRule = MinimumRule.GLOBAL
+    """How the heading is picked from the field (see MinimumRule); TOML: 'global' or 'nearest_local'."""
 
     def __post_init__(self) -> None:
+        # the enums' values are accepted too, as in TOML: FieldConfig(minimum_rule="nearest_local")
+        object.__setattr__(self, "width_margin", enum_member("field.width_margin", WidthMargin, self.width_margin))
+        object.__setattr__(self, "minimum_rule", enum_member("field.minimum_rule", MinimumRule, self.minimum_rule))
         for name in ("gamma_linear", "gamma_parabola", "gamma_modified_linear"):
             _positive(f"field.{name}", getattr(self, name))
         for name in ("gamma_exponential", "gamma_modified_exponential"):
@@ -171,13 +180,6 @@ class FieldConfig:
         _positive("field.resolution_deg", self.resolution_deg)
         if self.window_deg > 180:
             raise ConfigError("field.window_deg must be at most 180")
-        if self.width_margin not in ("full_track", "half_track"):
-            raise ConfigError("field.width_margin must be 'full_track' or 'half_track'")
-        _enum_value("field.minimum_rule", MinimumRule, self.minimum_rule)
-
-    @property
-    def rule(self) -> MinimumRule:
-        return MinimumRule(self.minimum_rule)
 
 
 @dataclass(frozen=True)
@@ -250,11 +252,14 @@ class SimulationConfig:
     """SUMO step and integration step [s]."""
     seed: int = 0
     """SUMO's random seed and the traffic seed."""
+    additional_files: tuple[str, ...] = ()
+    """SUMO additional files loaded with the network (``--additional``), absolute paths."""
 
     def __post_init__(self) -> None:
         _positive("simulation.step_length_s", self.step_length_s)
         if not isinstance(self.seed, int) or isinstance(self.seed, bool) or not 0 <= self.seed <= MAX_SEED:
             raise ConfigError(f"simulation.seed must be an integer from 0 to {MAX_SEED}, got {self.seed!r}")
+        object.__setattr__(self, "additional_files", _strings("simulation.additional_files", self.additional_files))
 
 
 @dataclass(frozen=True)
@@ -302,6 +307,32 @@ class TrafficConfig:
         return bool(self.vehicles or self.route_file)
 
 
+def _strings(name: str, value: Any) -> tuple[str, ...]:
+    """A list of non-empty strings as a tuple; ConfigError otherwise."""
+    if isinstance(value, str) or not isinstance(value, (list, tuple)) or not all(
+            isinstance(v, str) and v.strip() for v in value):
+        raise ConfigError(f"{name} must be a list of non-empty strings, got {value!r}")
+    return tuple(value)
+
+
+@dataclass(frozen=True)
+class RunConfig:
+    """What a run runs."""
+
+    functions: tuple[str, ...] = tuple(k.value for k in AttractiveKind)
+    """Attractive functions: built-in names (linear, parabola, exponential, modified; 'all' for the
+    four) and your own as 'module:attr' or 'name=module:attr' (docs/api.md). Built-ins run first, in
+    this order, then yours in the order given; each is compared with linear."""
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "functions", _strings("run.functions", self.functions))
+        if not self.functions:
+            raise ConfigError("run.functions must name at least one function")
+        for entry in self.functions:
+            if "," in entry or entry != entry.strip():
+                raise ConfigError(f"run.functions: one function per string, got {entry!r}")
+
+
 @dataclass(frozen=True)
 class Config:
     """The whole effective configuration of a run."""
@@ -313,12 +344,7 @@ class Config:
     controller: ControllerConfig = dc_field(default_factory=ControllerConfig)
     simulation: SimulationConfig = dc_field(default_factory=SimulationConfig)
     traffic: TrafficConfig = dc_field(default_factory=TrafficConfig)
-
-
-def _enum_value(name: str, kind: type[enum.Enum], value: Any) -> None:
-    allowed = [m.value for m in kind]
-    if value not in allowed:
-        raise ConfigError(f"{name} must be one of {', '.join(allowed)}, got {value!r}")
+    run: RunConfig = dc_field(default_factory=RunConfig)
 
 
 def config_from_dict(data: dict[str, Any], base: Config | None = None) -> Config:
@@ -354,8 +380,12 @@ def load_config(path: Path, base: Config | None = None) -> Config:
 
 
 def config_to_dict(config: Config) -> dict[str, dict[str, Any]]:
-    """The configuration as nested plain dicts."""
-    return {f.name: dataclasses.asdict(getattr(config, f.name)) for f in fields(Config)}
+    """The configuration as nested plain dicts; an enum field as its value (as in TOML)."""
+    return {f.name: dataclasses.asdict(getattr(config, f.name), dict_factory=_plain_dict) for f in fields(Config)}
+
+
+def _plain_dict(items: list[tuple[str, Any]]) -> dict[str, Any]:
+    return {k: v.value if isinstance(v, enum.Enum) else v for k, v in items}
 
 
 def config_to_toml(config: Config, header: str = "") -> str:

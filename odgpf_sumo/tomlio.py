@@ -7,14 +7,28 @@ writes one level of tables of scalars back. The project's schema is in config.py
 
 from __future__ import annotations
 
+import enum
 from dataclasses import fields
 from typing import Any, get_type_hints
 
 from odgpf_sumo.errors import ConfigError
 
 
+def enum_member(name: str, kind: type[enum.Enum], value: Any) -> Any:
+    """The member of ``kind`` that ``value`` is or names (its ``.value``); ConfigError listing the values otherwise."""
+    if isinstance(value, kind):
+        return value
+    for member in kind:
+        if isinstance(value, str) and value == member.value:
+            return member
+    allowed = ", ".join(str(m.value) for m in kind)
+    raise ConfigError(f"{name} must be one of {allowed}, got {value!r}")
+
+
 def _coerce(name: str, annotation: Any, value: Any) -> Any:
-    """Check a TOML value against a field's annotation; ints are accepted for floats."""
+    """Check a TOML value against a field's annotation; ints are accepted for floats, names for enums."""
+    if isinstance(annotation, type) and issubclass(annotation, enum.Enum):
+        return enum_member(name, annotation, value)
     if annotation is float:
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             raise ConfigError(f"{name} must be a number, got {value!r}")
@@ -47,6 +61,8 @@ def section_from_dict(cls: type, data: dict[str, Any], prefix: str) -> Any:
 
 
 def _toml_value(value: Any) -> str:
+    if isinstance(value, enum.Enum):  # written as its value, which _coerce reads back
+        value = value.value
     if isinstance(value, bool):
         return "true" if value else "false"
     if isinstance(value, int):

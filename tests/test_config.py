@@ -1,10 +1,12 @@
 import math
+from dataclasses import replace
 from pathlib import Path
 
 import pytest
 
 from odgpf_sumo.config import (
-    AttractiveKind, Config, ConfigError, MinimumRule, VehicleConfig, config_from_dict, config_to_toml, load_config,
+    AttractiveKind, Config, ConfigError, FieldConfig, MinimumRule, VehicleConfig, WidthMargin, config_from_dict,
+    config_to_dict, config_to_toml, load_config,
 )
 
 
@@ -18,10 +20,28 @@ def test_defaults_are_the_papers_model_3():
 def test_toml_round_trip(tmp_path: Path):
     cfg = config_from_dict({"scenario": {"speed_mps": 7, "lane": "a_0"}, "field": {"minimum_rule": "nearest_local"}})
     assert cfg.scenario.speed_mps == 7.0 and isinstance(cfg.scenario.speed_mps, float)
-    assert cfg.field.rule is MinimumRule.NEAREST_LOCAL
+    assert cfg.field.minimum_rule is MinimumRule.NEAREST_LOCAL
+    assert cfg.field.width_margin is WidthMargin.FULL_TRACK
     path = tmp_path / "c.toml"
-    path.write_text(config_to_toml(cfg, "a header\nsecond line"))
+    text = config_to_toml(cfg, "a header\nsecond line")
+    assert 'minimum_rule = "nearest_local"' in text and 'width_margin = "full_track"' in text
+    path.write_text(text)
     assert load_config(path) == cfg
+
+
+def test_enum_fields_take_members_or_their_values():
+    by_value = FieldConfig(minimum_rule="nearest_local", width_margin="half_track")
+    assert by_value == FieldConfig(minimum_rule=MinimumRule.NEAREST_LOCAL, width_margin=WidthMargin.HALF_TRACK)
+    assert by_value.minimum_rule is MinimumRule.NEAREST_LOCAL and by_value.width_margin is WidthMargin.HALF_TRACK
+    assert replace(FieldConfig(), minimum_rule="nearest_local").minimum_rule is MinimumRule.NEAREST_LOCAL
+    assert config_to_dict(Config())["field"]["minimum_rule"] == "global"
+    on_top = config_from_dict({"field": {"width_margin": "half_track"}}, config_from_dict({"field": {
+        "minimum_rule": "nearest_local"}}))
+    assert (on_top.field.minimum_rule, on_top.field.width_margin) == (MinimumRule.NEAREST_LOCAL, WidthMargin.HALF_TRACK)
+    with pytest.raises(ConfigError, match="field.width_margin must be one of full_track, half_track, got 'full'"):
+        FieldConfig(width_margin="full")
+    with pytest.raises(ConfigError, match="field.minimum_rule must be one of global, nearest_local"):
+        FieldConfig(minimum_rule=WidthMargin.FULL_TRACK)
 
 
 def test_committed_scenario_loads(network_dir: Path):
@@ -39,6 +59,7 @@ def test_committed_scenario_loads(network_dir: Path):
     ({"scenario": {"speed_mps": True}}, "scenario.speed_mps must be a number"),
     ({"scenario": {"goal_distance_m": 10}}, "goal_distance_m must be beyond"),
     ({"field": {"minimum_rule": "lowest"}}, "field.minimum_rule must be one of global, nearest_local"),
+    ({"field": {"width_margin": 1}}, "field.width_margin must be one of full_track, half_track, got 1"),
     ({"field": {"gamma_exponential": 0.9}}, "greater than 1"),
     ({"lidar": {"fov_deg": 400}}, "at most 360"),
     ({"simulation": {"seed": 1.5}}, "must be an integer"),

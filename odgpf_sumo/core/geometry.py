@@ -2,8 +2,8 @@
 
 A box is its centre (x, y) [m], yaw [rad, counter-clockwise from +x], length and
 width [m]. Functions take arrays of boxes, shape (n,): the corners and overlap in
-numpy, the gaps in compiled loops (``pair_gap`` per pair), checked against the
-numpy ``outline_gaps_reference``.
+numpy, the gaps in compiled loops (``pair_gap`` per pair), checked against
+``reference.outline_gaps_reference``.
 """
 
 from __future__ import annotations
@@ -82,34 +82,6 @@ def boxes_overlap(one: Boxes, others: Boxes) -> np.ndarray:
     return ~separated.any(axis=1)
 
 
-def _point_segment_distance(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Distance from points p to segments a-b, broadcasting over leading axes [m]."""
-    ab = b - a
-    denom = np.maximum(np.einsum("...d,...d->...", ab, ab), 1e-18)
-    t = np.clip(np.einsum("...d,...d->...", p - a, ab) / denom, 0.0, 1.0)
-    closest = a + t[..., None] * ab
-    return np.linalg.norm(p - closest, axis=-1)
-
-
-def outline_gaps_reference(one: Boxes, others: Boxes) -> np.ndarray:
-    """The straightforward ``outline_gaps``: every corner against every edge, plus a separating-axis test.
-
-    Kept as the reference that tests compare the fast version with.
-    """
-    if len(others) == 0:
-        return np.zeros(0)
-    a = box_corners(one)[0]  # (4, 2)
-    b = box_corners(others)  # (n, 4, 2)
-    a_next = np.roll(a, -1, axis=0)
-    b_next = np.roll(b, -1, axis=1)
-    # corners of a against edges of b: (n, 4 corners, 4 edges)
-    d1 = _point_segment_distance(a[None, :, None, :], b[:, None, :, :], b_next[:, None, :, :])
-    # corners of b against edges of a
-    d2 = _point_segment_distance(b[:, :, None, :], a[None, None, :, :], a_next[None, None, :, :])
-    gaps = np.minimum(d1.min(axis=(1, 2)), d2.min(axis=(1, 2)))
-    return np.where(boxes_overlap(one, others), 0.0, gaps)
-
-
 @kernel
 def _corners_to_box(cu: float, cv: float, exu: float, exv: float, eyu: float, eyv: float, hx: float, hy: float) -> float:
     """Smallest distance from the corners (cu, cv) +- (exu, exv) +- (eyu, eyv) to the box |u|<=hx, |v|<=hy [m]."""
@@ -128,7 +100,13 @@ def _corners_to_box(cu: float, cv: float, exu: float, exv: float, eyu: float, ey
 @kernel
 def pair_gap(ax: float, ay: float, ayaw: float, ahx: float, ahy: float,
              bx: float, by: float, byaw: float, bhx: float, bhy: float) -> float:
-    """``outline_gaps`` for one pair of boxes given as centre, yaw and half extents [m] (compiled)."""
+    """Smallest outline-to-outline distance of two boxes given as centre, yaw and half extents [m]; 0 on overlap.
+
+    Touching counts as overlap. Each box is expressed in the other's frame once:
+    overlap is the separating-axis test on the two boxes' four axes, and the gap
+    of two disjoint rectangles is the smallest distance from a corner of one to
+    the other (a convex-polygon distance is always reached at a vertex). Compiled.
+    """
     ac, as_ = math.cos(ayaw), math.sin(ayaw)
     dx, dy = bx - ax, by - ay
     cu, cv = ac * dx + as_ * dy, -as_ * dx + ac * dy
@@ -141,31 +119,6 @@ def pair_gap(ax: float, ay: float, ayaw: float, ahx: float, ahy: float,
         return 0.0  # no separating axis: the boxes overlap or touch
     return min(_corners_to_box(cu, cv, bhx * c, bhx * s, -bhy * s, bhy * c, ahx, ahy),
                _corners_to_box(du, dv, ahx * c, -ahx * s, ahy * s, ahy * c, bhx, bhy))
-
-
-@kernel
-def _gaps_kernel(x, y, yaw, ahx, ahy, xs, ys, yaws, lengths, widths):
-    out = np.empty(xs.shape[0])
-    for i in range(xs.shape[0]):
-        out[i] = pair_gap(x, y, yaw, ahx, ahy, xs[i], ys[i], yaws[i], 0.5 * lengths[i], 0.5 * widths[i])
-    return out
-
-
-def outline_gaps(one: Boxes, others: Boxes) -> np.ndarray:
-    """Smallest outline-to-outline distance from box ``one`` to each of ``others`` [m].
-
-    Zero where the boxes overlap (touching counts). Shape (n,).
-
-    Each box is expressed in the other's frame once: overlap is the separating-axis
-    test on the two boxes' four axes, and the gap of two disjoint rectangles is the
-    smallest distance from a corner of one to the other (a convex-polygon distance
-    is always reached at a vertex).
-    """
-    if len(others) == 0:
-        return np.zeros(0)
-    return _gaps_kernel(float(one.x_m[0]), float(one.y_m[0]), float(one.yaw_rad[0]), 0.5 * float(one.length_m[0]),
-                        0.5 * float(one.width_m[0]), others.x_m, others.y_m, others.yaw_rad, others.length_m,
-                        others.width_m)
 
 
 @kernel
@@ -190,7 +143,7 @@ def min_gap_kernel(x, y, yaw, ahx, ahy, xs, ys, yaws, lengths, widths):
 def min_outline_gap(x_m: float, y_m: float, yaw_rad: float, length_m: float, width_m: float, others: Boxes) -> float:
     """Smallest outline-to-outline distance from the box at (x, y, yaw, length, width) to ``others`` [m].
 
-    Equals ``outline_gaps(Boxes.of(...), others).min()`` (inf without others; 0 on
+    The smallest ``pair_gap`` to any of ``others`` (inf without others; 0 on
     overlap), but only boxes that can hold the minimum are measured exactly: the
     box with the smallest bounding-circle distance is measured first, and then
     only the boxes whose bounding-circle distance is below the smallest gap so far.

@@ -58,22 +58,6 @@ class BeamTable:
         return BeamTable(angles_deg, rad, turns)
 
 
-def cast_rays(origin_xy, heading_rad: float, angles_deg, boxes: Boxes, range_m: float) -> np.ndarray:
-    """Range of every beam to the nearest box [m], capped at ``range_m``, for beams in any order.
-
-    A sensor inside a box reads 0. The beams are wrapped to [-180, 180) and sorted
-    for ``cast_rays_table`` (which a ``Lidar`` calls directly with its own table),
-    and the ranges come back in the order of ``angles_deg``.
-    """
-    angles = np.asarray(angles_deg, dtype=float)
-    outside = (angles < -180.0) | (angles > 180.0)
-    wrapped = np.where(outside, (angles + 180.0) % 360.0 - 180.0, angles) if outside.any() else angles
-    order = np.argsort(wrapped, kind="stable")
-    ranges = np.empty(angles.shape)
-    ranges[order] = cast_rays_table(origin_xy, heading_rad, BeamTable.of(wrapped[order]), boxes, range_m)
-    return ranges
-
-
 @kernel
 def _fmin(a: float, b: float) -> float:
     """np.fmin: the smaller, ignoring a NaN."""
@@ -134,13 +118,13 @@ def cast_kernel(ox, oy, heading_rad, angles_rad, two_turns_rad, xs, ys, yaws, le
 
 
 def cast_rays_table(origin_xy, heading_rad: float, beams: BeamTable, boxes: Boxes, range_m: float) -> np.ndarray:
-    """``cast_rays`` with the beam table computed beforehand (the per-step path).
+    """Range of every beam of ``beams`` to the nearest box [m], capped at ``range_m``; 0 from inside a box.
 
     Boxes wholly beyond the range are dropped. A remaining box can only be hit
     by the beams inside the angle its bounding circle subtends (every beam if
     the sensor is inside that circle); only those beams are intersected with
     it, by the slab method in the box's own frame, with the arithmetic of
-    ``lidar_reference.cast_rays_reference`` (which tests every beam against
+    ``reference.cast_rays_reference`` (which tests every beam against
     every box). One compiled loop (``cast_kernel``).
     """
     ranges = np.empty(beams.angles_rad.shape[0])
@@ -241,7 +225,7 @@ def cluster_returns(
     first beam without a return on.
 
     One compiled pass over the beams; gives what
-    ``lidar_reference.cluster_returns_reference`` gives, in the same order.
+    ``reference.cluster_returns_reference`` gives, in the same order.
     """
     distance, sweep, centre = cluster_kernel(angles_deg, ranges_m, float(range_m), float(resolution_deg),
                                               float(gap_m), bool(full_circle))

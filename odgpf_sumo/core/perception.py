@@ -13,24 +13,91 @@ test holds the two to the same numbers.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field as dc_field
+from typing import NamedTuple
 
 import numpy as np
 
-from odgpf_sumo.core import geometry, lidar, potential
 from odgpf_sumo.config import AttractiveKind, Config, MinimumRule
+from odgpf_sumo.core import geometry, lidar, potential
 from odgpf_sumo.core.geometry import Boxes, min_gap_kernel, min_outline_gap
 from odgpf_sumo.core.jit import composite
 from odgpf_sumo.core.lidar import Lidar, Obstacles, cast_kernel, cluster_kernel
-from odgpf_sumo.core.potential import Field, attractive_args, candidate_headings_deg, evaluate_field, field_kernel, uniform_step
-from odgpf_sumo.core.potential import width_margin_m
+from odgpf_sumo.core.potential import (
+    Field, attractive_args, candidate_headings_deg, evaluate_field, field_kernel, uniform_step, width_margin_m,
+)
+
+
+class EgoExtents(NamedTuple):
+    """The ego's box for the outline gap."""
+
+    half_length_m: float
+    half_width_m: float
+
+
+class SensorArgs(NamedTuple):
+    """The lidar's fixed arguments: its beam table and the clustering's constants."""
+
+    angles_deg: np.ndarray
+    """Beam directions relative to the heading, ascending [deg]."""
+    angles_rad: np.ndarray
+    """The same in radians."""
+    two_turns_rad: np.ndarray
+    """The radians followed by the radians + 2 pi (``lidar.BeamTable``)."""
+    range_m: float
+    """d_max [m]."""
+    resolution_deg: float
+    """Angle between neighbouring beams [deg]."""
+    gap_m: float
+    """Range jump that starts a new obstacle [m]."""
+    full_circle: bool
+    """Whether the beams cover 360 deg (an obstacle may straddle the first and last beam)."""
+
+
+class FieldArgs(NamedTuple):
+    """The field's fixed arguments: the candidate headings, the attractive function's constants, Eq. 10's margin
+    and the minimum rule (``potential.field_kernel`` takes them in this order, with the target after ``step``)."""
+
+    code: int
+    """Which attractive function (``potential.AttractiveArgs.code``)."""
+    theta: np.ndarray
+    """Candidate headings relative to the heading [deg]."""
+    step: float
+    """``uniform_step(theta)`` [deg]."""
+    g_lin: float
+    g_par: float
+    ln_exp: float
+    g_mod: float
+    ln_mod: float
+    margin_m: float
+    """Eq. 10's margin [m] (``width_margin_m``)."""
+    nearest_local: bool
+    """MinimumRule.NEAREST_LOCAL rather than GLOBAL."""
+
+
+class KernelArgs(NamedTuple):
+    """``_sense_and_plan``'s arguments that stay the same for a run, in its order."""
+
+    ego: EgoExtents
+    sensor: SensorArgs
+    field: FieldArgs
+
+    def flat(self) -> tuple:
+        """All of them as one plain tuple, which the per-step call splats once (numba takes positional
+        arguments; one exact tuple is the cheapest splat)."""
+        return tuple(self.ego) + tuple(self.sensor) + tuple(self.field)
 
 
 @composite(geometry, lidar, potential)
-def _sense_and_plan(x, y, yaw, ahx, ahy, bx, by, byaw, blen, bwid,
-                    ox, oy, angles_deg, angles_rad, two_turns_rad, range_m, resolution_deg, gap_m, full_circle,
-                    code, theta, step, target_deg, g_lin, g_par, ln_exp, g_mod, ln_mod, margin_m, nearest_local):
-    """(smallest outline gap [m], obstacles [-], chosen heading [deg]) for one step."""
+def _sense_and_plan(x, y, yaw, bx, by, byaw, blen, bwid, ox, oy, target_deg,
+                    ahx, ahy,
+                    angles_deg, angles_rad, two_turns_rad, range_m, resolution_deg, gap_m, full_circle,
+                    code, theta, step, g_lin, g_par, ln_exp, g_mod, ln_mod, margin_m, nearest_local):
+    """(smallest outline gap [m], obstacles [-], chosen heading [deg]) for one step.
+
+    Arguments: the ego's pose, the others' boxes, the lidar's origin and the
+    target direction (per step), then ``KernelArgs.flat()``: ``EgoExtents``,
+    ``SensorArgs`` and ``FieldArgs``."""
     min_gap = math.inf
     ranges = np.empty(angles_rad.shape[0])
     ranges[:] = range_m
@@ -52,35 +119,37 @@ class Perception:
     config: Config
     theta_deg: np.ndarray
     """Candidate headings relative to the heading [deg]."""
-    kernel_args: tuple
-    """``_sense_and_plan``'s arguments that stay the same for the run: (ego half extents, lidar, field)."""
+    kernel_args: KernelArgs
+    """``_sense_and_plan``'s arguments that stay the same for the run."""
+    _flat_args: tuple = dc_field(init=False, repr=False, compare=False)
+    """``kernel_args.flat()``, derived at construction."""
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "_flat_args", self.kernel_args.flat())
 
     @staticmethod
     def of(kind: AttractiveKind, config: Config) -> "Perception":
         lidar = Lidar.from_config(config.lidar)
         theta = candidate_headings_deg(config.field)
-        code, g_lin, g_par, ln_exp, g_mod, ln_mod = attractive_args(kind, config.field)
+        att = attractive_args(kind, config.field)
         veh, beams = config.vehicle, lidar.beams
-        ego = (0.5 * veh.length_m, 0.5 * veh.width_m)
-        sensor = (beams.angles_deg, beams.angles_rad, beams.two_turns_rad, float(lidar.range_m),
-                  float(lidar.resolution_deg), float(lidar.cluster_gap_m), lidar.fov_deg >= 360.0,
-                  code, theta, uniform_step(theta))
-        field = (g_lin, g_par, ln_exp, g_mod, ln_mod, width_margin_m(veh.track_width_m, config.field.width_margin),
-                 config.field.minimum_rule != MinimumRule.GLOBAL.value)
-        return Perception(lidar, kind, config, theta, (ego, sensor, field))
+        ego = EgoExtents(0.5 * veh.length_m, 0.5 * veh.width_m)
+        sensor = SensorArgs(beams.angles_deg, beams.angles_rad, beams.two_turns_rad, float(lidar.range_m),
+                            float(lidar.resolution_deg), float(lidar.cluster_gap_m), lidar.fov_deg >= 360.0)
+        field = FieldArgs(att.code, theta, uniform_step(theta), att.g_lin, att.g_par, att.ln_exp, att.g_mod,
+                          att.ln_mod, width_margin_m(veh.track_width_m, config.field.width_margin),
+                          config.field.minimum_rule is not MinimumRule.GLOBAL)
+        return Perception(lidar, kind, config, theta, KernelArgs(ego, sensor, field))
 
     def step(self, x_m: float, y_m: float, yaw_rad: float, others: Boxes, target_deg: float) -> tuple[float, int, float]:
         """(smallest outline gap [m], number of obstacles, chosen heading [deg, relative]) for the ego at (x, y, yaw).
 
         ``target_deg`` is the attractive field's target direction relative to the heading.
         """
-        ego, sensor, field = self.kernel_args
         ox, oy = self.lidar.origin(x_m, y_m, yaw_rad)
-        gap, n, chosen = _sense_and_plan(
-            x_m, y_m, yaw_rad, *ego, others.x_m, others.y_m, others.yaw_rad, others.length_m, others.width_m,
-            ox, oy, *sensor, target_deg, *field)
+        gap, n, chosen = _sense_and_plan(x_m, y_m, yaw_rad, others.x_m, others.y_m, others.yaw_rad, others.length_m,
+                                         others.width_m, ox, oy, target_deg, *self._flat_args)
         return float(gap), int(n), float(chosen)
-
     def detailed(self, x_m: float, y_m: float, yaw_rad: float, others: Boxes,
                  target_deg: float) -> tuple[float, Obstacles, Field]:
         """``step``'s numbers in full: (smallest gap [m], the obstacles, the field), from the public functions."""

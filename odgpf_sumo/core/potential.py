@@ -10,10 +10,11 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
-from odgpf_sumo.config import AttractiveKind, FieldConfig, MinimumRule
+from odgpf_sumo.config import AttractiveKind, FieldConfig, MinimumRule, WidthMargin
 from odgpf_sumo.core.jit import kernel
 from odgpf_sumo.core.lidar import Obstacles
 
@@ -85,12 +86,29 @@ def _attractive_into(code, theta_deg, target_deg, g_lin, g_par, ln_g_exp, g_mod_
         _add_power(theta_deg, target_deg, ln_g_mod_exp, step, out)
 
 
-def attractive_args(kind: AttractiveKind, cfg: FieldConfig) -> tuple:
+class AttractiveArgs(NamedTuple):
+    """The attractive kernels' arguments for one function, in their order (``_attractive_into``)."""
+
+    code: int
+    """Which of Eqs. 6-9 (``_KIND_CODE``)."""
+    g_lin: float
+    """gamma_l [1/deg]."""
+    g_par: float
+    """gamma_p [1/deg^2]."""
+    ln_exp: float
+    """ln gamma_e."""
+    g_mod: float
+    """gamma_cl [1/deg]."""
+    ln_mod: float
+    """ln gamma_ce."""
+
+
+def attractive_args(kind: AttractiveKind, cfg: FieldConfig) -> AttractiveArgs:
     """The kernels' arguments for ``kind``: (code, gamma_l, gamma_p, ln gamma_e, gamma_ml, ln gamma_me)."""
     if kind not in _KIND_CODE:
         raise ValueError(f"unknown attractive function {kind!r}")
-    return (_KIND_CODE[kind], cfg.gamma_linear, cfg.gamma_parabola, math.log(cfg.gamma_exponential),
-            cfg.gamma_modified_linear, math.log(cfg.gamma_modified_exponential))
+    return AttractiveArgs(_KIND_CODE[kind], cfg.gamma_linear, cfg.gamma_parabola, math.log(cfg.gamma_exponential),
+                          cfg.gamma_modified_linear, math.log(cfg.gamma_modified_exponential))
 
 
 def attractive(kind: AttractiveKind, delta_deg: np.ndarray, cfg: FieldConfig) -> np.ndarray:
@@ -103,40 +121,18 @@ def attractive(kind: AttractiveKind, delta_deg: np.ndarray, cfg: FieldConfig) ->
     return out
 
 
-def attractive_reference(kind: AttractiveKind, delta_deg: np.ndarray, cfg: FieldConfig) -> np.ndarray:
-    """Eqs. 6-9 with ``np.power`` as written; the compiled version is compared with it."""
-    a = np.abs(delta_deg)
-    if kind is AttractiveKind.LINEAR:
-        return cfg.gamma_linear * a
-    if kind is AttractiveKind.PARABOLA:
-        return cfg.gamma_parabola * a * a
-    if kind is AttractiveKind.EXPONENTIAL:
-        return np.power(cfg.gamma_exponential, a)
-    if kind is AttractiveKind.MODIFIED:
-        return cfg.gamma_modified_linear * a + np.power(cfg.gamma_modified_exponential, a)
-    raise ValueError(f"unknown attractive function {kind!r}")
-
-
-def half_width_deg(obstacles: Obstacles, track_width_m: float, width_margin: str) -> np.ndarray:
-    """sigma_k of Eq. 10 [deg]: the obstacle's angular half-width widened by the vehicle.
-
-    The paper's text garbles Eq. 10; we read it as
-    sigma_k = atan((d_k tan(phi_k / 2) + margin) / d_k), with margin = T
-    ('full_track', which reproduces Table I) or T/2 ('half_track', Fig. 3's words).
-    """
-    margin = width_margin_m(track_width_m, width_margin)
-    d = np.maximum(obstacles.distance_m, 1e-3)
-    # (d tan(phi/2) + margin) / d, with the d cancelled
-    return np.rad2deg(np.arctan(np.tan(np.deg2rad(0.5 * obstacles.sweep_deg)) + margin / d))
-
-
 NEGLIGIBLE_REPULSION = 1e-12
 """A Gaussian term below this at a candidate heading is left out of the sum (it is never computed)."""
 
 
-def width_margin_m(track_width_m: float, width_margin: str) -> float:
-    """The margin of Eq. 10 [m]: the track width T ('full_track') or T/2 ('half_track')."""
-    return track_width_m if width_margin == "full_track" else 0.5 * track_width_m
+def width_margin_m(track_width_m: float, width_margin: WidthMargin) -> float:
+    """The margin of Eq. 10 [m]: the track width T (FULL_TRACK) or T/2 (HALF_TRACK).
+
+    sigma_k = atan((d_k tan(phi_k / 2) + margin) / d_k): the paper's text garbles
+    Eq. 10; FULL_TRACK reproduces Table I, HALF_TRACK is Fig. 3's words
+    (``reference.half_width_deg`` writes it out).
+    """
+    return track_width_m if WidthMargin(width_margin) is WidthMargin.FULL_TRACK else 0.5 * track_width_m
 
 
 @kernel
@@ -176,12 +172,12 @@ def _repulsive_into(theta_deg, distance_m, sweep_deg, centre_deg, range_m, margi
 
 
 def repulsive(
-    theta_deg: np.ndarray, obstacles: Obstacles, range_m: float, track_width_m: float, width_margin: str
+    theta_deg: np.ndarray, obstacles: Obstacles, range_m: float, track_width_m: float, width_margin: WidthMargin
 ) -> np.ndarray:
     """Repulsive potential of Eq. 12 at candidate headings ``theta_deg``.
 
     Each obstacle adds a Gaussian of height (d_max - d_k) exp(1/2) (Eq. 11) centred
-    on theta_k with standard deviation sigma_k (``half_width_deg``). A term that
+    on theta_k with standard deviation sigma_k (Eq. 10, ``width_margin_m``). A term that
     would be below NEGLIGIBLE_REPULSION at a heading (far from the obstacle's
     centre, e.g. an obstacle behind) is left out, so each heading's sum differs
     from the full one by less than that per obstacle.
@@ -191,19 +187,6 @@ def repulsive(
     _repulsive_into(theta, obstacles.distance_m, obstacles.sweep_deg, obstacles.centre_deg, float(range_m),
                     width_margin_m(track_width_m, width_margin), uniform_step(theta), out)
     return out
-
-
-def repulsive_reference(
-    theta_deg: np.ndarray, obstacles: Obstacles, range_m: float, track_width_m: float, width_margin: str
-) -> np.ndarray:
-    """Eq. 12 summed over every obstacle, written out literally; the fast version is compared with it."""
-    theta_deg = np.asarray(theta_deg, dtype=float)
-    if len(obstacles) == 0:
-        return np.zeros_like(theta_deg)
-    sigma = half_width_deg(obstacles, track_width_m, width_margin)[:, None]
-    height = (np.maximum(range_m - obstacles.distance_m, 0.0) * SQRT_E)[:, None]
-    diff = obstacles.centre_deg[:, None] - theta_deg[None, :]
-    return (height * np.exp(-(diff * diff) / (2.0 * sigma * sigma))).sum(axis=0)
 
 
 def candidate_headings_deg(cfg: FieldConfig) -> np.ndarray:
@@ -298,5 +281,5 @@ def evaluate_field(
     att, rep, total, chosen, global_min = field_kernel(
         code, theta, uniform_step(theta), float(target_deg), g_lin, g_par, ln_exp, g_mod, ln_mod, obstacles.distance_m,
         obstacles.sweep_deg, obstacles.centre_deg, float(range_m), width_margin_m(track_width_m, cfg.width_margin),
-        cfg.minimum_rule != MinimumRule.GLOBAL.value)
+        cfg.minimum_rule is not MinimumRule.GLOBAL)
     return Field(theta, att, rep, total, float(chosen), float(global_min))

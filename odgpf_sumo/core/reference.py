@@ -1,16 +1,84 @@
-"""Straightforward reference implementations of the lidar, kept for tests and benchmarks.
+"""The oracles the compiled kernels are held to, and the test-only helpers; no production code calls this.
 
-``cast_rays_reference`` tests every beam against every box with the slab method;
-``cluster_returns_reference`` clusters on the full beam array. The fast versions in
-``lidar.py`` must agree with these (see tests/test_lidar_fast.py for the tolerance).
+Each reference is the straightforward numpy form of what a kernel computes:
+
+* ``outline_gaps_reference``: every corner against every edge, plus a separating-axis
+  test (``geometry.pair_gap`` / ``min_outline_gap`` must agree);
+* ``cast_rays_reference``: every beam against every box with the slab method, and
+  ``cluster_returns_reference``: clustering on the full beam array (``lidar``);
+* ``half_width_deg``, ``attractive_reference`` and ``repulsive_reference``: Eqs. 6-12
+  written out literally (``potential``).
+
+The helpers run the compiled kernels on inputs the per-step path never sees:
+``outline_gaps`` (the gap to each box, not only the smallest) and ``cast_rays``
+(beams in any order). The tolerances are in tests/core/test_*_fast.py.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from odgpf_sumo.core.geometry import Boxes
-from odgpf_sumo.core.lidar import Obstacles
+from odgpf_sumo.config import AttractiveKind, FieldConfig, WidthMargin
+from odgpf_sumo.core.geometry import Boxes, box_corners, boxes_overlap, pair_gap
+from odgpf_sumo.core.lidar import BeamTable, Obstacles, cast_rays_table
+from odgpf_sumo.core.potential import SQRT_E, width_margin_m
+
+
+def _point_segment_distance(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Distance from points p to segments a-b, broadcasting over leading axes [m]."""
+    ab = b - a
+    denom = np.maximum(np.einsum("...d,...d->...", ab, ab), 1e-18)
+    t = np.clip(np.einsum("...d,...d->...", p - a, ab) / denom, 0.0, 1.0)
+    closest = a + t[..., None] * ab
+    return np.linalg.norm(p - closest, axis=-1)
+
+
+def outline_gaps_reference(one: Boxes, others: Boxes) -> np.ndarray:
+    """Smallest outline-to-outline distance from box ``one`` to each of ``others`` [m], zero on overlap.
+
+    Every corner against every edge, plus a separating-axis test (``boxes_overlap``).
+    """
+    if len(others) == 0:
+        return np.zeros(0)
+    a = box_corners(one)[0]  # (4, 2)
+    b = box_corners(others)  # (n, 4, 2)
+    a_next = np.roll(a, -1, axis=0)
+    b_next = np.roll(b, -1, axis=1)
+    # corners of a against edges of b: (n, 4 corners, 4 edges)
+    d1 = _point_segment_distance(a[None, :, None, :], b[:, None, :, :], b_next[:, None, :, :])
+    # corners of b against edges of a
+    d2 = _point_segment_distance(b[:, :, None, :], a[None, None, :, :], a_next[None, None, :, :])
+    gaps = np.minimum(d1.min(axis=(1, 2)), d2.min(axis=(1, 2)))
+    return np.where(boxes_overlap(one, others), 0.0, gaps)
+
+
+def outline_gaps(one: Boxes, others: Boxes) -> np.ndarray:
+    """The compiled ``pair_gap`` from box ``one`` to each of ``others`` [m], shape (n,); 0 on overlap or touch.
+
+    The per-step path only needs the smallest gap (``geometry.min_outline_gap``);
+    this gives every gap, for the tests.
+    """
+    ahx, ahy = 0.5 * float(one.length_m[0]), 0.5 * float(one.width_m[0])
+    x, y, yaw = float(one.x_m[0]), float(one.y_m[0]), float(one.yaw_rad[0])
+    return np.array([pair_gap(x, y, yaw, ahx, ahy, float(others.x_m[i]), float(others.y_m[i]),
+                              float(others.yaw_rad[i]), 0.5 * float(others.length_m[i]),
+                              0.5 * float(others.width_m[i])) for i in range(len(others))], dtype=float)
+
+
+def cast_rays(origin_xy, heading_rad: float, angles_deg, boxes: Boxes, range_m: float) -> np.ndarray:
+    """The compiled caster for beams in any order: range of each beam to the nearest box [m], at most ``range_m``.
+
+    A sensor inside a box reads 0. The beams are wrapped to [-180, 180) and sorted
+    for ``lidar.cast_rays_table`` (which a ``Lidar`` calls directly with its own
+    table), and the ranges come back in the order of ``angles_deg``.
+    """
+    angles = np.asarray(angles_deg, dtype=float)
+    outside = (angles < -180.0) | (angles > 180.0)
+    wrapped = np.where(outside, (angles + 180.0) % 360.0 - 180.0, angles) if outside.any() else angles
+    order = np.argsort(wrapped, kind="stable")
+    ranges = np.empty(angles.shape)
+    ranges[order] = cast_rays_table(origin_xy, heading_rad, BeamTable.of(wrapped[order]), boxes, range_m)
+    return ranges
 
 
 def _cull(origin_xy: np.ndarray, boxes: Boxes, range_m: float) -> Boxes:
@@ -90,3 +158,44 @@ def cluster_returns_reference(
     centre = 0.5 * (first + last)
     centre = (centre + 180.0) % 360.0 - 180.0
     return Obstacles(distance_m=distance, sweep_deg=count * float(resolution_deg), centre_deg=centre)
+
+
+def half_width_deg(obstacles: Obstacles, track_width_m: float, width_margin: WidthMargin) -> np.ndarray:
+    """sigma_k of Eq. 10 [deg]: the obstacle's angular half-width widened by the vehicle.
+
+    The paper's text garbles Eq. 10; we read it as
+    sigma_k = atan((d_k tan(phi_k / 2) + margin) / d_k), with margin = T
+    (FULL_TRACK, which reproduces Table I) or T/2 (HALF_TRACK, Fig. 3's words).
+    The compiled ``potential._repulsive_into`` computes it inline.
+    """
+    margin = width_margin_m(track_width_m, width_margin)
+    d = np.maximum(obstacles.distance_m, 1e-3)
+    # (d tan(phi/2) + margin) / d, with the d cancelled
+    return np.rad2deg(np.arctan(np.tan(np.deg2rad(0.5 * obstacles.sweep_deg)) + margin / d))
+
+
+def attractive_reference(kind: AttractiveKind, delta_deg: np.ndarray, cfg: FieldConfig) -> np.ndarray:
+    """Eqs. 6-9 with ``np.power`` as written; ``potential.attractive`` is compared with it."""
+    a = np.abs(delta_deg)
+    if kind is AttractiveKind.LINEAR:
+        return cfg.gamma_linear * a
+    if kind is AttractiveKind.PARABOLA:
+        return cfg.gamma_parabola * a * a
+    if kind is AttractiveKind.EXPONENTIAL:
+        return np.power(cfg.gamma_exponential, a)
+    if kind is AttractiveKind.MODIFIED:
+        return cfg.gamma_modified_linear * a + np.power(cfg.gamma_modified_exponential, a)
+    raise ValueError(f"unknown attractive function {kind!r}")
+
+
+def repulsive_reference(
+    theta_deg: np.ndarray, obstacles: Obstacles, range_m: float, track_width_m: float, width_margin: WidthMargin
+) -> np.ndarray:
+    """Eq. 12 summed over every obstacle, written out literally; ``potential.repulsive`` is compared with it."""
+    theta_deg = np.asarray(theta_deg, dtype=float)
+    if len(obstacles) == 0:
+        return np.zeros_like(theta_deg)
+    sigma = half_width_deg(obstacles, track_width_m, width_margin)[:, None]
+    height = (np.maximum(range_m - obstacles.distance_m, 0.0) * SQRT_E)[:, None]
+    diff = obstacles.centre_deg[:, None] - theta_deg[None, :]
+    return (height * np.exp(-(diff * diff) / (2.0 * sigma * sigma))).sum(axis=0)

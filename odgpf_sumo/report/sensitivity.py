@@ -17,7 +17,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from odgpf_sumo.config import AttractiveKind, Config, load_config
+from odgpf_sumo.config import AttractiveKind, Config, MinimumRule, load_config
 from odgpf_sumo.report.paper_comparison import REFERENCE
 from odgpf_sumo.atomic import atomic_write_text
 from odgpf_sumo.report.tables import frame_to_csv
@@ -32,7 +32,7 @@ SWEEPS: dict[str, tuple[str, str, list]] = {
     "d_max [m]": ("lidar", "range_m", [50.0, 60.0, 68.0, 70.0, 80.0, 100.0]),
     "lidar resolution [deg]": ("lidar", "resolution_deg", [0.1, 0.25, 0.5, 1.0, 2.0]),
     "speed [m/s]": ("scenario", "speed_mps", [3.0, 5.0, 8.0, 10.0, 14.0]),
-    "minimum rule": ("field", "minimum_rule", ["global", "nearest_local"]),
+    "minimum rule": ("field", "minimum_rule", [r.value for r in MinimumRule]),  # FieldConfig takes the values
     "steering rate limit [deg/s]": ("vehicle", "max_steer_rate_dps", [20.0, 30.0, 60.0, 120.0]),
     "heading time constant [s]": ("controller", "heading_time_constant_s", [0.25, 0.5, 1.0]),
 }
@@ -98,7 +98,7 @@ def markdown(points: pd.DataFrame, base: Config) -> str:
             f"{yes[p.linear_smallest_gap]} | {yes[p.exp_most_deviation_modified_less]} | {yes[p.no_rollover]} |")
     lines.append("")
     lines.append(f"Base point: d_max {base.lidar.range_m} m, resolution {base.lidar.resolution_deg}°, speed "
-                 f"{base.scenario.speed_mps} m/s, rule {base.field.minimum_rule}, steering rate "
+                 f"{base.scenario.speed_mps} m/s, rule {base.field.minimum_rule.value}, steering rate "
                  f"{base.vehicle.max_steer_rate_dps}°/s, heading time constant {base.controller.heading_time_constant_s} s.")
     return "\n".join(lines) + "\n"
 

@@ -3,7 +3,8 @@ import math
 import numpy as np
 import pytest
 
-from odgpf_sumo.core.geometry import Boxes, box_corners, boxes_overlap, outline_gaps
+from odgpf_sumo.core.geometry import Boxes, box_corners, boxes_overlap
+from odgpf_sumo.core.reference import outline_gaps
 
 
 def test_corners_of_a_rotated_box():

@@ -1,4 +1,4 @@
-"""The compiled outline gaps (per box, and the minimum) against the corner-edge reference.
+"""The compiled outline gaps (``pair_gap`` per box, and the minimum) against the corner-edge reference.
 
 Tolerance: every gap within GAP_TOL_M of ``outline_gaps_reference``, and exactly
 zero where the reference reports an overlap.
@@ -11,9 +11,8 @@ import math
 import numpy as np
 import pytest
 
-from odgpf_sumo.core.geometry import (
-    Boxes, min_outline_gap, outline_gaps, outline_gaps_reference, pair_gap,
-)
+from odgpf_sumo.core.geometry import Boxes, min_outline_gap, pair_gap
+from odgpf_sumo.core.reference import outline_gaps, outline_gaps_reference
 
 GAP_TOL_M = 1e-9
 

@@ -7,7 +7,8 @@ from hypothesis import strategies as st
 
 from odgpf_sumo.config import LidarConfig
 from odgpf_sumo.core.geometry import Boxes
-from odgpf_sumo.core.lidar import Lidar, beam_angles_deg, cast_rays, cluster_returns
+from odgpf_sumo.core.lidar import Lidar, beam_angles_deg, cluster_returns
+from odgpf_sumo.core.reference import cast_rays
 
 ANGLES = beam_angles_deg(360.0, 0.5)
 

@@ -16,8 +16,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from odgpf_sumo.core.geometry import Boxes
-from odgpf_sumo.core.lidar import BeamTable, Lidar, beam_angles_deg, cast_rays, cast_rays_table, cluster_returns
-from odgpf_sumo.core.reference import cast_rays_reference, cluster_returns_reference
+from odgpf_sumo.core.lidar import BeamTable, Lidar, beam_angles_deg, cast_rays_table, cluster_returns
+from odgpf_sumo.core.reference import cast_rays, cast_rays_reference, cluster_returns_reference
 
 RANGE_TOL_M = 1e-9
 ANGLE_TOL_DEG = 1e-9

@@ -8,7 +8,7 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from odgpf_sumo.config import AttractiveKind, Config, FieldConfig, LidarConfig
+from odgpf_sumo.config import AttractiveKind, Config, FieldConfig, LidarConfig, MinimumRule, WidthMargin
 from odgpf_sumo.core.geometry import Boxes
 from odgpf_sumo.core.perception import Perception
 
@@ -21,7 +21,8 @@ def random_scene(rng, n):
 @pytest.mark.parametrize("kind", list(AttractiveKind))
 @pytest.mark.parametrize("lidar,field", [
     (LidarConfig(), FieldConfig()),
-    (LidarConfig(fov_deg=180.0, resolution_deg=1.0), FieldConfig(minimum_rule="nearest_local", width_margin="half_track")),
+    (LidarConfig(fov_deg=180.0, resolution_deg=1.0),
+     FieldConfig(minimum_rule=MinimumRule.NEAREST_LOCAL, width_margin=WidthMargin.HALF_TRACK)),
 ])
 def test_step_equals_the_detailed_public_path(kind, lidar, field):
     config = replace(Config(), lidar=lidar, field=field)
@@ -43,3 +44,16 @@ def test_empty_road_steers_to_the_target():
     perception = Perception.of(AttractiveKind.LINEAR, Config())
     gap, n, chosen = perception.step(0.0, 0.0, 0.0, Boxes.empty(), 12.5)
     assert gap == math.inf and n == 0 and chosen == pytest.approx(12.5)
+
+
+def test_kernel_args_are_named_and_built_once():
+    config = replace(Config(), field=FieldConfig(minimum_rule=MinimumRule.NEAREST_LOCAL,
+                                                 width_margin=WidthMargin.HALF_TRACK))
+    args = Perception.of(AttractiveKind.EXPONENTIAL, config).kernel_args
+    assert args.ego.half_length_m == 0.5 * config.vehicle.length_m
+    assert args.sensor.range_m == config.lidar.range_m and args.sensor.full_circle
+    assert args.field.code == 2 and args.field.nearest_local
+    assert args.field.margin_m == 0.5 * config.vehicle.track_width_m
+    assert args.field.theta.shape == (1201,) and args.field.step == pytest.approx(0.1)
+    flat = args.flat()
+    assert type(flat) is tuple and len(flat) == len(args.ego) + len(args.sensor) + len(args.field)

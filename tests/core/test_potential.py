@@ -5,12 +5,13 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from odgpf_sumo.config import AttractiveKind, FieldConfig
+from odgpf_sumo.config import AttractiveKind, FieldConfig, MinimumRule, WidthMargin
 from odgpf_sumo.core.geometry import Boxes
-from odgpf_sumo.core.lidar import Obstacles, beam_angles_deg, cast_rays, cluster_returns
+from odgpf_sumo.core.lidar import Obstacles, beam_angles_deg, cluster_returns
 from odgpf_sumo.core.potential import (
-    SQRT_E, attractive, candidate_headings_deg, evaluate_field, half_width_deg, repulsive,
+    SQRT_E, attractive, candidate_headings_deg, evaluate_field, repulsive,
 )
+from odgpf_sumo.core.reference import cast_rays, half_width_deg
 
 CFG = FieldConfig()
 T = 2.027
@@ -39,15 +40,15 @@ def test_the_papers_constants_meet_near_60_degrees():
 def test_sigma_of_eq_10_by_hand():
     obs = Obstacles(np.array([10.0]), np.array([20.0]), np.array([0.0]))
     # atan((10 tan(10 deg) + 2.027) / 10) = atan(0.379027) = 20.7581 deg
-    assert half_width_deg(obs, T, "full_track")[0] == pytest.approx(20.7581, abs=1e-4)
+    assert half_width_deg(obs, T, WidthMargin.FULL_TRACK)[0] == pytest.approx(20.7581, abs=1e-4)
     # with T/2: atan(0.277677) = 15.5188 deg
-    assert half_width_deg(obs, T, "half_track")[0] == pytest.approx(15.5188, abs=1e-4)
+    assert half_width_deg(obs, T, WidthMargin.HALF_TRACK)[0] == pytest.approx(15.5188, abs=1e-4)
 
 
 def test_gaussian_at_its_centre_and_at_sigma():
     obs = Obstacles(np.array([10.0]), np.array([20.0]), np.array([5.0]))
-    sigma = half_width_deg(obs, T, "full_track")[0]
-    rep = repulsive(np.array([5.0, 5.0 + sigma, 5.0 - sigma]), obs, 70.0, T, "full_track")
+    sigma = half_width_deg(obs, T, WidthMargin.FULL_TRACK)[0]
+    rep = repulsive(np.array([5.0, 5.0 + sigma, 5.0 - sigma]), obs, 70.0, T, WidthMargin.FULL_TRACK)
     # height (d_max - d_k) e^(1/2) = 60 * 1.648721 at the centre; at +-sigma it falls by e^(-1/2) to 60
     assert rep[0] == pytest.approx(60.0 * SQRT_E)
     assert rep[1:] == pytest.approx([60.0, 60.0])
@@ -67,8 +68,9 @@ def _paper_obstacles():
 
 def test_minimum_rule_changes_the_linear_outcome():
     obs = _paper_obstacles()
-    glob = evaluate_field(AttractiveKind.LINEAR, obs, 0.0, FieldConfig(minimum_rule="global"), 70.0, T)
-    local = evaluate_field(AttractiveKind.LINEAR, obs, 0.0, FieldConfig(minimum_rule="nearest_local"), 70.0, T)
+    glob = evaluate_field(AttractiveKind.LINEAR, obs, 0.0, FieldConfig(minimum_rule=MinimumRule.GLOBAL), 70.0, T)
+    local = evaluate_field(AttractiveKind.LINEAR, obs, 0.0, FieldConfig(minimum_rule=MinimumRule.NEAREST_LOCAL), 70.0,
+                           T)
     # the linear kink at 0 (slope 1.8/deg) beats the repulsive slope: descending from 0 stays at 0
     assert abs(local.chosen_deg) < 0.2
     assert glob.chosen_deg == pytest.approx(glob.global_min_deg) and glob.chosen_deg < -15.0

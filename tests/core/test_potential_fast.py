@@ -10,17 +10,19 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from odgpf_sumo.config import AttractiveKind, FieldConfig
+from odgpf_sumo.config import AttractiveKind, FieldConfig, MinimumRule, WidthMargin
 from odgpf_sumo.core.lidar import Obstacles
 from odgpf_sumo.core.potential import (
-    NEGLIGIBLE_REPULSION, _refine, attractive, attractive_reference, candidate_headings_deg, evaluate_field,
-    repulsive, repulsive_reference,
+    NEGLIGIBLE_REPULSION, AttractiveArgs, _refine, attractive, attractive_args, candidate_headings_deg,
+    evaluate_field, repulsive,
 )
+from odgpf_sumo.core.reference import attractive_reference, repulsive_reference
 
 ATT_RTOL = 1e-12
 REP_ATOL = 1e-9
 HEADING_TOL_DEG = 1e-6
 D_MAX, TRACK_M = 70.0, 2.027
+FULL = WidthMargin.FULL_TRACK
 
 
 def random_obstacles(rng, k):
@@ -47,8 +49,8 @@ def test_repulsive_matches_full_sum_on_random_obstacles():
     skipped_any = False
     for _ in range(200):
         obs = random_obstacles(rng, int(rng.integers(0, 25)))
-        fast = repulsive(theta, obs, D_MAX, TRACK_M, "full_track")
-        ref = repulsive_reference(theta, obs, D_MAX, TRACK_M, "full_track")
+        fast = repulsive(theta, obs, D_MAX, TRACK_M, FULL)
+        ref = repulsive_reference(theta, obs, D_MAX, TRACK_M, FULL)
         np.testing.assert_allclose(fast, ref, rtol=0, atol=REP_ATOL)
         skipped_any |= bool(np.any(np.abs(obs.centre_deg) > 150))
     assert skipped_any
@@ -60,15 +62,15 @@ def test_obstacle_behind_is_skipped_but_one_ahead_is_not():
     behind = Obstacles(np.array([10.0]), np.array([10.0]), np.array([179.0]))
     both = Obstacles(np.array([10.0, 20.0]), np.array([10.0, 12.0]), np.array([179.0, 5.0]))
     ahead = Obstacles(np.array([20.0]), np.array([12.0]), np.array([5.0]))
-    np.testing.assert_allclose(repulsive(theta, both, D_MAX, TRACK_M, "full_track"),
-                               repulsive(theta, ahead, D_MAX, TRACK_M, "full_track"), rtol=0, atol=REP_ATOL)
+    np.testing.assert_allclose(repulsive(theta, both, D_MAX, TRACK_M, FULL),
+                               repulsive(theta, ahead, D_MAX, TRACK_M, FULL), rtol=0, atol=REP_ATOL)
     # height (d_max - d) exp(1/2) at the centre
     i = int(np.argmin(np.abs(theta - 5.0)))
-    assert repulsive(theta, ahead, D_MAX, TRACK_M, "full_track")[i] == pytest.approx(50.0 * np.exp(0.5))
-    assert repulsive(theta, behind, D_MAX, TRACK_M, "full_track").max() < 1e-6
+    assert repulsive(theta, ahead, D_MAX, TRACK_M, FULL)[i] == pytest.approx(50.0 * np.exp(0.5))
+    assert repulsive(theta, behind, D_MAX, TRACK_M, FULL).max() < 1e-6
 
 
-@pytest.mark.parametrize("rule", ["global", "nearest_local"])
+@pytest.mark.parametrize("rule", list(MinimumRule))
 def test_chosen_heading_matches_reference_field(rule):
     rng = np.random.default_rng(11)
     cfg = FieldConfig(minimum_rule=rule)
@@ -97,8 +99,8 @@ def test_uneven_and_unordered_grids_take_the_exact_path():
     assert uniform_step(uneven) == 0.0 and uniform_step(shuffled) == 0.0
     obs = random_obstacles(rng, 6)
     for theta in (uneven, shuffled):
-        np.testing.assert_allclose(repulsive(theta, obs, D_MAX, TRACK_M, "full_track"),
-                                   repulsive_reference(theta, obs, D_MAX, TRACK_M, "full_track"), rtol=0, atol=REP_ATOL)
+        np.testing.assert_allclose(repulsive(theta, obs, D_MAX, TRACK_M, FULL),
+                                   repulsive_reference(theta, obs, D_MAX, TRACK_M, FULL), rtol=0, atol=REP_ATOL)
         for kind in AttractiveKind:
             np.testing.assert_allclose(attractive(kind, theta - 7.3, FieldConfig()),
                                        attractive_reference(kind, theta - 7.3, FieldConfig()), rtol=ATT_RTOL)
@@ -108,11 +110,21 @@ def test_stepped_exponentials_stay_within_tolerance_on_narrow_and_wide_gaussians
     theta = candidate_headings_deg(FieldConfig())
     # sigma from about 1.7 deg (a thin far obstacle) to about 80 deg (a wide near one)
     obs = Obstacles(np.array([69.9, 0.6, 35.0]), np.array([0.5, 150.0, 10.0]), np.array([-33.3, 12.345, 59.95]))
-    fast = repulsive(theta, obs, D_MAX, TRACK_M, "full_track")
-    np.testing.assert_allclose(fast, repulsive_reference(theta, obs, D_MAX, TRACK_M, "full_track"), rtol=0,
+    fast = repulsive(theta, obs, D_MAX, TRACK_M, FULL)
+    np.testing.assert_allclose(fast, repulsive_reference(theta, obs, D_MAX, TRACK_M, FULL), rtol=0,
                                atol=REP_ATOL)
     wide = FieldConfig(window_deg=180.0, resolution_deg=0.05)  # 7201 headings, 225 anchors
     theta = candidate_headings_deg(wide)
     for kind in (AttractiveKind.EXPONENTIAL, AttractiveKind.MODIFIED):
         np.testing.assert_allclose(attractive(kind, theta - 0.123, wide), attractive_reference(kind, theta - 0.123, wide),
                                    rtol=ATT_RTOL)
+
+
+def test_attractive_args_are_named():
+    cfg = FieldConfig()
+    args = attractive_args(AttractiveKind.MODIFIED, cfg)
+    assert isinstance(args, AttractiveArgs) and args.code == 3
+    assert (args.g_lin, args.g_par, args.g_mod) == (cfg.gamma_linear, cfg.gamma_parabola, cfg.gamma_modified_linear)
+    assert args.ln_exp == pytest.approx(np.log(cfg.gamma_exponential))
+    with pytest.raises(ValueError):
+        attractive_args("linear", cfg)  # type: ignore[arg-type]
