@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import enum
 from dataclasses import fields
-from typing import Any, get_type_hints
+from typing import Any, get_args, get_origin, get_type_hints
 
 from odgpf_sumo.errors import ConfigError
 
@@ -45,6 +45,10 @@ def _coerce(name: str, annotation: Any, value: Any) -> Any:
         if not isinstance(value, bool):
             raise ConfigError(f"{name} must be true or false, got {value!r}")
         return value
+    if get_origin(annotation) is tuple and get_args(annotation) == (str, ...):  # a TOML list of strings
+        if not isinstance(value, (list, tuple)) or not all(isinstance(v, str) for v in value):
+            raise ConfigError(f"{name} must be a list of strings, got {value!r}")
+        return tuple(value)
     raise ConfigError(f"{name}: unsupported type")  # pragma: no cover - schema bug
 
 
@@ -72,11 +76,13 @@ def _toml_value(value: Any) -> str:
     if isinstance(value, str):
         escaped = value.replace("\\", "\\\\").replace('"', '\\"')
         return f'"{escaped}"'
+    if isinstance(value, (tuple, list)):
+        return "[" + ", ".join(_toml_value(v) for v in value) + "]"
     raise TypeError(f"cannot write {value!r} as TOML")
 
 
 def dict_to_toml(data: dict[str, dict[str, Any]], header: str = "") -> str:
-    """Write one level of tables of scalars as TOML text."""
+    """Write one level of tables of scalars (and lists of them) as TOML text."""
     lines = [f"# {line}" for line in header.splitlines()]
     for section, values in data.items():
         if lines:
