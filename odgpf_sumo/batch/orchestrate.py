@@ -76,8 +76,10 @@ def fingerprint(request: BatchRequest) -> str:
     h.update(setup.net_file.read_bytes())
     d = setup.demand
     h.update(repr((d.label, d.vehicles, d.period_s, d.begin_s, d.end_s, d.min_distance_m, GENERATOR_VERSION)).encode())
-    if setup.demand.route_file is not None:
-        h.update(setup.demand.route_file.read_bytes())
+    for route_file in d.route_files:
+        h.update(route_file.read_bytes())
+    for additional in setup.additional_files:
+        h.update(additional.read_bytes())
     return h.hexdigest()
 
 

@@ -15,7 +15,7 @@ from typing import Sequence
 from odgpf_sumo.config import AttractiveKind, Config
 from odgpf_sumo.sim.episode import EpisodeResult, place_ego, place_vehicles, run_episode
 from odgpf_sumo.sim.scenario import Placement
-from odgpf_sumo.sim.traffic import start_zone, warm_up
+from odgpf_sumo.sim.traffic import start_zone, warm_up, warmup_begin_s
 from odgpf_sumo.sumo.launch import sumo_args
 from odgpf_sumo.sumo.simulation import OBSTACLE_ID, Simulation
 from odgpf_sumo.sumo.traffic import Demand
@@ -27,22 +27,29 @@ SCENARIO_VEHICLES = 2
 @dataclass(frozen=True)
 class RunSetup:
     """Everything a process needs to run one seed's functions (picklable): the network, the placed
-    scenario, the configuration and, for runs in traffic, the demand."""
+    scenario, the configuration and, for runs in traffic, the demand; SUMO additional files
+    (vTypes, detectors, ...) load into every run."""
 
     net_file: Path
     placement: Placement
     config: Config
     demand: Demand | None = None
+    additional_files: tuple[Path, ...] = ()
 
     def sumo_args(self, seed: int, step_length_s: float, state_file: Path | None = None) -> list[str]:
         if self.demand is None:
-            return sumo_args(self.net_file, step_length_s, seed)
-        return sumo_args(self.net_file, step_length_s, seed, route_files=self.demand.route_files(seed),
-                         begin_s=self.demand.begin_s, state_file=state_file)
+            return sumo_args(self.net_file, step_length_s, seed, additional_files=self.additional_files)
+        return sumo_args(self.net_file, step_length_s, seed, route_files=self.demand.files_of_seed(seed),
+                         additional_files=self.additional_files, begin_s=self.begin_s, state_file=state_file)
+
+    @property
+    def begin_s(self) -> float:
+        """The warm-up's begin: the demand's, aligned down to the warm-up step (sim.traffic.warmup_begin_s)."""
+        return warmup_begin_s(self.demand.begin_s, self.config.traffic.warmup_step_s)
 
     @property
     def warmup_end_s(self) -> float:
-        return self.demand.begin_s + self.config.traffic.warmup_s
+        return self.begin_s + self.config.traffic.warmup_s
 
 
 @dataclass(frozen=True)

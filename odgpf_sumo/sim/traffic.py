@@ -8,6 +8,12 @@ into a simulation with the fine step. Each run reloads that state into the
 process's simulation, removes the traffic vehicles in the ego's start zone,
 inserts the ego and drives. A reload from a state file gives the same run
 whatever the process ran before, so runs can go to any worker in any order.
+
+SUMO's clock runs from its begin in whole steps, and a vehicle added "now" at a
+time off the grid of its step never enters (SUMO could not insert the
+obstacle): the warm-up therefore begins at the demand's begin aligned down to
+a multiple of ``warmup_step_s`` (``warmup_begin_s``), e.g. 57600 s for a
+demand whose earliest departure is 57600.2 s with 1 s steps.
 """
 
 from __future__ import annotations
@@ -28,11 +34,22 @@ CACHE_DIR = "cache"
 """Random trips are cached in this folder of the results folder."""
 
 
+MS = 1000
+"""SUMO's clock counts milliseconds."""
+
+
+def warmup_begin_s(begin_s: float, warmup_step_s: float) -> float:
+    """``begin_s`` aligned down to a multiple of ``warmup_step_s`` (on SUMO's millisecond clock) [s]."""
+    step_ms = max(1, round(warmup_step_s * MS))
+    return (math.floor(round(begin_s * MS, 3) / step_ms) * step_ms) / MS
+
+
 def build_demand(net_file: Path, config: Config, cache_dir: Path) -> Demand:
-    """The traffic that config.traffic asks for (random trips are generated per seed, on first use)."""
+    """The traffic that config.traffic asks for (random trips are generated per seed, on first use).
+    ``traffic.route_file`` may name several files, separated by commas as in SUMO's ``-r``."""
     tr = config.traffic
     if tr.route_file:
-        return file_demand(net_file, Path(tr.route_file), tr.begin_s)
+        return file_demand(net_file, [Path(p.strip()) for p in tr.route_file.split(",") if p.strip()], tr.begin_s)
     begin = max(0.0, tr.begin_s)
     end = begin + tr.warmup_s + config.scenario.max_time_s + DEMAND_MARGIN_S
     return random_demand(net_file, tr.vehicles, begin, end, cache_dir)

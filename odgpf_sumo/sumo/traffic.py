@@ -23,6 +23,7 @@ import tempfile
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Sequence
 
 from odgpf_sumo.errors import ConfigError, NetworkError
 from odgpf_sumo.sumo.launch import sumo_home
@@ -49,11 +50,11 @@ class Demand:
     """The traffic of one batch: route files per seed and the simulation's begin [s].
 
     ``vehicles > 0`` is a random demand (one trip file per seed, built on first
-    use); otherwise ``route_file`` serves every seed.
+    use); otherwise the given ``route_files`` serve every seed.
     """
 
     label: str
-    """What runs.csv's ``traffic`` column says: the vehicle count, or the route file's name."""
+    """What runs.csv's ``traffic`` column says: the vehicle count, or the route files' names."""
     begin_s: float
     net_file: Path
     vehicles: int = 0
@@ -61,12 +62,21 @@ class Demand:
     end_s: float = 0.0
     min_distance_m: float = 0.0
     cache_dir: Path | None = None
-    route_file: Path | None = None
+    route_files: tuple[Path, ...] = ()
+    """A given demand's route files (absolute), in SUMO's loading order; () for a random demand."""
 
-    def route_files(self, seed: int) -> tuple[Path, ...]:
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "route_files", tuple(Path(p) for p in self.route_files))
+
+    @property
+    def route_file(self) -> Path | None:
+        """The first given route file (None for a random demand)."""
+        return self.route_files[0] if self.route_files else None
+
+    def files_of_seed(self, seed: int) -> tuple[Path, ...]:
         """The route files of ``seed``'s traffic, generated now if not cached."""
-        if self.route_file is not None:
-            return (self.route_file,)
+        if self.route_files:
+            return self.route_files
         return (random_trips(self, seed),)
 
 
@@ -148,16 +158,30 @@ def random_demand(net_file: Path, vehicles: int, begin_s: float, end_s: float, c
                   cache_dir=cache_dir)
 
 
-def file_demand(net_file: Path, route_file: Path, begin_s: float) -> Demand:
-    """A given demand; a negative ``begin_s`` means its earliest departure."""
-    if not route_file.is_file():
-        raise ConfigError(f"no such route file: {route_file}")
-    begin = earliest_departure_s(route_file) if begin_s < 0 else float(begin_s)
-    return Demand(label=route_file.name, begin_s=begin, net_file=net_file, route_file=route_file.resolve())
+def file_demand(net_file: Path, route_files: Path | Sequence[Path], begin_s: float) -> Demand:
+    """A given demand of one or several route files; a negative ``begin_s`` means their earliest departure."""
+    files = (Path(route_files),) if isinstance(route_files, (str, Path)) else tuple(Path(p) for p in route_files)
+    if not files:
+        raise ConfigError("a given demand needs at least one route file")
+    for route_file in files:
+        if not route_file.is_file():
+            raise ConfigError(f"no such route file: {route_file}")
+    begin = earliest_departure_s(*files) if begin_s < 0 else float(begin_s)
+    return Demand(label=",".join(p.name for p in files), begin_s=begin, net_file=net_file,
+                  route_files=tuple(p.resolve() for p in files))
 
 
-def earliest_departure_s(route_file: Path) -> float:
-    """The earliest numeric ``depart`` (vehicles, trips) or ``begin`` (flows) in a route file [s]."""
+def earliest_departure_s(*route_files: Path) -> float:
+    """The earliest numeric ``depart`` (vehicles, trips) or ``begin`` (flows) over route files [s]
+    (a file with no departures, e.g. only vTypes, is passed over while another has some)."""
+    earliest = min(_earliest_in(p) for p in route_files) if route_files else math.inf
+    if not math.isfinite(earliest):
+        names = ", ".join(str(p) for p in route_files)
+        raise ConfigError(f"route file {names} has no vehicle with a numeric departure time")
+    return earliest
+
+
+def _earliest_in(route_file: Path) -> float:
     earliest = math.inf
     try:
         for _, elem in ET.iterparse(route_file):
@@ -170,8 +194,6 @@ def earliest_departure_s(route_file: Path) -> float:
             elem.clear()
     except ET.ParseError as exc:
         raise ConfigError(f"cannot read route file {route_file}: {exc}") from None
-    if not math.isfinite(earliest):
-        raise ConfigError(f"route file {route_file} has no vehicle with a numeric departure time")
     return earliest
 
 
