@@ -21,16 +21,21 @@ BASELINE = "linear"
 """Every function is compared with this one, seed by seed."""
 
 COMPARED_METRICS = ("min_gap_m", "max_abs_lat_acc_mps2", "max_abs_yaw_rate_dps", "max_lateral_deviation_m",
-                    "time_to_goal_s")
-"""Metrics summarised in comparison.csv: min gap, peak lateral acceleration, peak yaw rate,
-deviation from the path and time to the goal."""
+                    "time_to_goal_s", "min_gap_obstacle_m", "min_gap_traffic_m", "off_road_s", "max_off_road_m",
+                    "wrong_way_s", "traffic_in_range_s")
+"""Metrics summarised in comparison.csv: min gap (to anything, to the obstacles, to traffic), peak
+lateral acceleration, peak yaw rate, deviation from the path, time to the goal, time off the road and
+how far off, time on the wrong way, and time with traffic within lidar range."""
 
 
 RATES = {"collision_rate": "collided", "goal_rate": "reached_goal",
-         "sumo_reported_collision_rate": "sumo_reported_collision"}
+         "sumo_reported_collision_rate": "sumo_reported_collision", "left_road_rate": "left_road",
+         "traffic_in_range_rate": "traffic_in_range_s"}
 """Rates over the finished runs and the runs.csv column each counts. collided is our exact outline
 check or SUMO's report; SUMO's alone is listed too, as SUMO's lane-based check also reports
-vehicles side by side in one lane as colliding (docs/batch.md)."""
+vehicles side by side in one lane as colliding (docs/batch.md). left_road_rate: runs in which the ego
+left its road (README); traffic_in_range_rate: runs in which some traffic vehicle came within lidar
+range (traffic_in_range_s above zero)."""
 
 
 def comparison_columns() -> list[str]:
@@ -43,6 +48,11 @@ def comparison_columns() -> list[str]:
         cols += [f"{m}_pairs_vs_{BASELINE}", f"{m}_diff_vs_{BASELINE}_mean",
                  f"{m}_diff_vs_{BASELINE}_ci95_low", f"{m}_diff_vs_{BASELINE}_ci95_high"]
     return cols
+
+
+def _truthy(value: object) -> bool:
+    """A flag or a duration counts when it is true or above zero."""
+    return bool(value) if isinstance(value, bool) else (value is not None and float(value) > 0)
 
 
 def _metric(rows: Sequence[Mapping[str, object]], name: str) -> list[float]:
@@ -61,7 +71,7 @@ def comparison_frame(rows: Sequence[Mapping[str, object]], functions: Sequence[s
                                   "failures": sum(r["status"] == STATUS_FAILED for r in runs), "ok_runs": len(good)}
         good_rows = [good[s] for s in sorted(good)]
         for rate, column in RATES.items():
-            iv = wilson_interval(sum(bool(r[column]) for r in good_rows), len(good_rows))
+            iv = wilson_interval(sum(_truthy(r[column]) for r in good_rows), len(good_rows))
             rec.update({rate: iv.mean, f"{rate}_ci95_low": iv.low, f"{rate}_ci95_high": iv.high})
         for m in COMPARED_METRICS:
             iv = mean_interval(_metric(good_rows, m))

@@ -65,6 +65,8 @@ class BatchOutcome:
     ran: int
     failures: int
     complete: bool
+    warnings: tuple[str, ...] = ()
+    """Why the batch may not be the experiment it claims to be (e.g. traffic never in lidar range)."""
 
 
 def fingerprint(request: BatchRequest) -> str:
@@ -159,8 +161,12 @@ def run_batch(request: BatchRequest) -> BatchOutcome:
         if executor is not None:
             executor.close()
     complete = len(table) == len(planned)
+    warnings: tuple[str, ...] = ()
     if complete:
+        from odgpf_sumo.report.validity import traffic_warnings
+
         rows = table.ordered_rows()
+        warnings = tuple(traffic_warnings(rows))
         comparison = comparison_frame(rows, request.functions)
         atomic_write_text(out / COMPARISON_CSV, frame_to_csv(comparison))
         if request.figures:
@@ -168,7 +174,7 @@ def run_batch(request: BatchRequest) -> BatchOutcome:
 
             write_batch_figures(out, rows, request.functions, comparison)
     failures = sum(r["status"] == STATUS_FAILED for r in table.rows.values())
-    return BatchOutcome(len(planned), done_before, ran, failures, complete)
+    return BatchOutcome(len(planned), done_before, ran, failures, complete, warnings)
 
 
 __all__ = ["BatchOutcome", "BatchRequest", "run_batch"]

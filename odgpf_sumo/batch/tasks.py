@@ -110,7 +110,9 @@ def describe_error(exc: BaseException) -> str:
 
 
 def _plain(value: object) -> object:
-    """numpy scalars -> Python bool, int or float (for JSON and CSV)."""
+    """numpy scalars -> Python bool, int, float or str (for JSON and CSV)."""
+    if isinstance(value, str):
+        return value
     if isinstance(value, (bool, np.bool_)):
         return bool(value)
     if isinstance(value, (int, np.integer)):

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import sys
 from pathlib import Path
 
 from odgpf_sumo.config import AttractiveKind, Config
@@ -47,5 +48,7 @@ def run_batch_command(args: argparse.Namespace, setup: RunSetup, kinds: list[Att
         raise
     if outcome.done_before:
         print(f"resumed: {outcome.done_before} of {outcome.planned} runs were already done")
+    for line in outcome.warnings:
+        print(f"warning: {line}", file=sys.stderr)
     print(f"{outcome.planned} runs, {outcome.failures} failed; results: {out_dir}")
     return 0

@@ -254,6 +254,13 @@ def _run_single(args, setup, kinds, out_dir: Path, net_file: Path) -> int:
         print(f"{r.function:>12}: reached_goal={s['reached_goal']} collided={s['collided']} "
               f"min_gap={s['min_gap_m']:.2f} m  peak |a_c|={s['max_abs_lat_acc_mps2']:.2f} m/s^2  "
               f"initial minimum {s['initial_min_angle_deg']:+.2f} deg{traffic}")
+    from odgpf_sumo.report.validity import run_warnings, traffic_warnings
+
+    for line in [w for r in runs for w in run_warnings(r.result.summary)]:
+        print(f"warning: {line}", file=sys.stderr)
+    if setup.demand is not None:
+        for line in traffic_warnings([r.result.summary for r in runs]):
+            print(f"warning: {line}", file=sys.stderr)
     print(f"results: {out_dir}")
     return 0
 

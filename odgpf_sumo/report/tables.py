@@ -12,7 +12,7 @@ import pandas as pd
 from odgpf_sumo.atomic import atomic_write_text
 from odgpf_sumo.config import Config, config_to_toml
 from odgpf_sumo.sim.episode import EpisodeResult
-from odgpf_sumo.sim.metrics import SUMMARY_COLUMNS, TIMESERIES_COLUMNS
+from odgpf_sumo.sim.metrics import FLAG_COLUMNS, SUMMARY_COLUMNS, TIMESERIES_COLUMNS
 
 
 def frame_to_csv(frame: pd.DataFrame) -> str:
@@ -31,7 +31,8 @@ def timeseries_frame(results: Iterable[EpisodeResult]) -> pd.DataFrame:
     for r in results:
         part = pd.DataFrame(r.timeseries, columns=list(TIMESERIES_COLUMNS))
         part.insert(0, "function", r.function)
-        part["n_obstacles"] = part["n_obstacles"].astype(np.int64)
+        for column in FLAG_COLUMNS:
+            part[column] = part[column].astype(np.int64)
         parts.append(part)
     return pd.concat(parts, ignore_index=True)
 

@@ -12,7 +12,9 @@ from odgpf_sumo.config import AttractiveKind, Config
 from odgpf_sumo.core.controller import command_for, target_bearing_deg, wrap_deg
 from odgpf_sumo.core.geometry import Boxes
 from odgpf_sumo.core.lidar import Obstacles
-from odgpf_sumo.sim.metrics import Recorder, RunOutcome, summarize
+from odgpf_sumo.core.encounters import ROLE_OBSTACLE, ROLE_TRAFFIC, Role, contact_side, encounters
+from odgpf_sumo.core.road import RoadCheck
+from odgpf_sumo.sim.metrics import Contact, Recorder, RunOutcome, summarize
 from odgpf_sumo.core.perception import Perception
 from odgpf_sumo.core.potential import Field
 from odgpf_sumo.sim.scenario import Placement
@@ -77,23 +79,33 @@ def run_episode(sim: Simulation, placement: Placement, kind: AttractiveKind, con
     """
     veh, scen, dt = config.vehicle, config.scenario, config.simulation.step_length_s
     perception = Perception.of(kind, config)
-    path = placement.path
+    path, area = placement.path, placement.road_area
     max_steps = int(math.ceil(scen.max_time_s / dt)) + 1
     rec = Recorder(max_steps)
-    reached, collided, sumo_collided = False, False, False
+    at_goal, collided, sumo_collided = False, False, False
     time_to_goal = math.nan
     initial_field = initial_obstacles = initial_boxes = None
-    vehicle_count = 0
+    vehicle_count = in_range_steps = 0
+    gap_obstacle = gap_traffic = math.inf
+    contact = None
+    on_road = RoadCheck(0.0, False, False)
     for k in range(max_steps):
         t = round(k * dt, 9)  # no 3.5500000000000003 in the CSV
         vehicle_count += sim.vehicle_count()
-        others, ego_pose = sim.read_surroundings(EGO_ID)
+        others, ids, ego_pose = sim.surroundings(EGO_ID)
         target = target_bearing_deg(state, path, config.controller.lookahead_m)
         min_gap, n_obstacles, chosen = perception.step(state.x_m, state.y_m, state.yaw_rad, others, target)
         if k == 0:
             _, initial_obstacles, initial_field = perception.detailed(state.x_m, state.y_m, state.yaw_rad, others,
                                                                       target)
             initial_boxes = others
+        roles = np.fromiter((ROLE_OBSTACLE if i.startswith(OBSTACLE_ID) else ROLE_TRAFFIC for i in ids),
+                            dtype=np.int64, count=len(ids))
+        near = encounters(state.x_m, state.y_m, state.yaw_rad, veh.length_m, veh.width_m, others, roles,
+                          perception.lidar.origin(state.x_m, state.y_m, state.yaw_rad), config.lidar.range_m)
+        gap_obstacle, gap_traffic = min(gap_obstacle, near.gap_obstacle_m), min(gap_traffic, near.gap_traffic_m)
+        in_range_steps += near.traffic_in_range
+        road = area.check(state.x_m, state.y_m, state.yaw_rad, veh.length_m, veh.width_m) if area else on_road
         sumo_collided |= sim.in_collision(EGO_ID)
         # our exact outline check decides; SUMO's lane-based check ignores lateral position and reports
         # rear-end "collisions" between side-by-side cars (kept as sumo_reported_collision)
@@ -105,11 +117,13 @@ def run_episode(sim: Simulation, placement: Placement, kind: AttractiveKind, con
             t, state.x_m, state.y_m, heading, math.degrees(state.yaw_rate_radps), math.degrees(state.steer_rad),
             state.speed_mps, lateral_acceleration_mps2(state.speed_mps, state.yaw_rate_radps),
             heading + chosen, min_gap, n_obstacles, s, offset, sumo_error,
+            road.off_road_m, road.on_forbidden_lane, road.wrong_way,
         ))
         if collided:
+            contact = _contact(state, veh, others, ids, roles, near.nearest)
             break
         if s >= path.length_m - scen.goal_tolerance_m:
-            reached, time_to_goal = True, t
+            at_goal, time_to_goal = True, t
             break
         if k == max_steps - 1:
             break
@@ -117,7 +131,20 @@ def run_episode(sim: Simulation, placement: Placement, kind: AttractiveKind, con
         state = step(state, command, veh, dt)
         sim.move(EGO_ID, state.x_m, state.y_m, state.yaw_rad, veh.length_m)
         sim.step()
-    outcome = RunOutcome(reached, collided, sumo_collided, time_to_goal, initial_field.global_min_deg)
-    summary = summarize(kind.value, rec, outcome, veh.max_lat_acc_mps2)
-    return EpisodeResult(kind.value, summary, rec.array().copy(), initial_field, initial_obstacles, initial_boxes,
+    # the run ends at the goal line, but it reached the goal only near the path (within one lane width)
+    reached = at_goal and abs(rec.column("path_offset_m")[-1]) <= placement.lane_width_m
+    outcome = RunOutcome(reached, collided, sumo_collided, time_to_goal if reached else math.nan,
+                         initial_field.global_min_deg, dt, gap_obstacle, gap_traffic, in_range_steps, contact)
+    summary = summarize(perception.name, rec, outcome, veh.max_lat_acc_mps2)
+    return EpisodeResult(perception.name, summary, rec.array().copy(), initial_field, initial_obstacles, initial_boxes,
                          vehicle_count / len(rec))
+
+
+def _contact(state: BicycleState, veh, others: Boxes, ids, roles, nearest: int) -> Contact | None:
+    """Who the ego touched (the box with the smallest gap) and with which part of its outline."""
+    if nearest < 0:
+        return None
+    ego = Boxes.of(state.x_m, state.y_m, state.yaw_rad, veh.length_m, veh.width_m)
+    role = Role.OBSTACLE if roles[nearest] == ROLE_OBSTACLE else Role.TRAFFIC
+    side = contact_side(ego, others.select(np.arange(len(others)) == nearest))
+    return Contact(ids[nearest], role.value, side.value)

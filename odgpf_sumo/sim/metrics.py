@@ -10,15 +10,27 @@ import numpy as np
 TIMESERIES_COLUMNS = (
     "t_s", "x_m", "y_m", "heading_deg", "yaw_rate_dps", "steer_deg", "speed_mps", "lat_acc_mps2",
     "desired_heading_deg", "min_gap_m", "n_obstacles", "path_s_m", "path_offset_m", "sumo_position_error_m",
+    "off_road_m", "on_forbidden_lane", "wrong_way",
 )
 """Columns recorded every step. x/y are the ego's centre in SUMO's frame; headings are
-relative to the reference path, counter-clockwise positive; path_offset_m is left of the path."""
+relative to the reference path, counter-clockwise positive; path_offset_m is left of the path.
+off_road_m is how far the ego's outline reaches outside the drivable area; on_forbidden_lane and
+wrong_way are 0/1 flags (see core.road.RoadCheck)."""
+
+FLAG_COLUMNS = ("n_obstacles", "on_forbidden_lane", "wrong_way")
+"""Timeseries columns written as integers."""
 
 SUMMARY_COLUMNS = (
     "function", "reached_goal", "collided", "min_gap_m", "max_abs_lat_acc_mps2", "max_abs_yaw_rate_dps",
     "max_abs_heading_deg", "max_lateral_deviation_m", "time_to_goal_s", "initial_min_angle_deg",
-    "rollover_margin", "sumo_reported_collision", "max_sumo_position_error_m", "steps",
+    "rollover_margin", "left_road", "off_road_s", "max_off_road_m", "forbidden_lane_s", "wrong_way_s",
+    "min_gap_obstacle_m", "min_gap_traffic_m", "traffic_in_range_s", "collision_with_id", "collision_with_role",
+    "collision_kind", "sumo_reported_collision", "max_sumo_position_error_m", "steps",
 )
+"""summary.csv's columns; README's Outputs section says what each means."""
+
+TEXT_COLUMNS = ("function", "collision_with_id", "collision_with_role", "collision_kind")
+"""Summary columns that hold text (empty where there is nothing to say)."""
 
 
 class Recorder:
@@ -46,6 +58,17 @@ class Recorder:
 
 
 @dataclass(frozen=True)
+class Contact:
+    """The first collision of a run: with whom, and which part of the ego touched."""
+
+    vehicle_id: str
+    role: str
+    """'obstacle' or 'traffic'."""
+    kind: str
+    """'ego_front', 'ego_side' or 'ego_rear'."""
+
+
+@dataclass(frozen=True)
 class RunOutcome:
     """What the episode loop knows at its end, besides the recorded rows."""
 
@@ -54,6 +77,12 @@ class RunOutcome:
     sumo_reported_collision: bool
     time_to_goal_s: float
     initial_min_angle_deg: float
+    step_s: float = 0.05
+    """The recording step [s]: each recorded step stands for this much time."""
+    min_gap_obstacle_m: float = math.inf
+    min_gap_traffic_m: float = math.inf
+    traffic_in_range_steps: int = 0
+    contact: Contact | None = None
 
 
 def _max_abs(values: np.ndarray) -> float:
@@ -66,6 +95,15 @@ def summarize(function: str, rec: Recorder, outcome: RunOutcome, max_lat_acc_mps
     peak_lat = _max_abs(rec.column("lat_acc_mps2"))
     errors = rec.column("sumo_position_error_m")
     finite_errors = errors[np.isfinite(errors)]
+    dt = outcome.step_s
+    off = rec.column("off_road_m")
+    road = {
+        "off_road_s": float(np.count_nonzero(off > 0.0)) * dt,
+        "max_off_road_m": float(off.max()) if off.size else 0.0,
+        "forbidden_lane_s": float(np.count_nonzero(rec.column("on_forbidden_lane") > 0.5)) * dt,
+        "wrong_way_s": float(np.count_nonzero(rec.column("wrong_way") > 0.5)) * dt,
+    }
+    contact = outcome.contact
     return {
         "function": function,
         "reached_goal": outcome.reached_goal,
@@ -78,6 +116,14 @@ def summarize(function: str, rec: Recorder, outcome: RunOutcome, max_lat_acc_mps
         "time_to_goal_s": outcome.time_to_goal_s,
         "initial_min_angle_deg": outcome.initial_min_angle_deg,
         "rollover_margin": max_lat_acc_mps2 / peak_lat if peak_lat > 0 else math.inf,
+        "left_road": road["off_road_s"] > 0 or road["forbidden_lane_s"] > 0 or road["wrong_way_s"] > 0,
+        **road,
+        "min_gap_obstacle_m": outcome.min_gap_obstacle_m,
+        "min_gap_traffic_m": outcome.min_gap_traffic_m,
+        "traffic_in_range_s": outcome.traffic_in_range_steps * dt,
+        "collision_with_id": contact.vehicle_id if contact else "",
+        "collision_with_role": contact.role if contact else "",
+        "collision_kind": contact.kind if contact else "",
         "sumo_reported_collision": outcome.sumo_reported_collision,
         "max_sumo_position_error_m": float(finite_errors.max()) if finite_errors.size else math.nan,
         "steps": len(rec),

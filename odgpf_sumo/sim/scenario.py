@@ -11,7 +11,7 @@ from dataclasses import dataclass, replace
 
 from odgpf_sumo.config import ScenarioConfig, VehicleConfig
 from odgpf_sumo.core.path import StraightPath
-from odgpf_sumo.core.road import Lane, RoadNetwork
+from odgpf_sumo.core.road import Lane, RoadArea, RoadNetwork
 from odgpf_sumo.errors import ScenarioError
 
 STRAIGHT_TOLERANCE_DEG = 0.5
@@ -22,6 +22,9 @@ END_MARGIN_M = 2.0
 
 ROUTE_BEYOND_GOAL_M = 100.0
 """The ego's SUMO route goes straight on at least this far beyond the goal [m]."""
+
+ROAD_AREA_MARGIN_M = 40.0
+"""The road model checked every step reaches this far beyond the path in every direction [m]."""
 
 
 @dataclass(frozen=True)
@@ -43,6 +46,10 @@ class Placement:
     route_edges: tuple[str, ...] = ()
     """The ego's SUMO route: its edge, then straight on beyond the goal, so that
     SUMO traffic sees it approach junctions. Empty means just ``edge_id``."""
+    lane_width_m: float = math.inf
+    """Width of the obstacle's lane [m]: the goal counts as reached only within this of the path."""
+    road_area: RoadArea | None = None
+    """The lanes and junctions around the path, for the per-step road checks (None: not checked)."""
 
     @property
     def ego_route(self) -> list[str]:
@@ -184,5 +191,10 @@ def place_scenario(road: RoadNetwork, scenario: ScenarioConfig, vehicle: Vehicle
 
 
 def _with_route(road: RoadNetwork, placement: Placement, scenario: ScenarioConfig) -> Placement:
+    """The placement with its SUMO route, its lane's width and the road model around its path."""
     need = placement.ego_start_lane_pos_m + scenario.goal_distance_m + ROUTE_BEYOND_GOAL_M
-    return replace(placement, route_edges=road.straight_route(placement.edge_id, need))
+    path = placement.path
+    mid_x, mid_y = path.point_at(0.5 * path.length_m)
+    area = RoadArea.around(road, mid_x, mid_y, 0.5 * path.length_m + ROAD_AREA_MARGIN_M)
+    return replace(placement, route_edges=road.straight_route(placement.edge_id, need),
+                   lane_width_m=road.lane(placement.lane_id).width_m, road_area=area)

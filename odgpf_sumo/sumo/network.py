@@ -185,23 +185,24 @@ def _sumo_time_s(value: str, cfg: Path) -> float:
         raise NetworkError(f"{cfg.name}: begin is not a time: {value!r}") from None
 
 
-def read_network(net_file: Path):
-    """Parse a network with sumolib; a broken file is a NetworkError."""
+def read_network(net_file: Path, with_internal: bool = False):
+    """Parse a network with sumolib (junction-internal lanes too with ``with_internal``); a broken file
+    is a NetworkError."""
     import sumolib
 
     try:
-        net = sumolib.net.readNet(str(net_file), withInternal=False)
+        net = sumolib.net.readNet(str(net_file), withInternal=with_internal)
     except Exception as exc:  # sumolib raises SAXParseException, KeyError, ValueError, ...
         reason = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
         raise NetworkError(f"cannot read {net_file}: {reason}") from None
-    if not net.getEdges():
+    if not net.getEdges(withInternal=False):
         raise NetworkError(f"{net_file} holds no edges")
     return net
 
 
 def read_road_network(net_file: Path) -> RoadNetwork:
     """The network as a ``RoadNetwork`` (lanes, permissions, straight-on successors); NetworkError if unreadable."""
-    return road_network_of(read_network(net_file), lefthand=is_lefthand(net_file))
+    return road_network_of(read_network(net_file, with_internal=True), lefthand=is_lefthand(net_file))
 
 
 def is_lefthand(net_file: Path) -> bool:
@@ -241,7 +242,9 @@ def road_network_of(net, lefthand: bool = False) -> RoadNetwork:
                        if any(c.getDirection() == "s" for c in conns) and to.allows("passenger"))
         if ahead:
             successors[edge.getID()] = tuple(ahead)
-    return RoadNetwork(tuple(lanes), lengths, successors, lefthand=lefthand)
+    junctions = tuple(tuple((float(x), float(y)) for x, y in node.getShape()) for node in net.getNodes()
+                      if len(node.getShape() or ()) >= 3)
+    return RoadNetwork(tuple(lanes), lengths, successors, lefthand=lefthand, junction_shapes=junctions)
 
 
 def check_sumo_loads(net_file: Path) -> None:

@@ -45,6 +45,17 @@ class LaneSpot(NamedTuple):
     centre_pos_m: float
 
 
+class Surroundings(NamedTuple):
+    """What the ego's subscriptions returned in one step."""
+
+    boxes: Boxes
+    """Every other subscribed vehicle's box, in the controller's convention."""
+    ids: tuple[str, ...]
+    """Their SUMO ids, in the same order."""
+    ego_pose: tuple[float, float, float] | None
+    """The ego's (x_m, y_m, yaw_rad) as SUMO sees it, or None."""
+
+
 class Simulation:
     """One libsumo simulation per process, started once and reloaded for every run.
 
@@ -163,6 +174,23 @@ class Simulation:
             v.remove(i, self._conn.constants.REMOVE_VAPORIZED)
         return removed
 
+    def remove_near(self, box: Boxes, clearance_m: float, keep: tuple[str, ...]) -> tuple[str, ...]:
+        """Remove every vehicle but ``keep`` whose outline is within ``clearance_m`` of ``box``'s (one box) [m]."""
+        from odgpf_sumo.core.geometry import min_outline_gap
+
+        v = self._conn.vehicle
+        ids = sorted(set(v.getIDList()) - set(keep))
+        removed = []
+        x, y, yaw = float(box.x_m[0]), float(box.y_m[0]), float(box.yaw_rad[0])
+        for i in ids:
+            cx, cy, cyaw = frames.sumo_to_pose(*v.getPosition(i), v.getAngle(i), v.getLength(i))
+            other = Boxes.of(float(cx), float(cy), float(cyaw), v.getLength(i), v.getWidth(i))
+            if min_outline_gap(x, y, yaw, float(box.length_m[0]), float(box.width_m[0]), other) <= clearance_m:
+                removed.append(i)
+        for i in removed:
+            v.remove(i, self._conn.constants.REMOVE_VAPORIZED)
+        return tuple(removed)
+
     def check_inserted(self, ids: tuple[str, ...]) -> None:
         """Raise ScenarioError if SUMO could not insert one of ``ids`` (its spot was blocked)."""
         present = set(self._conn.vehicle.getIDList())
@@ -184,7 +212,12 @@ class Simulation:
         self._conn.vehicle.subscribe(ego_id, [tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_LENGTH])
 
     def read_surroundings(self, ego_id: str) -> tuple[Boxes, tuple[float, float, float] | None]:
-        """Boxes of every subscribed vehicle but the ego, and the ego's own pose as SUMO sees it.
+        """``surroundings`` without the ids: (boxes, the ego's pose or None)."""
+        found = self.surroundings(ego_id)
+        return found.boxes, found.ego_pose
+
+    def surroundings(self, ego_id: str) -> "Surroundings":
+        """Boxes and ids of every subscribed vehicle but the ego, and the ego's own pose as SUMO sees it.
 
         Poses are in the controller's convention (box centre, yaw in radians); the
         ego's pose is (x_m, y_m, yaw_rad), or None if SUMO does not report it.
@@ -194,17 +227,18 @@ class Simulation:
         tc = self._conn.constants
         pos, ang, length, width = tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_LENGTH, tc.VAR_WIDTH
         result = self._conn.vehicle.getContextSubscriptionResults(ego_id)
-        rows = [(*v[pos], v[ang], v[length], v[width]) for vid, v in result.items() if vid != ego_id]
+        ids = [vid for vid in result if vid != ego_id]
+        rows = [(*result[vid][pos], result[vid][ang], result[vid][length], result[vid][width]) for vid in ids]
         n = len(rows)
         ego = self._conn.vehicle.getSubscriptionResults(ego_id)
         if ego:
             rows.append((*ego[pos], ego[ang], ego[length], 0.0))
         if not rows:
-            return Boxes.empty(), None
+            return Surroundings(Boxes.empty(), (), None)
         data = frames.sumo_rows_to_boxes(np.array(rows, dtype=float))
         boxes = Boxes(data[0, :n], data[1, :n], data[2, :n], data[3, :n], data[4, :n])
         ego_pose = (float(data[0, n]), float(data[1, n]), float(data[2, n])) if ego else None
-        return boxes, ego_pose
+        return Surroundings(boxes, tuple(ids), ego_pose)
 
     def in_collision(self, vehicle_id: str) -> bool:
         """Whether SUMO reported a collision involving ``vehicle_id`` in the last step."""
