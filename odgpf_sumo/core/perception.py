@@ -8,6 +8,10 @@ objects in between (at this size a step's cost is Python's, not the
 arithmetic's). ``Perception.detailed`` returns the full ``Obstacles`` and
 ``Field`` through the modules' public functions, which run the same kernels; a
 test holds the two to the same numbers.
+
+A user's attractive function (``core.functions``) runs in numpy between two
+compiled calls: ``_sense`` (gap, scan, obstacles), then the function on
+|theta - target|, then ``potential.field_with_attractive_kernel``.
 """
 
 from __future__ import annotations
@@ -23,8 +27,10 @@ from odgpf_sumo.core import geometry, lidar, potential
 from odgpf_sumo.core.geometry import Boxes, min_gap_kernel, min_outline_gap
 from odgpf_sumo.core.jit import composite
 from odgpf_sumo.core.lidar import Lidar, Obstacles, cast_kernel, cluster_kernel
+from odgpf_sumo.core.functions import AttractiveFunction, as_function
 from odgpf_sumo.core.potential import (
-    Field, attractive_args, candidate_headings_deg, evaluate_field, field_kernel, uniform_step, width_margin_m,
+    Field, attractive_args, candidate_headings_deg, evaluate_field, field_from_attractive, field_kernel,
+    field_with_attractive_kernel, uniform_step, width_margin_m,
 )
 
 
@@ -110,28 +116,55 @@ def _sense_and_plan(x, y, yaw, bx, by, byaw, blen, bwid, ox, oy, target_deg,
     return min_gap, distance.shape[0], chosen
 
 
+@composite(geometry, lidar)
+def _sense(x, y, yaw, bx, by, byaw, blen, bwid, ox, oy, ahx, ahy,
+           angles_deg, angles_rad, two_turns_rad, range_m, resolution_deg, gap_m, full_circle):
+    """``_sense_and_plan`` up to the field, for a user's attractive function: (smallest outline gap [m],
+    the obstacles' distances [m], sweeps [deg] and centres [deg])."""
+    min_gap = math.inf
+    ranges = np.empty(angles_rad.shape[0])
+    ranges[:] = range_m
+    if bx.shape[0] > 0:
+        min_gap = min_gap_kernel(x, y, yaw, ahx, ahy, bx, by, byaw, blen, bwid)
+        cast_kernel(ox, oy, yaw, angles_rad, two_turns_rad, bx, by, byaw, blen, bwid, range_m, ranges)
+    distance, sweep, centre = cluster_kernel(angles_deg, ranges, range_m, resolution_deg, gap_m, full_circle)
+    return min_gap, distance, sweep, centre
+
+
 @dataclass(frozen=True)
 class Perception:
     """The ego's sensing and planning for one attractive function, set up once per run."""
 
     lidar: Lidar
-    kind: AttractiveKind
+    kind: AttractiveKind | None
+    """The built-in function, or None for a user's (``function``)."""
     config: Config
     theta_deg: np.ndarray
     """Candidate headings relative to the heading [deg]."""
     kernel_args: KernelArgs
     """``_sense_and_plan``'s arguments that stay the same for the run."""
+    function: AttractiveFunction | None = None
+    """The attractive function; None means the built-in ``kind``."""
     _flat_args: tuple = dc_field(init=False, repr=False, compare=False)
     """``kernel_args.flat()``, derived at construction."""
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "_flat_args", self.kernel_args.flat())
 
+    @property
+    def name(self) -> str:
+        """The function's name in the CSV files."""
+        return self.function.name if self.function is not None else self.kind.value
+
     @staticmethod
-    def of(kind: AttractiveKind, config: Config) -> "Perception":
+    def of(function: AttractiveKind | AttractiveFunction, config: Config) -> "Perception":
+        function = as_function(function)
+        kind = function.builtin
         lidar = Lidar.from_config(config.lidar)
         theta = candidate_headings_deg(config.field)
-        att = attractive_args(kind, config.field)
+        # a user function has no compiled code: -1, and the kernels never see it (``_sense``)
+        att = attractive_args(kind, config.field) if kind is not None else attractive_args(
+            AttractiveKind.LINEAR, config.field)._replace(code=-1)
         veh, beams = config.vehicle, lidar.beams
         ego = EgoExtents(0.5 * veh.length_m, 0.5 * veh.width_m)
         sensor = SensorArgs(beams.angles_deg, beams.angles_rad, beams.two_turns_rad, float(lidar.range_m),
@@ -139,7 +172,7 @@ class Perception:
         field = FieldArgs(att.code, theta, uniform_step(theta), att.g_lin, att.g_par, att.ln_exp, att.g_mod,
                           att.ln_mod, width_margin_m(veh.track_width_m, config.field.width_margin),
                           config.field.minimum_rule is not MinimumRule.GLOBAL)
-        return Perception(lidar, kind, config, theta, KernelArgs(ego, sensor, field))
+        return Perception(lidar, kind, config, theta, KernelArgs(ego, sensor, field), function)
 
     def step(self, x_m: float, y_m: float, yaw_rad: float, others: Boxes, target_deg: float) -> tuple[float, int, float]:
         """(smallest outline gap [m], number of obstacles, chosen heading [deg, relative]) for the ego at (x, y, yaw).
@@ -147,15 +180,33 @@ class Perception:
         ``target_deg`` is the attractive field's target direction relative to the heading.
         """
         ox, oy = self.lidar.origin(x_m, y_m, yaw_rad)
+        if self.kind is None:
+            return self._user_step(x_m, y_m, yaw_rad, others, ox, oy, target_deg)
         gap, n, chosen = _sense_and_plan(x_m, y_m, yaw_rad, others.x_m, others.y_m, others.yaw_rad, others.length_m,
                                          others.width_m, ox, oy, target_deg, *self._flat_args)
         return float(gap), int(n), float(chosen)
+
+    def _user_step(self, x_m, y_m, yaw_rad, others: Boxes, ox, oy, target_deg) -> tuple[float, int, float]:
+        """``step`` with a user's attractive function: compiled sensing, the function in numpy, the compiled field."""
+        ego, sensor, field = self.kernel_args
+        gap, distance, sweep, centre = _sense(x_m, y_m, yaw_rad, others.x_m, others.y_m, others.yaw_rad,
+                                              others.length_m, others.width_m, ox, oy, *ego, *sensor)
+        att = self.function.evaluate(np.abs(field.theta - target_deg))
+        chosen = field_with_attractive_kernel(att, field.theta, field.step, distance, sweep, centre, sensor.range_m,
+                                              field.margin_m, field.nearest_local)[2]
+        return float(gap), int(distance.shape[0]), float(chosen)
+
     def detailed(self, x_m: float, y_m: float, yaw_rad: float, others: Boxes,
                  target_deg: float) -> tuple[float, Obstacles, Field]:
         """``step``'s numbers in full: (smallest gap [m], the obstacles, the field), from the public functions."""
         veh = self.config.vehicle
         gap = min_outline_gap(x_m, y_m, yaw_rad, veh.length_m, veh.width_m, others)
         obstacles = self.lidar.scan(x_m, y_m, yaw_rad, others)
-        field = evaluate_field(self.kind, obstacles, target_deg, self.config.field, self.lidar.range_m,
-                               veh.track_width_m, self.theta_deg)
+        if self.kind is None:
+            att = self.function.evaluate(np.abs(self.theta_deg - target_deg))
+            field = field_from_attractive(att, obstacles, self.config.field, self.lidar.range_m, veh.track_width_m,
+                                          self.theta_deg)
+        else:
+            field = evaluate_field(self.kind, obstacles, target_deg, self.config.field, self.lidar.range_m,
+                                   veh.track_width_m, self.theta_deg)
         return gap, obstacles, field

@@ -243,9 +243,29 @@ def field_kernel(code, theta, step, target_deg, g_lin, g_par, ln_exp, g_mod, ln_
 
     ``step`` is ``uniform_step(theta)``, worked out once by the caller."""
     n = theta.shape[0]
-    att, rep, total = np.empty(n), np.empty(n), np.empty(n)
+    att, rep = np.empty(n), np.empty(n)
     _attractive_into(code, theta, target_deg, g_lin, g_par, ln_exp, g_mod, ln_mod, step, att)
     _repulsive_into(theta, distance_m, sweep_deg, centre_deg, range_m, margin_m, step, rep)
+    total, chosen, global_min = _total_and_choice(theta, att, rep, nearest_local)
+    return att, rep, total, chosen, global_min
+
+
+@kernel
+def field_with_attractive_kernel(att, theta, step, distance_m, sweep_deg, centre_deg, range_m, margin_m,
+                                 nearest_local):
+    """``field_kernel`` with the attractive field ``att`` given (a user function's, worked out in numpy):
+    the repulsive and total field, the heading the rule picks and the global minimum."""
+    rep = np.empty(theta.shape[0])
+    _repulsive_into(theta, distance_m, sweep_deg, centre_deg, range_m, margin_m, step, rep)
+    total, chosen, global_min = _total_and_choice(theta, att, rep, nearest_local)
+    return rep, total, chosen, global_min
+
+
+@kernel
+def _total_and_choice(theta, att, rep, nearest_local):
+    """The total field att + rep, the heading the rule picks and the global minimum."""
+    n = theta.shape[0]
+    total = np.empty(n)
     best = 0
     for i in range(n):
         total[i] = att[i] + rep[i]
@@ -259,7 +279,7 @@ def field_kernel(code, theta, step, target_deg, g_lin, g_par, ln_exp, g_mod, ln_
             if abs(theta[i]) < abs(theta[start]):
                 start = i
         chosen = _refine(theta, total, _nearest_local_index(total, start))
-    return att, rep, total, chosen, global_min
+    return total, chosen, global_min
 
 
 def evaluate_field(
@@ -282,4 +302,21 @@ def evaluate_field(
         code, theta, uniform_step(theta), float(target_deg), g_lin, g_par, ln_exp, g_mod, ln_mod, obstacles.distance_m,
         obstacles.sweep_deg, obstacles.centre_deg, float(range_m), width_margin_m(track_width_m, cfg.width_margin),
         cfg.minimum_rule is not MinimumRule.GLOBAL)
+    return Field(theta, att, rep, total, float(chosen), float(global_min))
+
+
+def field_from_attractive(
+    attractive_values: np.ndarray,
+    obstacles: Obstacles,
+    cfg: FieldConfig,
+    range_m: float,
+    track_width_m: float,
+    theta_deg: np.ndarray,
+) -> Field:
+    """``evaluate_field`` with the attractive field given at each of ``theta_deg`` (a user function's)."""
+    theta = np.ascontiguousarray(theta_deg, dtype=float)
+    att = np.ascontiguousarray(attractive_values, dtype=float)
+    rep, total, chosen, global_min = field_with_attractive_kernel(
+        att, theta, uniform_step(theta), obstacles.distance_m, obstacles.sweep_deg, obstacles.centre_deg,
+        float(range_m), width_margin_m(track_width_m, cfg.width_margin), cfg.minimum_rule is not MinimumRule.GLOBAL)
     return Field(theta, att, rep, total, float(chosen), float(global_min))
