@@ -73,7 +73,7 @@ def bundled_networks() -> dict[str, Path]:
     if root is None:
         return {}
     return {p.name: p for p in sorted(root.iterdir())
-            if p.is_dir() and any(p.glob(f"*{s}") for s in NET_SUFFIXES)}
+            if p.is_dir() and any(next(p.glob(f"*{s}"), None) for s in NET_SUFFIXES)}
 
 
 def _bundled_root() -> Path | None:

@@ -283,3 +283,16 @@ def test_additional_files_load_on_the_empty_road_too(built, tmp_path):
     (run,) = run_functions(setup, [AttractiveKind.LINEAR], seed=0)
     assert run.result.summary["reached_goal"] and run.mean_vehicles == pytest.approx(0.0)
     assert "-a" not in RunSetup(net_file, placement, config).sumo_args(0, 0.05)
+
+
+def test_bundled_networks_are_the_folders_that_hold_a_network(built, tmp_path, monkeypatch):
+    from odgpf_sumo.sumo import network
+
+    (tmp_path / "__pycache__").mkdir()
+    (tmp_path / "__pycache__" / "x.pyc").write_bytes(b"")
+    (tmp_path / "docs").mkdir()
+    gzipped(built, tmp_path / "packed")
+    shutil.copytree(built, tmp_path / "line")
+    monkeypatch.setattr(network, "_bundled_root", lambda: tmp_path)
+    assert network.bundled_networks() == {"line": tmp_path / "line", "packed": tmp_path / "packed"}
+    assert resolve_network("packed").net_file == (tmp_path / "packed" / "line.net.xml.gz").resolve()
