@@ -225,10 +225,15 @@ class ScenarioConfig:
     """The goal is reached when the ego centre is this close to the goal line [m]."""
     max_time_s: float = 60.0
     """A run that has not reached the goal by then stops [s]."""
+    require_fit: bool = False
+    """Refuse a stretch without room for the manoeuvre on same-direction passenger lanes, instead of
+    taking the best one with a warning (README, "Valid runs")."""
 
     def __post_init__(self) -> None:
         if not isinstance(self.lane, str):
             raise ConfigError("scenario.lane must be a string")
+        if not isinstance(self.require_fit, bool):
+            raise ConfigError("scenario.require_fit must be true or false")
         _finite("scenario.ego_start_m", self.ego_start_m)
         _positive("scenario.obstacle_distance_m", self.obstacle_distance_m)
         _finite("scenario.obstacle_offset_m", self.obstacle_offset_m)

@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- Every block is a pair of one-way edges, two lanes per direction, 50 km/h. -->
+<!-- Every block is a pair of one-way edges, two lanes per direction, 50 km/h; the paper scenario's
+     eastbound block n1_2 -> n2_2 has four (type urban4). -->
 <edges>
     <edge id="n0_0_to_n1_0" from="n0_0" to="n1_0" type="urban2"/>
     <edge id="n1_0_to_n0_0" from="n1_0" to="n0_0" type="urban2"/>
@@ -27,7 +28,7 @@
     <edge id="n2_1_to_n1_1" from="n2_1" to="n1_1" type="urban2"/>
     <edge id="n1_1_to_n1_2" from="n1_1" to="n1_2" type="urban2"/>
     <edge id="n1_2_to_n1_1" from="n1_2" to="n1_1" type="urban2"/>
-    <edge id="n1_2_to_n2_2" from="n1_2" to="n2_2" type="urban2"/>
+    <edge id="n1_2_to_n2_2" from="n1_2" to="n2_2" type="urban4"/>
     <edge id="n2_2_to_n1_2" from="n2_2" to="n1_2" type="urban2"/>
     <edge id="n1_2_to_n1_3" from="n1_2" to="n1_3" type="urban2"/>
     <edge id="n1_3_to_n1_2" from="n1_3" to="n1_2" type="urban2"/>

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-14T16:51:22.523552+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-16T15:13:58.238367+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
@@ -33,6 +33,7 @@
     <location netOffset="0.00,0.00" convBoundary="0.00,0.00,800.00,800.00" origBoundary="0.00,0.00,800.00,800.00" projParameter="!"/>
 
     <type id="urban2" priority="2" numLanes="2" speed="13.89" width="3.20"/>
+    <type id="urban4" priority="2" numLanes="4" speed="13.89" width="3.20"/>
 
     <edge id=":n0_0_0" function="internal">
         <lane id=":n0_0_0_0" index="0" speed="8.96" length="18.06" width="3.20" shape="-4.80,6.40 -4.10,1.50 -2.00,-2.00 1.50,-4.10 6.40,-4.80"/>
@@ -198,14 +199,14 @@
         <lane id=":n1_2_0_0" index="0" speed="6.51" length="9.03" width="3.20" shape="195.20,410.40 194.85,407.95 193.80,406.20 192.05,405.15 189.60,404.80"/>
     </edge>
     <edge id=":n1_2_1" function="internal">
-        <lane id=":n1_2_1_0" index="0" speed="13.89" length="20.80" width="3.20" shape="195.20,410.40 195.20,389.60"/>
-        <lane id=":n1_2_1_1" index="1" speed="13.89" length="20.80" width="3.20" shape="198.40,410.40 198.40,389.60"/>
+        <lane id=":n1_2_1_0" index="0" speed="13.89" length="27.20" width="3.20" shape="195.20,410.40 195.20,383.20"/>
+        <lane id=":n1_2_1_1" index="1" speed="13.89" length="27.20" width="3.20" shape="198.40,410.40 198.40,383.20"/>
     </edge>
     <edge id=":n1_2_3" function="internal">
         <lane id=":n1_2_3_0" index="0" speed="9.26" length="5.01" width="3.20" shape="198.40,410.40 199.11,405.44"/>
     </edge>
-    <edge id=":n1_2_16" function="internal">
-        <lane id=":n1_2_16_0" index="0" speed="9.26" length="14.34" width="3.20" shape="199.11,405.44 199.15,405.15 201.40,401.40 205.15,399.15 210.40,398.40"/>
+    <edge id=":n1_2_18" function="internal">
+        <lane id=":n1_2_18_0" index="0" speed="9.26" length="14.34" width="3.20" shape="199.11,405.44 199.15,405.15 201.40,401.40 205.15,399.15 210.40,398.40"/>
     </edge>
     <edge id=":n1_2_4" function="internal">
         <lane id=":n1_2_4_0" index="0" speed="6.51" length="9.03" width="3.20" shape="210.40,404.80 207.95,405.15 206.20,406.20 205.15,407.95 204.80,410.40"/>
@@ -215,36 +216,38 @@
         <lane id=":n1_2_5_1" index="1" speed="13.89" length="20.80" width="3.20" shape="210.40,401.60 189.60,401.60"/>
     </edge>
     <edge id=":n1_2_7" function="internal">
-        <lane id=":n1_2_7_0" index="0" speed="9.26" length="5.01" width="3.20" shape="210.40,401.60 205.44,400.89"/>
-    </edge>
-    <edge id=":n1_2_17" function="internal">
-        <lane id=":n1_2_17_0" index="0" speed="9.26" length="14.34" width="3.20" shape="205.44,400.89 205.15,400.85 201.40,398.60 199.15,394.85 198.40,389.60"/>
-    </edge>
-    <edge id=":n1_2_8" function="internal">
-        <lane id=":n1_2_8_0" index="0" speed="6.51" length="9.03" width="3.20" shape="204.80,389.60 205.15,392.05 206.20,393.80 207.95,394.85 210.40,395.20"/>
-    </edge>
-    <edge id=":n1_2_9" function="internal">
-        <lane id=":n1_2_9_0" index="0" speed="13.89" length="20.80" width="3.20" shape="204.80,389.60 204.80,410.40"/>
-        <lane id=":n1_2_9_1" index="1" speed="13.89" length="20.80" width="3.20" shape="201.60,389.60 201.60,410.40"/>
-    </edge>
-    <edge id=":n1_2_11" function="internal">
-        <lane id=":n1_2_11_0" index="0" speed="9.26" length="5.01" width="3.20" shape="201.60,389.60 200.89,394.56"/>
-    </edge>
-    <edge id=":n1_2_18" function="internal">
-        <lane id=":n1_2_18_0" index="0" speed="9.26" length="14.34" width="3.20" shape="200.89,394.56 200.85,394.85 198.60,398.60 194.85,400.85 189.60,401.60"/>
-    </edge>
-    <edge id=":n1_2_12" function="internal">
-        <lane id=":n1_2_12_0" index="0" speed="6.51" length="9.03" width="3.20" shape="189.60,395.20 192.05,394.85 193.80,393.80 194.85,392.05 195.20,389.60"/>
-    </edge>
-    <edge id=":n1_2_13" function="internal">
-        <lane id=":n1_2_13_0" index="0" speed="13.89" length="20.80" width="3.20" shape="189.60,395.20 210.40,395.20"/>
-        <lane id=":n1_2_13_1" index="1" speed="13.89" length="20.80" width="3.20" shape="189.60,398.40 210.40,398.40"/>
-    </edge>
-    <edge id=":n1_2_15" function="internal">
-        <lane id=":n1_2_15_0" index="0" speed="9.26" length="5.01" width="3.20" shape="189.60,398.40 194.56,399.11"/>
+        <lane id=":n1_2_7_0" index="0" speed="10.41" length="3.37" width="3.20" shape="210.40,401.60 207.11,400.88"/>
     </edge>
     <edge id=":n1_2_19" function="internal">
-        <lane id=":n1_2_19_0" index="0" speed="9.26" length="14.34" width="3.20" shape="194.56,399.11 194.85,399.15 198.60,401.40 200.85,405.15 201.60,410.40"/>
+        <lane id=":n1_2_19_0" index="0" speed="10.41" length="21.36" width="3.20" shape="207.11,400.88 205.15,400.45 201.40,397.00 199.15,391.25 198.40,383.20"/>
+    </edge>
+    <edge id=":n1_2_8" function="internal">
+        <lane id=":n1_2_8_0" index="0" speed="6.51" length="9.03" width="3.20" shape="204.80,383.20 205.15,385.65 206.20,387.40 207.95,388.45 210.40,388.80"/>
+    </edge>
+    <edge id=":n1_2_9" function="internal">
+        <lane id=":n1_2_9_0" index="0" speed="13.89" length="27.20" width="3.20" shape="204.80,383.20 204.80,410.40"/>
+        <lane id=":n1_2_9_1" index="1" speed="13.89" length="27.20" width="3.20" shape="201.60,383.20 201.60,410.40"/>
+    </edge>
+    <edge id=":n1_2_11" function="internal">
+        <lane id=":n1_2_11_0" index="0" speed="10.41" length="7.59" width="3.20" shape="201.60,383.20 200.90,390.75"/>
+    </edge>
+    <edge id=":n1_2_20" function="internal">
+        <lane id=":n1_2_20_0" index="0" speed="10.41" length="17.14" width="3.20" shape="200.90,390.75 200.85,391.25 198.60,397.00 194.85,400.45 189.60,401.60"/>
+    </edge>
+    <edge id=":n1_2_12" function="internal">
+        <lane id=":n1_2_12_0" index="0" speed="8.10" length="14.57" width="3.20" shape="189.60,395.20 192.05,394.45 193.80,392.20 194.85,388.45 195.20,383.20"/>
+    </edge>
+    <edge id=":n1_2_13" function="internal">
+        <lane id=":n1_2_13_0" index="0" speed="13.89" length="21.27" width="3.20" shape="189.60,395.20 195.54,394.20 199.67,392.00 203.97,389.80 210.40,388.80"/>
+        <lane id=":n1_2_13_1" index="1" speed="13.89" length="21.27" width="3.20" shape="189.60,395.20 195.59,394.70 199.80,393.60 204.12,392.50 210.40,392.00"/>
+        <lane id=":n1_2_13_2" index="2" speed="13.89" length="21.27" width="3.20" shape="189.60,398.40 195.59,397.90 199.80,396.80 204.12,395.70 210.40,395.20"/>
+        <lane id=":n1_2_13_3" index="3" speed="13.89" length="21.27" width="3.20" shape="189.60,398.40 210.40,398.40"/>
+    </edge>
+    <edge id=":n1_2_17" function="internal">
+        <lane id=":n1_2_17_0" index="0" speed="9.26" length="5.01" width="3.20" shape="189.60,398.40 194.56,399.11"/>
+    </edge>
+    <edge id=":n1_2_21" function="internal">
+        <lane id=":n1_2_21_0" index="0" speed="9.26" length="14.34" width="3.20" shape="194.56,399.11 194.85,399.15 198.60,401.40 200.85,405.15 201.60,410.40"/>
     </edge>
     <edge id=":n1_3_0" function="internal">
         <lane id=":n1_3_0_0" index="0" speed="6.51" length="9.03" width="3.20" shape="195.20,610.40 194.85,607.95 193.80,606.20 192.05,605.15 189.60,604.80"/>
@@ -400,8 +403,8 @@
         <lane id=":n2_2_0_0" index="0" speed="6.51" length="9.03" width="3.20" shape="395.20,410.40 394.85,407.95 393.80,406.20 392.05,405.15 389.60,404.80"/>
     </edge>
     <edge id=":n2_2_1" function="internal">
-        <lane id=":n2_2_1_0" index="0" speed="13.89" length="20.80" width="3.20" shape="395.20,410.40 395.20,389.60"/>
-        <lane id=":n2_2_1_1" index="1" speed="13.89" length="20.80" width="3.20" shape="398.40,410.40 398.40,389.60"/>
+        <lane id=":n2_2_1_0" index="0" speed="13.89" length="27.20" width="3.20" shape="395.20,410.40 395.20,383.20"/>
+        <lane id=":n2_2_1_1" index="1" speed="13.89" length="27.20" width="3.20" shape="398.40,410.40 398.40,383.20"/>
     </edge>
     <edge id=":n2_2_3" function="internal">
         <lane id=":n2_2_3_0" index="0" speed="9.26" length="5.01" width="3.20" shape="398.40,410.40 399.11,405.44"/>
@@ -417,30 +420,30 @@
         <lane id=":n2_2_5_1" index="1" speed="13.89" length="20.80" width="3.20" shape="410.40,401.60 389.60,401.60"/>
     </edge>
     <edge id=":n2_2_7" function="internal">
-        <lane id=":n2_2_7_0" index="0" speed="9.26" length="5.01" width="3.20" shape="410.40,401.60 405.44,400.89"/>
+        <lane id=":n2_2_7_0" index="0" speed="10.41" length="5.16" width="3.20" shape="410.40,401.60 405.36,400.50"/>
     </edge>
     <edge id=":n2_2_17" function="internal">
-        <lane id=":n2_2_17_0" index="0" speed="9.26" length="14.34" width="3.20" shape="405.44,400.89 405.15,400.85 401.40,398.60 399.15,394.85 398.40,389.60"/>
+        <lane id=":n2_2_17_0" index="0" speed="10.41" length="19.57" width="3.20" shape="405.36,400.50 405.15,400.45 401.40,397.00 399.15,391.25 398.40,383.20"/>
     </edge>
     <edge id=":n2_2_8" function="internal">
-        <lane id=":n2_2_8_0" index="0" speed="6.51" length="9.03" width="3.20" shape="404.80,389.60 405.15,392.05 406.20,393.80 407.95,394.85 410.40,395.20"/>
+        <lane id=":n2_2_8_0" index="0" speed="8.10" length="14.57" width="3.20" shape="404.80,383.20 405.15,388.45 406.20,392.20 407.95,394.45 410.40,395.20"/>
     </edge>
     <edge id=":n2_2_9" function="internal">
-        <lane id=":n2_2_9_0" index="0" speed="13.89" length="20.80" width="3.20" shape="404.80,389.60 404.80,410.40"/>
-        <lane id=":n2_2_9_1" index="1" speed="13.89" length="20.80" width="3.20" shape="401.60,389.60 401.60,410.40"/>
+        <lane id=":n2_2_9_0" index="0" speed="13.89" length="27.20" width="3.20" shape="404.80,383.20 404.80,410.40"/>
+        <lane id=":n2_2_9_1" index="1" speed="13.89" length="27.20" width="3.20" shape="401.60,383.20 401.60,410.40"/>
     </edge>
     <edge id=":n2_2_11" function="internal">
-        <lane id=":n2_2_11_0" index="0" speed="9.26" length="5.01" width="3.20" shape="401.60,389.60 400.89,394.56"/>
+        <lane id=":n2_2_11_0" index="0" speed="10.41" length="7.59" width="3.20" shape="401.60,383.20 400.90,390.75"/>
     </edge>
     <edge id=":n2_2_18" function="internal">
-        <lane id=":n2_2_18_0" index="0" speed="9.26" length="14.34" width="3.20" shape="400.89,394.56 400.85,394.85 398.60,398.60 394.85,400.85 389.60,401.60"/>
+        <lane id=":n2_2_18_0" index="0" speed="10.41" length="17.14" width="3.20" shape="400.90,390.75 400.85,391.25 398.60,397.00 394.85,400.45 389.60,401.60"/>
     </edge>
     <edge id=":n2_2_12" function="internal">
-        <lane id=":n2_2_12_0" index="0" speed="6.51" length="9.03" width="3.20" shape="389.60,395.20 392.05,394.85 393.80,393.80 394.85,392.05 395.20,389.60"/>
+        <lane id=":n2_2_12_0" index="0" speed="6.51" length="9.03" width="3.20" shape="389.60,388.80 392.05,388.45 393.80,387.40 394.85,385.65 395.20,383.20"/>
     </edge>
     <edge id=":n2_2_13" function="internal">
-        <lane id=":n2_2_13_0" index="0" speed="13.89" length="20.80" width="3.20" shape="389.60,395.20 410.40,395.20"/>
-        <lane id=":n2_2_13_1" index="1" speed="13.89" length="20.80" width="3.20" shape="389.60,398.40 410.40,398.40"/>
+        <lane id=":n2_2_13_0" index="0" speed="13.89" length="21.12" width="3.20" shape="389.60,392.00 395.88,392.50 400.20,393.60 404.41,394.70 410.40,395.20"/>
+        <lane id=":n2_2_13_1" index="1" speed="13.89" length="21.12" width="3.20" shape="389.60,395.20 395.88,395.70 400.20,396.80 404.41,397.90 410.40,398.40"/>
     </edge>
     <edge id=":n2_2_15" function="internal">
         <lane id=":n2_2_15_0" index="0" speed="9.26" length="5.01" width="3.20" shape="389.60,398.40 394.56,399.11"/>
@@ -884,8 +887,8 @@
         <lane id="n1_1_to_n1_0_1" index="1" speed="13.89" length="179.20" width="3.20" shape="198.40,189.60 198.40,10.40"/>
     </edge>
     <edge id="n1_1_to_n1_2" from="n1_1" to="n1_2" priority="2" type="urban2">
-        <lane id="n1_1_to_n1_2_0" index="0" speed="13.89" length="179.20" width="3.20" shape="204.80,210.40 204.80,389.60"/>
-        <lane id="n1_1_to_n1_2_1" index="1" speed="13.89" length="179.20" width="3.20" shape="201.60,210.40 201.60,389.60"/>
+        <lane id="n1_1_to_n1_2_0" index="0" speed="13.89" length="172.80" width="3.20" shape="204.80,210.40 204.80,383.20"/>
+        <lane id="n1_1_to_n1_2_1" index="1" speed="13.89" length="172.80" width="3.20" shape="201.60,210.40 201.60,383.20"/>
     </edge>
     <edge id="n1_1_to_n2_1" from="n1_1" to="n2_1" priority="2" type="urban2">
         <lane id="n1_1_to_n2_1_0" index="0" speed="13.89" length="179.20" width="3.20" shape="210.40,195.20 389.60,195.20"/>
@@ -896,16 +899,18 @@
         <lane id="n1_2_to_n0_2_1" index="1" speed="13.89" length="179.20" width="3.20" shape="189.60,401.60 10.40,401.60"/>
     </edge>
     <edge id="n1_2_to_n1_1" from="n1_2" to="n1_1" priority="2" type="urban2">
-        <lane id="n1_2_to_n1_1_0" index="0" speed="13.89" length="179.20" width="3.20" shape="195.20,389.60 195.20,210.40"/>
-        <lane id="n1_2_to_n1_1_1" index="1" speed="13.89" length="179.20" width="3.20" shape="198.40,389.60 198.40,210.40"/>
+        <lane id="n1_2_to_n1_1_0" index="0" speed="13.89" length="172.80" width="3.20" shape="195.20,383.20 195.20,210.40"/>
+        <lane id="n1_2_to_n1_1_1" index="1" speed="13.89" length="172.80" width="3.20" shape="198.40,383.20 198.40,210.40"/>
     </edge>
     <edge id="n1_2_to_n1_3" from="n1_2" to="n1_3" priority="2" type="urban2">
         <lane id="n1_2_to_n1_3_0" index="0" speed="13.89" length="179.20" width="3.20" shape="204.80,410.40 204.80,589.60"/>
         <lane id="n1_2_to_n1_3_1" index="1" speed="13.89" length="179.20" width="3.20" shape="201.60,410.40 201.60,589.60"/>
     </edge>
-    <edge id="n1_2_to_n2_2" from="n1_2" to="n2_2" priority="2" type="urban2">
-        <lane id="n1_2_to_n2_2_0" index="0" speed="13.89" length="179.20" width="3.20" shape="210.40,395.20 389.60,395.20"/>
-        <lane id="n1_2_to_n2_2_1" index="1" speed="13.89" length="179.20" width="3.20" shape="210.40,398.40 389.60,398.40"/>
+    <edge id="n1_2_to_n2_2" from="n1_2" to="n2_2" priority="2" type="urban4">
+        <lane id="n1_2_to_n2_2_0" index="0" speed="13.89" length="179.20" width="3.20" shape="210.40,388.80 389.60,388.80"/>
+        <lane id="n1_2_to_n2_2_1" index="1" speed="13.89" length="179.20" width="3.20" shape="210.40,392.00 389.60,392.00"/>
+        <lane id="n1_2_to_n2_2_2" index="2" speed="13.89" length="179.20" width="3.20" shape="210.40,395.20 389.60,395.20"/>
+        <lane id="n1_2_to_n2_2_3" index="3" speed="13.89" length="179.20" width="3.20" shape="210.40,398.40 389.60,398.40"/>
     </edge>
     <edge id="n1_3_to_n0_3" from="n1_3" to="n0_3" priority="2" type="urban2">
         <lane id="n1_3_to_n0_3_0" index="0" speed="13.89" length="179.20" width="3.20" shape="189.60,604.80 10.40,604.80"/>
@@ -956,8 +961,8 @@
         <lane id="n2_1_to_n2_0_1" index="1" speed="13.89" length="179.20" width="3.20" shape="398.40,189.60 398.40,10.40"/>
     </edge>
     <edge id="n2_1_to_n2_2" from="n2_1" to="n2_2" priority="2" type="urban2">
-        <lane id="n2_1_to_n2_2_0" index="0" speed="13.89" length="179.20" width="3.20" shape="404.80,210.40 404.80,389.60"/>
-        <lane id="n2_1_to_n2_2_1" index="1" speed="13.89" length="179.20" width="3.20" shape="401.60,210.40 401.60,389.60"/>
+        <lane id="n2_1_to_n2_2_0" index="0" speed="13.89" length="172.80" width="3.20" shape="404.80,210.40 404.80,383.20"/>
+        <lane id="n2_1_to_n2_2_1" index="1" speed="13.89" length="172.80" width="3.20" shape="401.60,210.40 401.60,383.20"/>
     </edge>
     <edge id="n2_1_to_n3_1" from="n2_1" to="n3_1" priority="2" type="urban2">
         <lane id="n2_1_to_n3_1_0" index="0" speed="13.89" length="179.20" width="3.20" shape="410.40,195.20 589.60,195.20"/>
@@ -968,8 +973,8 @@
         <lane id="n2_2_to_n1_2_1" index="1" speed="13.89" length="179.20" width="3.20" shape="389.60,401.60 210.40,401.60"/>
     </edge>
     <edge id="n2_2_to_n2_1" from="n2_2" to="n2_1" priority="2" type="urban2">
-        <lane id="n2_2_to_n2_1_0" index="0" speed="13.89" length="179.20" width="3.20" shape="395.20,389.60 395.20,210.40"/>
-        <lane id="n2_2_to_n2_1_1" index="1" speed="13.89" length="179.20" width="3.20" shape="398.40,389.60 398.40,210.40"/>
+        <lane id="n2_2_to_n2_1_0" index="0" speed="13.89" length="172.80" width="3.20" shape="395.20,383.20 395.20,210.40"/>
+        <lane id="n2_2_to_n2_1_1" index="1" speed="13.89" length="172.80" width="3.20" shape="398.40,383.20 398.40,210.40"/>
     </edge>
     <edge id="n2_2_to_n2_3" from="n2_2" to="n2_3" priority="2" type="urban2">
         <lane id="n2_2_to_n2_3_0" index="0" speed="13.89" length="179.20" width="3.20" shape="404.80,410.40 404.80,589.60"/>
@@ -1139,10 +1144,10 @@
         <phase duration="3"  state="rrrryyyyrrrryyyy"/>
     </tlLogic>
     <tlLogic id="n1_2" type="static" programID="0" offset="0">
-        <phase duration="42" state="GGGgrrrrGGGgrrrr"/>
-        <phase duration="3"  state="yyyyrrrryyyyrrrr"/>
-        <phase duration="42" state="rrrrGGGgrrrrGGGg"/>
-        <phase duration="3"  state="rrrryyyyrrrryyyy"/>
+        <phase duration="42" state="GGGgrrrrGGGgrrrrrr"/>
+        <phase duration="3"  state="yyyyrrrryyyyrrrrrr"/>
+        <phase duration="42" state="rrrrGGGgrrrrGGGGGg"/>
+        <phase duration="3"  state="rrrryyyyrrrryyyyyy"/>
     </tlLogic>
     <tlLogic id="n1_3" type="static" programID="0" offset="0">
         <phase duration="42" state="GGGgrrrrGGGgrrrr"/>
@@ -1157,10 +1162,12 @@
         <phase duration="3"  state="rrrryyyyrrrryyyy"/>
     </tlLogic>
     <tlLogic id="n2_2" type="static" programID="0" offset="0">
-        <phase duration="42" state="GGGgrrrrGGGgrrrr"/>
+        <phase duration="38" state="rrrrGGGgrrrrGGGg"/>
+        <phase duration="3"  state="rrrryyygrrrryyyg"/>
+        <phase duration="6"  state="rrrrrrrGrrrrrrrG"/>
+        <phase duration="3"  state="rrrrrrryrrrrrrry"/>
+        <phase duration="37" state="GGGgrrrrGGGgrrrr"/>
         <phase duration="3"  state="yyyyrrrryyyyrrrr"/>
-        <phase duration="42" state="rrrrGGGgrrrrGGGg"/>
-        <phase duration="3"  state="rrrryyyyrrrryyyy"/>
     </tlLogic>
     <tlLogic id="n2_3" type="static" programID="0" offset="0">
         <phase duration="42" state="GGGgrrrrGGGgrrrr"/>
@@ -1257,23 +1264,25 @@
         <request index="14" response="0000111100001110" foes="0000111110001110" cont="0"/>
         <request index="15" response="0000111001101110" foes="0000111001101110" cont="1"/>
     </junction>
-    <junction id="n1_2" type="traffic_light" x="200.00" y="400.00" incLanes="n1_3_to_n1_2_0 n1_3_to_n1_2_1 n2_2_to_n1_2_0 n2_2_to_n1_2_1 n1_1_to_n1_2_0 n1_1_to_n1_2_1 n0_2_to_n1_2_0 n0_2_to_n1_2_1" intLanes=":n1_2_0_0 :n1_2_1_0 :n1_2_1_1 :n1_2_16_0 :n1_2_4_0 :n1_2_5_0 :n1_2_5_1 :n1_2_17_0 :n1_2_8_0 :n1_2_9_0 :n1_2_9_1 :n1_2_18_0 :n1_2_12_0 :n1_2_13_0 :n1_2_13_1 :n1_2_19_0" shape="193.60,410.40 206.40,410.40 206.84,408.18 207.40,407.40 208.18,406.84 209.18,406.51 210.40,406.40 210.40,393.60 208.18,393.16 207.40,392.60 206.84,391.82 206.51,390.82 206.40,389.60 193.60,389.60 193.16,391.82 192.60,392.60 191.82,393.16 190.82,393.49 189.60,393.60 189.60,406.40 191.82,406.84 192.60,407.40 193.16,408.18 193.49,409.18">
-        <request index="0"  response="0000000000000000" foes="0000000001100000" cont="0"/>
-        <request index="1"  response="1000000000000000" foes="1111100011100000" cont="0"/>
-        <request index="2"  response="1000000010000000" foes="1111100011100000" cont="0"/>
-        <request index="3"  response="1000011010000000" foes="1110011011100000" cont="1"/>
-        <request index="4"  response="0000011000000000" foes="0000011000000000" cont="0"/>
-        <request index="5"  response="0000111000001111" foes="1000111000001111" cont="0"/>
-        <request index="6"  response="0000111000001111" foes="1000111000001111" cont="0"/>
-        <request index="7"  response="0110111000001110" foes="0110111000001110" cont="1"/>
-        <request index="8"  response="0000000000000000" foes="0110000000000000" cont="0"/>
-        <request index="9"  response="0000000010000000" foes="1110000011111000" cont="0"/>
-        <request index="10" response="1000000010000000" foes="1110000011111000" cont="0"/>
-        <request index="11" response="1000000010000110" foes="1110000011100110" cont="1"/>
-        <request index="12" response="0000000000000110" foes="0000000000000110" cont="0"/>
-        <request index="13" response="0000111100001110" foes="0000111110001110" cont="0"/>
-        <request index="14" response="0000111100001110" foes="0000111110001110" cont="0"/>
-        <request index="15" response="0000111001101110" foes="0000111001101110" cont="1"/>
+    <junction id="n1_2" type="traffic_light" x="200.00" y="400.00" incLanes="n1_3_to_n1_2_0 n1_3_to_n1_2_1 n2_2_to_n1_2_0 n2_2_to_n1_2_1 n1_1_to_n1_2_0 n1_1_to_n1_2_1 n0_2_to_n1_2_0 n0_2_to_n1_2_1" intLanes=":n1_2_0_0 :n1_2_1_0 :n1_2_1_1 :n1_2_18_0 :n1_2_4_0 :n1_2_5_0 :n1_2_5_1 :n1_2_19_0 :n1_2_8_0 :n1_2_9_0 :n1_2_9_1 :n1_2_20_0 :n1_2_12_0 :n1_2_13_0 :n1_2_13_1 :n1_2_13_2 :n1_2_13_3 :n1_2_21_0" shape="193.60,410.40 206.40,410.40 206.84,408.18 207.40,407.40 208.18,406.84 209.18,406.51 210.40,406.40 210.40,387.20 208.18,386.76 207.40,386.20 206.84,385.42 206.51,384.42 206.40,383.20 193.60,383.20 193.49,386.38 193.16,388.98 192.60,391.00 191.82,392.44 190.82,393.31 189.60,393.60 189.60,406.40 191.82,406.84 192.60,407.40 193.16,408.18 193.49,409.18">
+        <request index="0"  response="000000000000000000" foes="000000000001100000" cont="0"/>
+        <request index="1"  response="100000000000000000" foes="111111100011100000" cont="0"/>
+        <request index="2"  response="100000000010000000" foes="111111100011100000" cont="0"/>
+        <request index="3"  response="100000011010000000" foes="111110011011100000" cont="1"/>
+        <request index="4"  response="000000011000000000" foes="000000011000000000" cont="0"/>
+        <request index="5"  response="000000111000001111" foes="100000111000001111" cont="0"/>
+        <request index="6"  response="000000111000001111" foes="100000111000001111" cont="0"/>
+        <request index="7"  response="011110111000001110" foes="011110111000001110" cont="1"/>
+        <request index="8"  response="000000000000000000" foes="011110000000000000" cont="0"/>
+        <request index="9"  response="000000000010000000" foes="111110000011111000" cont="0"/>
+        <request index="10" response="100000000010000000" foes="111110000011111000" cont="0"/>
+        <request index="11" response="100000000010000110" foes="111110000011100110" cont="1"/>
+        <request index="12" response="000000000000000110" foes="000000000000000110" cont="0"/>
+        <request index="13" response="000000111100001110" foes="000000111110001110" cont="0"/>
+        <request index="14" response="000000111100001110" foes="000000111110001110" cont="0"/>
+        <request index="15" response="000000111100001110" foes="000000111110001110" cont="0"/>
+        <request index="16" response="000000111100001110" foes="000000111110001110" cont="0"/>
+        <request index="17" response="000000111001101110" foes="000000111001101110" cont="1"/>
     </junction>
     <junction id="n1_3" type="traffic_light" x="200.00" y="600.00" incLanes="n1_4_to_n1_3_0 n1_4_to_n1_3_1 n2_3_to_n1_3_0 n2_3_to_n1_3_1 n1_2_to_n1_3_0 n1_2_to_n1_3_1 n0_3_to_n1_3_0 n0_3_to_n1_3_1" intLanes=":n1_3_0_0 :n1_3_1_0 :n1_3_1_1 :n1_3_16_0 :n1_3_4_0 :n1_3_5_0 :n1_3_5_1 :n1_3_17_0 :n1_3_8_0 :n1_3_9_0 :n1_3_9_1 :n1_3_18_0 :n1_3_12_0 :n1_3_13_0 :n1_3_13_1 :n1_3_19_0" shape="193.60,610.40 206.40,610.40 206.84,608.18 207.40,607.40 208.18,606.84 209.18,606.51 210.40,606.40 210.40,593.60 208.18,593.16 207.40,592.60 206.84,591.82 206.51,590.82 206.40,589.60 193.60,589.60 193.16,591.82 192.60,592.60 191.82,593.16 190.82,593.49 189.60,593.60 189.60,606.40 191.82,606.84 192.60,607.40 193.16,608.18 193.49,609.18">
         <request index="0"  response="0000000000000000" foes="0000000001100000" cont="0"/>
@@ -1331,23 +1340,23 @@
         <request index="14" response="0000111100001110" foes="0000111110001110" cont="0"/>
         <request index="15" response="0000111001101110" foes="0000111001101110" cont="1"/>
     </junction>
-    <junction id="n2_2" type="traffic_light" x="400.00" y="400.00" incLanes="n2_3_to_n2_2_0 n2_3_to_n2_2_1 n3_2_to_n2_2_0 n3_2_to_n2_2_1 n2_1_to_n2_2_0 n2_1_to_n2_2_1 n1_2_to_n2_2_0 n1_2_to_n2_2_1" intLanes=":n2_2_0_0 :n2_2_1_0 :n2_2_1_1 :n2_2_16_0 :n2_2_4_0 :n2_2_5_0 :n2_2_5_1 :n2_2_17_0 :n2_2_8_0 :n2_2_9_0 :n2_2_9_1 :n2_2_18_0 :n2_2_12_0 :n2_2_13_0 :n2_2_13_1 :n2_2_19_0" shape="393.60,410.40 406.40,410.40 406.84,408.18 407.40,407.40 408.18,406.84 409.18,406.51 410.40,406.40 410.40,393.60 408.18,393.16 407.40,392.60 406.84,391.82 406.51,390.82 406.40,389.60 393.60,389.60 393.16,391.82 392.60,392.60 391.82,393.16 390.82,393.49 389.60,393.60 389.60,406.40 391.82,406.84 392.60,407.40 393.16,408.18 393.49,409.18">
-        <request index="0"  response="0000000000000000" foes="0000000001100000" cont="0"/>
-        <request index="1"  response="1000000000000000" foes="1111100011100000" cont="0"/>
-        <request index="2"  response="1000000010000000" foes="1111100011100000" cont="0"/>
-        <request index="3"  response="1000011010000000" foes="1110011011100000" cont="1"/>
-        <request index="4"  response="0000011000000000" foes="0000011000000000" cont="0"/>
-        <request index="5"  response="0000111000001111" foes="1000111000001111" cont="0"/>
-        <request index="6"  response="0000111000001111" foes="1000111000001111" cont="0"/>
-        <request index="7"  response="0110111000001110" foes="0110111000001110" cont="1"/>
-        <request index="8"  response="0000000000000000" foes="0110000000000000" cont="0"/>
-        <request index="9"  response="0000000010000000" foes="1110000011111000" cont="0"/>
-        <request index="10" response="1000000010000000" foes="1110000011111000" cont="0"/>
-        <request index="11" response="1000000010000110" foes="1110000011100110" cont="1"/>
-        <request index="12" response="0000000000000110" foes="0000000000000110" cont="0"/>
-        <request index="13" response="0000111100001110" foes="0000111110001110" cont="0"/>
-        <request index="14" response="0000111100001110" foes="0000111110001110" cont="0"/>
-        <request index="15" response="0000111001101110" foes="0000111001101110" cont="1"/>
+    <junction id="n2_2" type="traffic_light" x="400.00" y="400.00" incLanes="n2_3_to_n2_2_0 n2_3_to_n2_2_1 n3_2_to_n2_2_0 n3_2_to_n2_2_1 n2_1_to_n2_2_0 n2_1_to_n2_2_1 n1_2_to_n2_2_0 n1_2_to_n2_2_1 n1_2_to_n2_2_2 n1_2_to_n2_2_3" intLanes=":n2_2_0_0 :n2_2_1_0 :n2_2_1_1 :n2_2_16_0 :n2_2_4_0 :n2_2_5_0 :n2_2_5_1 :n2_2_17_0 :n2_2_8_0 :n2_2_9_0 :n2_2_9_1 :n2_2_18_0 :n2_2_12_0 :n2_2_13_0 :n2_2_13_1 :n2_2_19_0" shape="393.60,410.40 406.40,410.40 406.84,408.18 407.40,407.40 408.18,406.84 409.18,406.51 410.40,406.40 410.40,393.60 408.18,392.44 407.40,391.00 406.84,388.98 406.51,386.38 406.40,383.20 393.60,383.20 393.16,385.42 392.60,386.20 391.82,386.76 390.82,387.09 389.60,387.20 389.60,406.40 391.82,406.84 392.60,407.40 393.16,408.18 393.49,409.18">
+        <request index="0"  response="0000000001100000" foes="0000000001100000" cont="0"/>
+        <request index="1"  response="1111000011100000" foes="1111100011100000" cont="0"/>
+        <request index="2"  response="1111000011100000" foes="1111100011100000" cont="0"/>
+        <request index="3"  response="1110011011100000" foes="1110011011100000" cont="1"/>
+        <request index="4"  response="0000000000000000" foes="0000011000000000" cont="0"/>
+        <request index="5"  response="0000000000001000" foes="1000111000001111" cont="0"/>
+        <request index="6"  response="0000100000001000" foes="1000111000001111" cont="0"/>
+        <request index="7"  response="0110100000001000" foes="0110111000001110" cont="1"/>
+        <request index="8"  response="0110000000000000" foes="0110000000000000" cont="0"/>
+        <request index="9"  response="1110000011110000" foes="1110000011111000" cont="0"/>
+        <request index="10" response="1110000011110000" foes="1110000011111000" cont="0"/>
+        <request index="11" response="1110000011100110" foes="1110000011100110" cont="1"/>
+        <request index="12" response="0000000000000000" foes="0000000000000110" cont="0"/>
+        <request index="13" response="0000100000000000" foes="0000111110001110" cont="0"/>
+        <request index="14" response="0000100000001000" foes="0000111110001110" cont="0"/>
+        <request index="15" response="0000100001101000" foes="0000111001101110" cont="1"/>
     </junction>
     <junction id="n2_3" type="traffic_light" x="400.00" y="600.00" incLanes="n2_4_to_n2_3_0 n2_4_to_n2_3_1 n3_3_to_n2_3_0 n3_3_to_n2_3_1 n2_2_to_n2_3_0 n2_2_to_n2_3_1 n1_3_to_n2_3_0 n1_3_to_n2_3_1" intLanes=":n2_3_0_0 :n2_3_1_0 :n2_3_1_1 :n2_3_16_0 :n2_3_4_0 :n2_3_5_0 :n2_3_5_1 :n2_3_17_0 :n2_3_8_0 :n2_3_9_0 :n2_3_9_1 :n2_3_18_0 :n2_3_12_0 :n2_3_13_0 :n2_3_13_1 :n2_3_19_0" shape="393.60,610.40 406.40,610.40 406.84,608.18 407.40,607.40 408.18,606.84 409.18,606.51 410.40,606.40 410.40,593.60 408.18,593.16 407.40,592.60 406.84,591.82 406.51,590.82 406.40,589.60 393.60,589.60 393.16,591.82 392.60,592.60 391.82,593.16 390.82,593.49 389.60,593.60 389.60,606.40 391.82,606.84 392.60,607.40 393.16,608.18 393.49,609.18">
         <request index="0"  response="0000000000000000" foes="0000000001100000" cont="0"/>
@@ -1502,10 +1511,10 @@
     <junction id=":n1_1_17_0" type="internal" x="205.44" y="200.89" incLanes=":n1_1_7_0 n0_1_to_n1_1_0 n0_1_to_n1_1_1" intLanes=":n1_1_1_0 :n1_1_1_1 :n1_1_3_0 :n1_1_9_0 :n1_1_9_1 :n1_1_11_0 :n1_1_12_0 :n1_1_13_0 :n1_1_13_1"/>
     <junction id=":n1_1_18_0" type="internal" x="200.89" y="194.56" incLanes=":n1_1_11_0 n1_2_to_n1_1_0 n1_2_to_n1_1_1" intLanes=":n1_1_0_0 :n1_1_1_0 :n1_1_1_1 :n1_1_5_0 :n1_1_5_1 :n1_1_7_0 :n1_1_13_0 :n1_1_13_1 :n1_1_15_0"/>
     <junction id=":n1_1_19_0" type="internal" x="194.56" y="199.11" incLanes=":n1_1_15_0 n2_1_to_n1_1_0 n2_1_to_n1_1_1" intLanes=":n1_1_1_0 :n1_1_1_1 :n1_1_3_0 :n1_1_4_0 :n1_1_5_0 :n1_1_5_1 :n1_1_9_0 :n1_1_9_1 :n1_1_11_0"/>
-    <junction id=":n1_2_16_0" type="internal" x="199.11" y="405.44" incLanes=":n1_2_3_0 n1_1_to_n1_2_0 n1_1_to_n1_2_1" intLanes=":n1_2_5_0 :n1_2_5_1 :n1_2_7_0 :n1_2_8_0 :n1_2_9_0 :n1_2_9_1 :n1_2_13_0 :n1_2_13_1 :n1_2_15_0"/>
-    <junction id=":n1_2_17_0" type="internal" x="205.44" y="400.89" incLanes=":n1_2_7_0 n0_2_to_n1_2_0 n0_2_to_n1_2_1" intLanes=":n1_2_1_0 :n1_2_1_1 :n1_2_3_0 :n1_2_9_0 :n1_2_9_1 :n1_2_11_0 :n1_2_12_0 :n1_2_13_0 :n1_2_13_1"/>
-    <junction id=":n1_2_18_0" type="internal" x="200.89" y="394.56" incLanes=":n1_2_11_0 n1_3_to_n1_2_0 n1_3_to_n1_2_1" intLanes=":n1_2_0_0 :n1_2_1_0 :n1_2_1_1 :n1_2_5_0 :n1_2_5_1 :n1_2_7_0 :n1_2_13_0 :n1_2_13_1 :n1_2_15_0"/>
-    <junction id=":n1_2_19_0" type="internal" x="194.56" y="399.11" incLanes=":n1_2_15_0 n2_2_to_n1_2_0 n2_2_to_n1_2_1" intLanes=":n1_2_1_0 :n1_2_1_1 :n1_2_3_0 :n1_2_4_0 :n1_2_5_0 :n1_2_5_1 :n1_2_9_0 :n1_2_9_1 :n1_2_11_0"/>
+    <junction id=":n1_2_18_0" type="internal" x="199.11" y="405.44" incLanes=":n1_2_3_0 n1_1_to_n1_2_0 n1_1_to_n1_2_1" intLanes=":n1_2_5_0 :n1_2_5_1 :n1_2_7_0 :n1_2_8_0 :n1_2_9_0 :n1_2_9_1 :n1_2_13_0 :n1_2_13_1 :n1_2_13_2 :n1_2_13_3 :n1_2_17_0"/>
+    <junction id=":n1_2_19_0" type="internal" x="207.11" y="400.88" incLanes=":n1_2_7_0 n0_2_to_n1_2_0 n0_2_to_n1_2_1" intLanes=":n1_2_1_0 :n1_2_1_1 :n1_2_3_0 :n1_2_9_0 :n1_2_9_1 :n1_2_11_0 :n1_2_12_0 :n1_2_13_0 :n1_2_13_1 :n1_2_13_2 :n1_2_13_3"/>
+    <junction id=":n1_2_20_0" type="internal" x="200.90" y="390.75" incLanes=":n1_2_11_0 n1_3_to_n1_2_0 n1_3_to_n1_2_1" intLanes=":n1_2_0_0 :n1_2_1_0 :n1_2_1_1 :n1_2_5_0 :n1_2_5_1 :n1_2_7_0 :n1_2_13_0 :n1_2_13_1 :n1_2_13_2 :n1_2_13_3 :n1_2_17_0"/>
+    <junction id=":n1_2_21_0" type="internal" x="194.56" y="399.11" incLanes=":n1_2_17_0 n2_2_to_n1_2_0 n2_2_to_n1_2_1" intLanes=":n1_2_1_0 :n1_2_1_1 :n1_2_3_0 :n1_2_4_0 :n1_2_5_0 :n1_2_5_1 :n1_2_9_0 :n1_2_9_1 :n1_2_11_0"/>
     <junction id=":n1_3_16_0" type="internal" x="199.11" y="605.44" incLanes=":n1_3_3_0 n1_2_to_n1_3_0 n1_2_to_n1_3_1" intLanes=":n1_3_5_0 :n1_3_5_1 :n1_3_7_0 :n1_3_8_0 :n1_3_9_0 :n1_3_9_1 :n1_3_13_0 :n1_3_13_1 :n1_3_15_0"/>
     <junction id=":n1_3_17_0" type="internal" x="205.44" y="600.89" incLanes=":n1_3_7_0 n0_3_to_n1_3_0 n0_3_to_n1_3_1" intLanes=":n1_3_1_0 :n1_3_1_1 :n1_3_3_0 :n1_3_9_0 :n1_3_9_1 :n1_3_11_0 :n1_3_12_0 :n1_3_13_0 :n1_3_13_1"/>
     <junction id=":n1_3_18_0" type="internal" x="200.89" y="594.56" incLanes=":n1_3_11_0 n1_4_to_n1_3_0 n1_4_to_n1_3_1" intLanes=":n1_3_0_0 :n1_3_1_0 :n1_3_1_1 :n1_3_5_0 :n1_3_5_1 :n1_3_7_0 :n1_3_13_0 :n1_3_13_1 :n1_3_15_0"/>
@@ -1517,8 +1526,8 @@
     <junction id=":n2_1_18_0" type="internal" x="400.89" y="194.56" incLanes=":n2_1_11_0 n2_2_to_n2_1_0 n2_2_to_n2_1_1" intLanes=":n2_1_0_0 :n2_1_1_0 :n2_1_1_1 :n2_1_5_0 :n2_1_5_1 :n2_1_7_0 :n2_1_13_0 :n2_1_13_1 :n2_1_15_0"/>
     <junction id=":n2_1_19_0" type="internal" x="394.56" y="199.11" incLanes=":n2_1_15_0 n3_1_to_n2_1_0 n3_1_to_n2_1_1" intLanes=":n2_1_1_0 :n2_1_1_1 :n2_1_3_0 :n2_1_4_0 :n2_1_5_0 :n2_1_5_1 :n2_1_9_0 :n2_1_9_1 :n2_1_11_0"/>
     <junction id=":n2_2_16_0" type="internal" x="399.11" y="405.44" incLanes=":n2_2_3_0 n2_1_to_n2_2_0 n2_1_to_n2_2_1" intLanes=":n2_2_5_0 :n2_2_5_1 :n2_2_7_0 :n2_2_8_0 :n2_2_9_0 :n2_2_9_1 :n2_2_13_0 :n2_2_13_1 :n2_2_15_0"/>
-    <junction id=":n2_2_17_0" type="internal" x="405.44" y="400.89" incLanes=":n2_2_7_0 n1_2_to_n2_2_0 n1_2_to_n2_2_1" intLanes=":n2_2_1_0 :n2_2_1_1 :n2_2_3_0 :n2_2_9_0 :n2_2_9_1 :n2_2_11_0 :n2_2_12_0 :n2_2_13_0 :n2_2_13_1"/>
-    <junction id=":n2_2_18_0" type="internal" x="400.89" y="394.56" incLanes=":n2_2_11_0 n2_3_to_n2_2_0 n2_3_to_n2_2_1" intLanes=":n2_2_0_0 :n2_2_1_0 :n2_2_1_1 :n2_2_5_0 :n2_2_5_1 :n2_2_7_0 :n2_2_13_0 :n2_2_13_1 :n2_2_15_0"/>
+    <junction id=":n2_2_17_0" type="internal" x="405.36" y="400.50" incLanes=":n2_2_7_0 n1_2_to_n2_2_0 n1_2_to_n2_2_1 n1_2_to_n2_2_2" intLanes=":n2_2_1_0 :n2_2_1_1 :n2_2_3_0 :n2_2_9_0 :n2_2_9_1 :n2_2_11_0 :n2_2_12_0 :n2_2_13_0 :n2_2_13_1"/>
+    <junction id=":n2_2_18_0" type="internal" x="400.90" y="390.75" incLanes=":n2_2_11_0 n2_3_to_n2_2_0 n2_3_to_n2_2_1" intLanes=":n2_2_0_0 :n2_2_1_0 :n2_2_1_1 :n2_2_5_0 :n2_2_5_1 :n2_2_7_0 :n2_2_13_0 :n2_2_13_1 :n2_2_15_0"/>
     <junction id=":n2_2_19_0" type="internal" x="394.56" y="399.11" incLanes=":n2_2_15_0 n3_2_to_n2_2_0 n3_2_to_n2_2_1" intLanes=":n2_2_1_0 :n2_2_1_1 :n2_2_3_0 :n2_2_4_0 :n2_2_5_0 :n2_2_5_1 :n2_2_9_0 :n2_2_9_1 :n2_2_11_0"/>
     <junction id=":n2_3_16_0" type="internal" x="399.11" y="605.44" incLanes=":n2_3_3_0 n2_2_to_n2_3_0 n2_2_to_n2_3_1" intLanes=":n2_3_5_0 :n2_3_5_1 :n2_3_7_0 :n2_3_8_0 :n2_3_9_0 :n2_3_9_1 :n2_3_13_0 :n2_3_13_1 :n2_3_15_0"/>
     <junction id=":n2_3_17_0" type="internal" x="405.44" y="600.89" incLanes=":n2_3_7_0 n1_3_to_n2_3_0 n1_3_to_n2_3_1" intLanes=":n2_3_1_0 :n2_3_1_1 :n2_3_3_0 :n2_3_9_0 :n2_3_9_1 :n2_3_11_0 :n2_3_12_0 :n2_3_13_0 :n2_3_13_1"/>
@@ -1566,8 +1575,10 @@
     <connection from="n0_2_to_n0_3" to="n0_3_to_n0_4" fromLane="1" toLane="1" via=":n0_3_6_1" dir="s" state="M"/>
     <connection from="n0_2_to_n1_2" to="n1_2_to_n1_1" fromLane="0" toLane="0" via=":n1_2_12_0" tl="n1_2" linkIndex="12" dir="r" state="o"/>
     <connection from="n0_2_to_n1_2" to="n1_2_to_n2_2" fromLane="0" toLane="0" via=":n1_2_13_0" tl="n1_2" linkIndex="13" dir="s" state="o"/>
-    <connection from="n0_2_to_n1_2" to="n1_2_to_n2_2" fromLane="1" toLane="1" via=":n1_2_13_1" tl="n1_2" linkIndex="14" dir="s" state="o"/>
-    <connection from="n0_2_to_n1_2" to="n1_2_to_n1_3" fromLane="1" toLane="1" via=":n1_2_15_0" tl="n1_2" linkIndex="15" dir="l" state="o"/>
+    <connection from="n0_2_to_n1_2" to="n1_2_to_n2_2" fromLane="0" toLane="1" via=":n1_2_13_1" tl="n1_2" linkIndex="14" dir="s" state="o"/>
+    <connection from="n0_2_to_n1_2" to="n1_2_to_n2_2" fromLane="1" toLane="2" via=":n1_2_13_2" tl="n1_2" linkIndex="15" dir="s" state="o"/>
+    <connection from="n0_2_to_n1_2" to="n1_2_to_n2_2" fromLane="1" toLane="3" via=":n1_2_13_3" tl="n1_2" linkIndex="16" dir="s" state="o"/>
+    <connection from="n0_2_to_n1_2" to="n1_2_to_n1_3" fromLane="1" toLane="1" via=":n1_2_17_0" tl="n1_2" linkIndex="17" dir="l" state="o"/>
     <connection from="n0_3_to_n0_2" to="n0_2_to_n0_1" fromLane="0" toLane="0" via=":n0_2_0_0" dir="s" state="M"/>
     <connection from="n0_3_to_n0_2" to="n0_2_to_n0_1" fromLane="1" toLane="1" via=":n0_2_0_1" dir="s" state="M"/>
     <connection from="n0_3_to_n0_2" to="n0_2_to_n1_2" fromLane="1" toLane="1" via=":n0_2_2_0" dir="l" state="m"/>
@@ -1614,16 +1625,16 @@
     <connection from="n1_2_to_n1_3" to="n1_3_to_n1_4" fromLane="0" toLane="0" via=":n1_3_9_0" tl="n1_3" linkIndex="9" dir="s" state="O"/>
     <connection from="n1_2_to_n1_3" to="n1_3_to_n1_4" fromLane="1" toLane="1" via=":n1_3_9_1" tl="n1_3" linkIndex="10" dir="s" state="O"/>
     <connection from="n1_2_to_n1_3" to="n1_3_to_n0_3" fromLane="1" toLane="1" via=":n1_3_11_0" tl="n1_3" linkIndex="11" dir="l" state="o"/>
-    <connection from="n1_2_to_n2_2" to="n2_2_to_n2_1" fromLane="0" toLane="0" via=":n2_2_12_0" tl="n2_2" linkIndex="12" dir="r" state="o"/>
-    <connection from="n1_2_to_n2_2" to="n2_2_to_n3_2" fromLane="0" toLane="0" via=":n2_2_13_0" tl="n2_2" linkIndex="13" dir="s" state="o"/>
-    <connection from="n1_2_to_n2_2" to="n2_2_to_n3_2" fromLane="1" toLane="1" via=":n2_2_13_1" tl="n2_2" linkIndex="14" dir="s" state="o"/>
-    <connection from="n1_2_to_n2_2" to="n2_2_to_n2_3" fromLane="1" toLane="1" via=":n2_2_15_0" tl="n2_2" linkIndex="15" dir="l" state="o"/>
+    <connection from="n1_2_to_n2_2" to="n2_2_to_n2_1" fromLane="0" toLane="0" via=":n2_2_12_0" tl="n2_2" linkIndex="12" dir="r" state="O"/>
+    <connection from="n1_2_to_n2_2" to="n2_2_to_n3_2" fromLane="1" toLane="0" via=":n2_2_13_0" tl="n2_2" linkIndex="13" dir="s" state="O"/>
+    <connection from="n1_2_to_n2_2" to="n2_2_to_n3_2" fromLane="2" toLane="1" via=":n2_2_13_1" tl="n2_2" linkIndex="14" dir="s" state="O"/>
+    <connection from="n1_2_to_n2_2" to="n2_2_to_n2_3" fromLane="3" toLane="1" via=":n2_2_15_0" tl="n2_2" linkIndex="15" dir="l" state="o"/>
     <connection from="n1_3_to_n0_3" to="n0_3_to_n0_4" fromLane="0" toLane="0" via=":n0_3_3_0" dir="r" state="m"/>
     <connection from="n1_3_to_n0_3" to="n0_3_to_n0_2" fromLane="1" toLane="1" via=":n0_3_4_0" dir="l" state="m"/>
     <connection from="n1_3_to_n1_2" to="n1_2_to_n0_2" fromLane="0" toLane="0" via=":n1_2_0_0" tl="n1_2" linkIndex="0" dir="r" state="O"/>
     <connection from="n1_3_to_n1_2" to="n1_2_to_n1_1" fromLane="0" toLane="0" via=":n1_2_1_0" tl="n1_2" linkIndex="1" dir="s" state="O"/>
     <connection from="n1_3_to_n1_2" to="n1_2_to_n1_1" fromLane="1" toLane="1" via=":n1_2_1_1" tl="n1_2" linkIndex="2" dir="s" state="O"/>
-    <connection from="n1_3_to_n1_2" to="n1_2_to_n2_2" fromLane="1" toLane="1" via=":n1_2_3_0" tl="n1_2" linkIndex="3" dir="l" state="o"/>
+    <connection from="n1_3_to_n1_2" to="n1_2_to_n2_2" fromLane="1" toLane="3" via=":n1_2_3_0" tl="n1_2" linkIndex="3" dir="l" state="o"/>
     <connection from="n1_3_to_n1_4" to="n1_4_to_n2_4" fromLane="0" toLane="0" via=":n1_4_3_0" dir="r" state="m"/>
     <connection from="n1_3_to_n1_4" to="n1_4_to_n0_4" fromLane="1" toLane="1" via=":n1_4_4_0" dir="l" state="m"/>
     <connection from="n1_3_to_n2_3" to="n2_3_to_n2_2" fromLane="0" toLane="0" via=":n2_3_12_0" tl="n2_3" linkIndex="12" dir="r" state="o"/>
@@ -1655,9 +1666,9 @@
     <connection from="n2_1_to_n1_1" to="n1_1_to_n1_0" fromLane="1" toLane="1" via=":n1_1_7_0" tl="n1_1" linkIndex="7" dir="l" state="o"/>
     <connection from="n2_1_to_n2_0" to="n2_0_to_n1_0" fromLane="0" toLane="0" via=":n2_0_0_0" dir="r" state="m"/>
     <connection from="n2_1_to_n2_0" to="n2_0_to_n3_0" fromLane="1" toLane="1" via=":n2_0_1_0" dir="l" state="m"/>
-    <connection from="n2_1_to_n2_2" to="n2_2_to_n3_2" fromLane="0" toLane="0" via=":n2_2_8_0" tl="n2_2" linkIndex="8" dir="r" state="O"/>
-    <connection from="n2_1_to_n2_2" to="n2_2_to_n2_3" fromLane="0" toLane="0" via=":n2_2_9_0" tl="n2_2" linkIndex="9" dir="s" state="O"/>
-    <connection from="n2_1_to_n2_2" to="n2_2_to_n2_3" fromLane="1" toLane="1" via=":n2_2_9_1" tl="n2_2" linkIndex="10" dir="s" state="O"/>
+    <connection from="n2_1_to_n2_2" to="n2_2_to_n3_2" fromLane="0" toLane="0" via=":n2_2_8_0" tl="n2_2" linkIndex="8" dir="r" state="o"/>
+    <connection from="n2_1_to_n2_2" to="n2_2_to_n2_3" fromLane="0" toLane="0" via=":n2_2_9_0" tl="n2_2" linkIndex="9" dir="s" state="o"/>
+    <connection from="n2_1_to_n2_2" to="n2_2_to_n2_3" fromLane="1" toLane="1" via=":n2_2_9_1" tl="n2_2" linkIndex="10" dir="s" state="o"/>
     <connection from="n2_1_to_n2_2" to="n2_2_to_n1_2" fromLane="1" toLane="1" via=":n2_2_11_0" tl="n2_2" linkIndex="11" dir="l" state="o"/>
     <connection from="n2_1_to_n3_1" to="n3_1_to_n3_0" fromLane="0" toLane="0" via=":n3_1_12_0" tl="n3_1" linkIndex="12" dir="r" state="o"/>
     <connection from="n2_1_to_n3_1" to="n3_1_to_n4_1" fromLane="0" toLane="0" via=":n3_1_13_0" tl="n3_1" linkIndex="13" dir="s" state="o"/>
@@ -1683,9 +1694,9 @@
     <connection from="n2_3_to_n1_3" to="n1_3_to_n0_3" fromLane="0" toLane="0" via=":n1_3_5_0" tl="n1_3" linkIndex="5" dir="s" state="o"/>
     <connection from="n2_3_to_n1_3" to="n1_3_to_n0_3" fromLane="1" toLane="1" via=":n1_3_5_1" tl="n1_3" linkIndex="6" dir="s" state="o"/>
     <connection from="n2_3_to_n1_3" to="n1_3_to_n1_2" fromLane="1" toLane="1" via=":n1_3_7_0" tl="n1_3" linkIndex="7" dir="l" state="o"/>
-    <connection from="n2_3_to_n2_2" to="n2_2_to_n1_2" fromLane="0" toLane="0" via=":n2_2_0_0" tl="n2_2" linkIndex="0" dir="r" state="O"/>
-    <connection from="n2_3_to_n2_2" to="n2_2_to_n2_1" fromLane="0" toLane="0" via=":n2_2_1_0" tl="n2_2" linkIndex="1" dir="s" state="O"/>
-    <connection from="n2_3_to_n2_2" to="n2_2_to_n2_1" fromLane="1" toLane="1" via=":n2_2_1_1" tl="n2_2" linkIndex="2" dir="s" state="O"/>
+    <connection from="n2_3_to_n2_2" to="n2_2_to_n1_2" fromLane="0" toLane="0" via=":n2_2_0_0" tl="n2_2" linkIndex="0" dir="r" state="o"/>
+    <connection from="n2_3_to_n2_2" to="n2_2_to_n2_1" fromLane="0" toLane="0" via=":n2_2_1_0" tl="n2_2" linkIndex="1" dir="s" state="o"/>
+    <connection from="n2_3_to_n2_2" to="n2_2_to_n2_1" fromLane="1" toLane="1" via=":n2_2_1_1" tl="n2_2" linkIndex="2" dir="s" state="o"/>
     <connection from="n2_3_to_n2_2" to="n2_2_to_n3_2" fromLane="1" toLane="1" via=":n2_2_3_0" tl="n2_2" linkIndex="3" dir="l" state="o"/>
     <connection from="n2_3_to_n2_4" to="n2_4_to_n3_4" fromLane="0" toLane="0" via=":n2_4_3_0" dir="r" state="m"/>
     <connection from="n2_3_to_n2_4" to="n2_4_to_n1_4" fromLane="1" toLane="1" via=":n2_4_4_0" dir="l" state="m"/>
@@ -1724,9 +1735,9 @@
     <connection from="n3_1_to_n3_2" to="n3_2_to_n2_2" fromLane="1" toLane="1" via=":n3_2_11_0" tl="n3_2" linkIndex="11" dir="l" state="o"/>
     <connection from="n3_1_to_n4_1" to="n4_1_to_n4_0" fromLane="0" toLane="0" via=":n4_1_6_0" dir="r" state="m"/>
     <connection from="n3_1_to_n4_1" to="n4_1_to_n4_2" fromLane="1" toLane="1" via=":n4_1_7_0" dir="l" state="m"/>
-    <connection from="n3_2_to_n2_2" to="n2_2_to_n2_3" fromLane="0" toLane="0" via=":n2_2_4_0" tl="n2_2" linkIndex="4" dir="r" state="o"/>
-    <connection from="n3_2_to_n2_2" to="n2_2_to_n1_2" fromLane="0" toLane="0" via=":n2_2_5_0" tl="n2_2" linkIndex="5" dir="s" state="o"/>
-    <connection from="n3_2_to_n2_2" to="n2_2_to_n1_2" fromLane="1" toLane="1" via=":n2_2_5_1" tl="n2_2" linkIndex="6" dir="s" state="o"/>
+    <connection from="n3_2_to_n2_2" to="n2_2_to_n2_3" fromLane="0" toLane="0" via=":n2_2_4_0" tl="n2_2" linkIndex="4" dir="r" state="O"/>
+    <connection from="n3_2_to_n2_2" to="n2_2_to_n1_2" fromLane="0" toLane="0" via=":n2_2_5_0" tl="n2_2" linkIndex="5" dir="s" state="O"/>
+    <connection from="n3_2_to_n2_2" to="n2_2_to_n1_2" fromLane="1" toLane="1" via=":n2_2_5_1" tl="n2_2" linkIndex="6" dir="s" state="O"/>
     <connection from="n3_2_to_n2_2" to="n2_2_to_n2_1" fromLane="1" toLane="1" via=":n2_2_7_0" tl="n2_2" linkIndex="7" dir="l" state="o"/>
     <connection from="n3_2_to_n3_1" to="n3_1_to_n2_1" fromLane="0" toLane="0" via=":n3_1_0_0" tl="n3_1" linkIndex="0" dir="r" state="O"/>
     <connection from="n3_2_to_n3_1" to="n3_1_to_n3_0" fromLane="0" toLane="0" via=":n3_1_1_0" tl="n3_1" linkIndex="1" dir="s" state="O"/>
@@ -1867,23 +1878,25 @@
     <connection from=":n1_2_0" to="n1_2_to_n0_2" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":n1_2_1" to="n1_2_to_n1_1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n1_2_1" to="n1_2_to_n1_1" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":n1_2_3" to="n1_2_to_n2_2" fromLane="0" toLane="1" via=":n1_2_16_0" dir="l" state="m"/>
-    <connection from=":n1_2_16" to="n1_2_to_n2_2" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":n1_2_3" to="n1_2_to_n2_2" fromLane="0" toLane="3" via=":n1_2_18_0" dir="l" state="m"/>
+    <connection from=":n1_2_18" to="n1_2_to_n2_2" fromLane="0" toLane="3" dir="l" state="M"/>
     <connection from=":n1_2_4" to="n1_2_to_n1_3" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":n1_2_5" to="n1_2_to_n0_2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n1_2_5" to="n1_2_to_n0_2" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":n1_2_7" to="n1_2_to_n1_1" fromLane="0" toLane="1" via=":n1_2_17_0" dir="l" state="m"/>
-    <connection from=":n1_2_17" to="n1_2_to_n1_1" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":n1_2_7" to="n1_2_to_n1_1" fromLane="0" toLane="1" via=":n1_2_19_0" dir="l" state="m"/>
+    <connection from=":n1_2_19" to="n1_2_to_n1_1" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":n1_2_8" to="n1_2_to_n2_2" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":n1_2_9" to="n1_2_to_n1_3" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n1_2_9" to="n1_2_to_n1_3" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":n1_2_11" to="n1_2_to_n0_2" fromLane="0" toLane="1" via=":n1_2_18_0" dir="l" state="m"/>
-    <connection from=":n1_2_18" to="n1_2_to_n0_2" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":n1_2_11" to="n1_2_to_n0_2" fromLane="0" toLane="1" via=":n1_2_20_0" dir="l" state="m"/>
+    <connection from=":n1_2_20" to="n1_2_to_n0_2" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":n1_2_12" to="n1_2_to_n1_1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":n1_2_13" to="n1_2_to_n2_2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n1_2_13" to="n1_2_to_n2_2" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":n1_2_15" to="n1_2_to_n1_3" fromLane="0" toLane="1" via=":n1_2_19_0" dir="l" state="m"/>
-    <connection from=":n1_2_19" to="n1_2_to_n1_3" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":n1_2_13" to="n1_2_to_n2_2" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":n1_2_13" to="n1_2_to_n2_2" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":n1_2_17" to="n1_2_to_n1_3" fromLane="0" toLane="1" via=":n1_2_21_0" dir="l" state="m"/>
+    <connection from=":n1_2_21" to="n1_2_to_n1_3" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":n1_3_0" to="n1_3_to_n0_3" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":n1_3_1" to="n1_3_to_n1_2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n1_3_1" to="n1_3_to_n1_2" fromLane="1" toLane="1" dir="s" state="M"/>

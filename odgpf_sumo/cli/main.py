@@ -63,6 +63,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--seed", type=_non_negative_int, metavar="N", help="SUMO and traffic seed")
     p.add_argument("--minimum-rule", choices=[r.value for r in MinimumRule], help="how the field's minimum is picked")
     p.add_argument("--no-figures", action="store_true", help="write the CSV files and configuration only")
+    p.add_argument("--require-fit", action="store_true", default=None,
+                   help="refuse a placement without room for the manoeuvre on same-direction lanes")
     t = p.add_argument_group("surrounding traffic and batches (docs/batch.md)")
     t.add_argument("--traffic", type=_non_negative_int, metavar="N",
                    help="about N random vehicles in the network (SUMO's randomTrips, seeded); 0: none")
@@ -130,6 +132,8 @@ def effective_config(args: argparse.Namespace, network_dir: Path) -> Config:
             config = replace(config, scenario=replace(config.scenario, **scen))
         if args.seed is not None:
             config = replace(config, simulation=replace(config.simulation, seed=args.seed))
+        if args.require_fit:
+            config = replace(config, scenario=replace(config.scenario, require_fit=True))
         if args.minimum_rule is not None:
             config = replace(config, field=replace(config.field, minimum_rule=args.minimum_rule))
         config = replace(config, traffic=_traffic_overrides(args, config.traffic, source.parent))
@@ -196,7 +200,7 @@ def default_out_dir(network_dir: Path, args: argparse.Namespace | None = None, c
 
 def run(argv: Sequence[str] | None = None) -> int:
     """Parse, validate, run, write. Raises UserError for bad input."""
-    from odgpf_sumo.sim.scenario import place_scenario
+    from odgpf_sumo.sim.scenario import place_for
     from odgpf_sumo.sumo.network import check_sumo_loads, find_network, read_road_network
 
     args = build_parser().parse_args(argv)
@@ -206,9 +210,11 @@ def run(argv: Sequence[str] | None = None) -> int:
     check_batch_options(args, config)
     road = read_road_network(net_file)
     check_sumo_loads(net_file)
-    placement = place_scenario(road, config.scenario, config.vehicle)
+    placement = place_for(road, config, kinds, [Path(config.traffic.route_file)] if config.traffic.route_file else [])
     if placement.auto_chosen:
-        print(f"no lane given: the scenario goes on the longest straight stretch, {placement.describe()}")
+        print(f"no lane given: the scenario goes on the best straight stretch, {placement.describe()}")
+    if placement.fit_warning:
+        print(f"warning: {placement.fit_warning}", file=sys.stderr)
     # record the lane that was used, so that config.toml repeats this run exactly
     config = replace(config, scenario=replace(config.scenario, lane=placement.lane_id,
                                               ego_start_m=placement.ego_start_lane_pos_m))

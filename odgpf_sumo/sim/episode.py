@@ -13,7 +13,7 @@ from odgpf_sumo.core.controller import command_for, target_bearing_deg, wrap_deg
 from odgpf_sumo.core.geometry import Boxes
 from odgpf_sumo.core.lidar import Obstacles
 from odgpf_sumo.core.encounters import ROLE_OBSTACLE, ROLE_TRAFFIC, Role, contact_side, encounters
-from odgpf_sumo.core.road import RoadCheck
+from odgpf_sumo.core.road_area import RoadCheck
 from odgpf_sumo.sim.metrics import Contact, Recorder, RunOutcome, summarize
 from odgpf_sumo.core.perception import Perception
 from odgpf_sumo.core.potential import Field

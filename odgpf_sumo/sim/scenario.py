@@ -8,14 +8,18 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, replace
+from pathlib import Path
+from typing import Sequence
 
-from odgpf_sumo.config import ScenarioConfig, VehicleConfig
+from odgpf_sumo.config import Config, ScenarioConfig, VehicleConfig
 from odgpf_sumo.core.path import StraightPath
-from odgpf_sumo.core.road import Lane, RoadArea, RoadNetwork
+from odgpf_sumo.core.road import Lane, RoadNetwork
+from odgpf_sumo.core.road_area import RoadArea, lateral_room
 from odgpf_sumo.errors import ScenarioError
+from odgpf_sumo.sim.manoeuvre import Manoeuvre, manoeuvre
 
-STRAIGHT_TOLERANCE_DEG = 0.5
-"""Consecutive lane-shape segments that turn by less than this count as one straight stretch."""
+STRAIGHT_TOLERANCE_M = 0.05
+"""A stretch of lane counts as straight while its shape stays within this of its chord [m]."""
 
 END_MARGIN_M = 2.0
 """Clearance kept between the scenario and either end of its straight stretch [m]."""
@@ -50,6 +54,16 @@ class Placement:
     """Width of the obstacle's lane [m]: the goal counts as reached only within this of the path."""
     road_area: RoadArea | None = None
     """The lanes and junctions around the path, for the per-step road checks (None: not checked)."""
+    fit: "Fit | None" = None
+    """How the stretch holds the manoeuvre (None: not judged)."""
+
+    @property
+    def fit_warning(self) -> str:
+        """One line saying why the stretch cannot hold the manoeuvre ('' when it can or was not judged)."""
+        if self.fit is None or self.fit.fits:
+            return ""
+        return (f"lane {self.lane_id} cannot hold the manoeuvre ({self.fit.describe()}); the run will likely "
+                f"leave the road (see left_road)")
 
     @property
     def ego_route(self) -> list[str]:
@@ -90,33 +104,42 @@ class Stretch:
 
 
 def lane_stretches(lane: Lane) -> list[Stretch]:
-    """The straight stretches of ``lane``, in its direction of travel."""
-    shape = lane.shape
+    """The straight stretches of ``lane``, in its direction of travel.
+
+    A stretch runs from one vertex of the lane's shape as far as every vertex in
+    between stays within STRAIGHT_TOLERANCE_M of the chord from its first to its
+    last vertex; the next stretch starts where it ends. Its heading is the chord's,
+    so an obstacle put on the stretch stands where it was asked to within that tolerance.
+    """
+    pts = [p for i, p in enumerate(lane.shape) if i == 0 or math.dist(p, lane.shape[i - 1]) > 1e-9]
     # sumolib lane lengths follow the drawn shape; positions along the lane are scaled to it
     shape_len = lane.shape_length_m
     scale = lane.length_m / shape_len if shape_len > 0 else 1.0
+    along = [0.0]
+    for a, b in zip(pts, pts[1:]):
+        along.append(along[-1] + math.dist(a, b) * scale)
     out: list[Stretch] = []
-
-    def close(start_pos: float, end_pos: float, pt, heading: float) -> None:
-        out.append(Stretch(lane.lane_id, lane.edge_id, lane.index, lane.lanes_on_edge,
-                           start_pos, end_pos, pt[0], pt[1], heading, scale))
-
-    pos = 0.0
-    start_pos, start_pt, heading = 0.0, shape[0], None
-    for a, b in zip(shape, shape[1:]):
-        seg = math.dist(a, b)
-        if seg <= 1e-9:
-            continue
-        h = math.atan2(b[1] - a[1], b[0] - a[0])
-        if heading is None:
-            heading = h
-        elif abs(math.degrees((h - heading + math.pi) % (2 * math.pi) - math.pi)) > STRAIGHT_TOLERANCE_DEG:
-            close(start_pos, pos, start_pt, heading)
-            start_pos, start_pt, heading = pos, a, h
-        pos += seg * scale
-    if heading is not None:
-        close(start_pos, pos, start_pt, heading)
+    first = 0
+    while first < len(pts) - 1:
+        last = first + 1
+        while last + 1 < len(pts) and _within_chord(pts[first:last + 2]):
+            last += 1
+        (x0, y0), (x1, y1) = pts[first], pts[last]
+        chord = math.hypot(x1 - x0, y1 - y0)
+        out.append(Stretch(lane.lane_id, lane.edge_id, lane.index, lane.lanes_on_edge, along[first], along[last],
+                           x0, y0, math.atan2(y1 - y0, x1 - x0),
+                           (along[last] - along[first]) / chord if chord > 0 else scale))
+        first = last
     return out
+
+
+def _within_chord(points) -> bool:
+    """Whether every point lies within STRAIGHT_TOLERANCE_M of the chord from the first to the last."""
+    (x0, y0), (x1, y1) = points[0], points[-1]
+    chord = math.hypot(x1 - x0, y1 - y0)
+    if chord <= 1e-9:
+        return False
+    return all(abs((x1 - x0) * (y - y0) - (y1 - y0) * (x - x0)) / chord <= STRAIGHT_TOLERANCE_M for x, y in points[1:-1])
 
 
 def _required_span(scenario: ScenarioConfig, vehicle: VehicleConfig) -> tuple[float, float]:
@@ -126,16 +149,53 @@ def _required_span(scenario: ScenarioConfig, vehicle: VehicleConfig) -> tuple[fl
     return behind, ahead
 
 
-def _has_passing_lane(stretch: Stretch, offset_m: float) -> bool:
-    """Whether the side the ego will pass on (away from the obstacle) has a lane."""
-    if offset_m > 0:  # obstacle on the ego's left: it passes on the right
-        return stretch.lane_index >= 1
-    if offset_m < 0:
-        return stretch.lane_index < stretch.lanes_on_edge - 1
-    return stretch.lanes_on_edge > 1
+ROOM_STATION_M = 10.0
+"""The room on the carriageway is measured every this far along the scenario's span [m]."""
 
 
-def _placement(stretch: Stretch, ego_start: float, scenario: ScenarioConfig, auto: bool) -> Placement:
+@dataclass(frozen=True)
+class Fit:
+    """How a stretch holds the manoeuvre: the room on same-direction passenger lanes beside the obstacle's
+    lane centre over the scenario's span, and what is missing of what the manoeuvre needs [m]."""
+
+    left_room_m: float
+    right_room_m: float
+    lacks_left_m: float = 0.0
+    lacks_right_m: float = 0.0
+
+    @property
+    def fits(self) -> bool:
+        return self.lacks_left_m <= 0.0 and self.lacks_right_m <= 0.0
+
+    @property
+    def shortfall_m(self) -> float:
+        return max(self.lacks_left_m, self.lacks_right_m)
+
+    def describe(self) -> str:
+        lacks = [f"{m:.1f} m on the {side}" for side, m in (("left", self.lacks_left_m),
+                                                            ("right", self.lacks_right_m)) if m > 0]
+        room = f"room {self.left_room_m:.1f} m left, {self.right_room_m:.1f} m right of the obstacle's lane centre"
+        return room + (f", lacks {' and '.join(lacks)}" if lacks else "")
+
+
+def stretch_fit(area: RoadArea, stretch: Stretch, ego_start_m: float, behind_m: float, ahead_m: float,
+                need: Manoeuvre | None) -> Fit:
+    """The room beside ``stretch`` from ``behind_m`` before to ``ahead_m`` after ``ego_start_m`` [m]."""
+    s0, s1 = ego_start_m - behind_m, ego_start_m + ahead_m
+    n = max(1, int(math.ceil((s1 - s0) / ROOM_STATION_M)))
+    mid_x, mid_y = stretch.xy_at(0.5 * (s0 + s1))
+    near = area.near(mid_x, mid_y, 0.5 * (s1 - s0) / stretch.scale + ROAD_AREA_MARGIN_M).carriageway(stretch.heading_rad)
+    left = right = math.inf
+    for i in range(n + 1):
+        x, y = stretch.xy_at(s0 + (s1 - s0) * i / n)
+        l_room, r_room = lateral_room(near, x, y, stretch.heading_rad)
+        left, right = min(left, l_room), min(right, r_room)
+    lacks = need.lacks(left, right) if need is not None else (0.0, 0.0)
+    return Fit(left, right, *lacks)
+
+
+def _placement(stretch: Stretch, ego_start: float, scenario: ScenarioConfig, auto: bool,
+               fit: Fit | None = None) -> Placement:
     path_x0, path_y0 = stretch.xy_at(ego_start, -scenario.obstacle_offset_m)
     path = StraightPath(path_x0, path_y0, stretch.heading_rad, scenario.goal_distance_m)
     obstacle_pos = ego_start + scenario.obstacle_distance_m
@@ -148,12 +208,22 @@ def _placement(stretch: Stretch, ego_start: float, scenario: ScenarioConfig, aut
         obstacle_xy_m=stretch.xy_at(obstacle_pos),
         path=path,
         auto_chosen=auto,
+        fit=fit,
     )
 
 
-def place_scenario(road: RoadNetwork, scenario: ScenarioConfig, vehicle: VehicleConfig) -> Placement:
-    """Put the scenario on the configured lane, or on the longest straight stretch where it fits."""
+def place_scenario(road: RoadNetwork, scenario: ScenarioConfig, vehicle: VehicleConfig,
+                   need: Manoeuvre | None = None, *, require_fit: bool = False,
+                   preferred_edges: frozenset[str] = frozenset()) -> Placement:
+    """Put the scenario on the configured lane, or on the best straight stretch where it fits.
+
+    Stretches that are long enough are ranked: first those with room for ``need`` (the manoeuvre's
+    width on each side, from ``manoeuvre.manoeuvre``) on same-direction passenger lanes, then, with
+    a demand, those on ``preferred_edges``, then the longest. Where none has the room, the one that
+    lacks least is taken and the placement's ``fit`` says what it lacks; ``require_fit`` refuses
+    instead (ScenarioError naming the best candidates)."""
     behind, ahead = _required_span(scenario, vehicle)
+    area = RoadArea.of(road)
     if scenario.lane:
         lane = road.lane(scenario.lane)
         if lane is None:
@@ -163,7 +233,10 @@ def place_scenario(road: RoadNetwork, scenario: ScenarioConfig, vehicle: Vehicle
             for st in stretches:
                 if st.start_m <= scenario.ego_start_m <= st.end_m:
                     if scenario.ego_start_m - behind >= st.start_m and scenario.ego_start_m + ahead <= st.end_m:
-                        return _with_route(road, _placement(st, scenario.ego_start_m, scenario, auto=False), scenario)
+                        fit = stretch_fit(area, st, scenario.ego_start_m, behind, ahead, need)
+                        _refuse_unfit(require_fit, [(st, fit)])
+                        return _with_route(road, _placement(st, scenario.ego_start_m, scenario, auto=False, fit=fit),
+                                           scenario)
                     raise ScenarioError(
                         f"the scenario does not fit lane {scenario.lane}: it needs {behind:.1f} m behind and "
                         f"{ahead:.1f} m ahead of {scenario.ego_start_m:.1f} m on one straight stretch, which runs "
@@ -172,22 +245,61 @@ def place_scenario(road: RoadNetwork, scenario: ScenarioConfig, vehicle: Vehicle
             raise ScenarioError(f"ego_start_m {scenario.ego_start_m:.1f} m is beyond the end of lane {scenario.lane}")
     else:
         stretches = [st for lane in road.drivable_lanes() for st in lane_stretches(lane)]
-    need = behind + ahead
-    fitting = [st for st in stretches if st.length_m >= need]
+    need_m = behind + ahead
+    fitting = [st for st in stretches if st.length_m >= need_m]
     if not fitting:
         longest = max((st.length_m for st in stretches), default=0.0)
         raise ScenarioError(
-            f"the scenario does not fit the network: it needs {need:.1f} m of straight lane, "
+            f"the scenario does not fit the network: it needs {need_m:.1f} m of straight lane, "
             f"the longest straight stretch is {longest:.1f} m"
         )
-    fitting.sort(key=lambda st: (not _has_passing_lane(st, scenario.obstacle_offset_m), -round(st.length_m, 3),
-                                 st.lane_id, st.start_m))
-    best = fitting[0]
-    ego_start = (scenario.ego_start_m if scenario.ego_start_m >= 0
-                 else best.start_m + behind + 0.5 * (best.length_m - need))
-    if not (best.start_m + behind <= ego_start <= best.end_m - ahead):
-        raise ScenarioError(f"the scenario does not fit lane {best.lane_id} at ego_start_m {ego_start:.1f} m")
-    return _with_route(road, _placement(best, ego_start, scenario, auto=not scenario.lane), scenario)
+
+    def ego_start(st: Stretch) -> float:
+        return scenario.ego_start_m if scenario.ego_start_m >= 0 else st.start_m + behind + 0.5 * (st.length_m - need_m)
+
+    rated = [(st, stretch_fit(area, st, ego_start(st), behind, ahead, need)) for st in fitting
+             if st.start_m + behind <= ego_start(st) <= st.end_m - ahead]
+    if not rated:
+        raise ScenarioError(f"the scenario does not fit any lane at ego_start_m {scenario.ego_start_m:.1f} m")
+    rated.sort(key=lambda sf: (not sf[1].fits, round(sf[1].shortfall_m, 2), sf[0].edge_id not in preferred_edges,
+                               -round(sf[0].length_m, 3), sf[0].lane_id, sf[0].start_m))
+    _refuse_unfit(require_fit, rated)
+    best, fit = rated[0]
+    return _with_route(road, _placement(best, ego_start(best), scenario, auto=not scenario.lane, fit=fit), scenario)
+
+
+def place_for(road: RoadNetwork, config: Config, functions: Sequence, route_files: Sequence[Path] = ()) -> Placement:
+    """``place_scenario`` with the room that ``functions``' manoeuvre needs (a dry run in the pure core),
+    ``scenario.require_fit``, and a preference for the edges that the demand in ``route_files`` uses."""
+    need = manoeuvre(functions, config)
+    return place_scenario(road, config.scenario, config.vehicle, need, require_fit=config.scenario.require_fit,
+                          preferred_edges=demand_edges(route_files))
+
+
+def demand_edges(route_files: Sequence[Path]) -> frozenset[str]:
+    """Every edge that a route, or a trip's or flow's first or last edge, in ``route_files`` names."""
+    import xml.etree.ElementTree as ET
+
+    edges: set[str] = set()
+    for path in route_files:
+        try:
+            for _, elem in ET.iterparse(path):
+                if elem.tag == "route":
+                    edges.update(elem.get("edges", "").split())
+                elif elem.tag in ("trip", "flow"):
+                    edges.update(e for e in (elem.get("from"), elem.get("to")) if e)
+                elem.clear()
+        except (OSError, ET.ParseError):
+            continue  # the demand's own reader reports a broken file
+    return frozenset(edges)
+
+
+def _refuse_unfit(require_fit: bool, rated: list[tuple[Stretch, Fit]]) -> None:
+    """With ``require_fit``, a ScenarioError naming up to three best candidates when none has the room."""
+    if require_fit and not rated[0][1].fits:
+        best = "; ".join(f"{st.lane_id} at {st.start_m:.0f}-{st.end_m:.0f} m: {fit.describe()}"
+                         for st, fit in rated[:3])
+        raise ScenarioError(f"no straight stretch has room for the manoeuvre (--require-fit); best: {best}")
 
 
 def _with_route(road: RoadNetwork, placement: Placement, scenario: ScenarioConfig) -> Placement:
@@ -195,6 +307,6 @@ def _with_route(road: RoadNetwork, placement: Placement, scenario: ScenarioConfi
     need = placement.ego_start_lane_pos_m + scenario.goal_distance_m + ROUTE_BEYOND_GOAL_M
     path = placement.path
     mid_x, mid_y = path.point_at(0.5 * path.length_m)
-    area = RoadArea.around(road, mid_x, mid_y, 0.5 * path.length_m + ROAD_AREA_MARGIN_M)
+    area = RoadArea.of(road).near(mid_x, mid_y, 0.5 * path.length_m + ROAD_AREA_MARGIN_M)
     return replace(placement, route_edges=road.straight_route(placement.edge_id, need),
                    lane_width_m=road.lane(placement.lane_id).width_m, road_area=area)

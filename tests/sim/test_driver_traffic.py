@@ -53,7 +53,7 @@ def test_traffic_passes_the_parked_obstacle_by_changing_lanes(setup, session):
     behind, moved_over, passed = set(), set(), set()
     for _ in range(300):
         conn.simulationStep()
-        for index in (0, 1):
+        for index in range(4):  # the scenario's edge has four lanes
             for v in conn.lane.getLastStepVehicleIDs(f"{edge}_{index}"):
                 if v == OBSTACLE_ID:
                     continue
@@ -77,6 +77,7 @@ def test_traffic_brakes_behind_the_ego(setup, session, network_dir):
     conn.route.add("follow", placement.ego_route)
     conn.vehicle.add("follower", "follow", depart="now", departLane=str(placement.lane_index),
                      departPos=repr(placement.ego_start_lane_pos_m - 40.0), departSpeed="13.89")
+    conn.vehicle.setLaneChangeMode("follower", 0)  # it stays behind the ego rather than overtaking it
     gaps, crashes = [], 0
     for _ in range(60):  # 3 s straight on at 5 m/s: the ego stays clear of the obstacle 20 m ahead
         state = replace(state, x_m=state.x_m + state.speed_mps * 0.05 * math.cos(placement.path.heading_rad),
@@ -100,7 +101,7 @@ def test_vehicles_in_the_start_zone_are_removed(setup, session, network_dir):
     conn.route.add("r", [placement.edge_id])
     # 'inside' stands 8 m behind the ego's start (within clear_behind_m = 15 m), 'beside' in the next lane
     front = placement.ego_start_lane_pos_m - 8.0
-    for vid, lane in (("inside", placement.lane_index), ("beside", 1 - placement.lane_index)):
+    for vid, lane in (("inside", placement.lane_index), ("beside", placement.lane_index - 1)):
         conn.vehicle.add(vid, "r", depart="now", departLane=str(lane), departPos=repr(front), departSpeed="0")
     conn.simulationStep()
     removed = session.remove_overlapping(start_zone(placement, config), (OBSTACLE_ID,))

@@ -33,7 +33,8 @@ def test_network_is_a_grid_with_two_lanes_per_direction(network_dir: Path):
     net = read_network(find_network(network_dir))
     edges = net.getEdges()
     assert len(edges) == 80  # 5 x 5 junctions: 40 blocks, one edge each way
-    assert {len(e.getLanes()) for e in edges} == {2}
+    # two lanes everywhere but the paper scenario's eastbound block, which has four
+    assert {e.getID(): len(e.getLanes()) for e in edges if len(e.getLanes()) != 2} == {"n1_2_to_n2_2": 4}
     crossroads = [n for n in net.getNodes() if len(n.getIncoming()) == 4 and len(n.getOutgoing()) == 4]
     assert len(crossroads) == 9
 
@@ -51,12 +52,36 @@ def test_committed_scenario_is_placed_as_configured(network_dir: Path):
     assert p.path.goal_xy == pytest.approx((x0 + 120.0, y0 - 0.5))
 
 
-def test_auto_placement_picks_a_lane_with_a_passing_lane(network_dir: Path):
+def test_auto_placement_picks_the_stretch_with_room_for_the_manoeuvre(network_dir: Path):
+    """Only the four-lane block has the 8.7 m that the exponential function's avoidance needs on one side."""
+    from odgpf_sumo.config import AttractiveKind, Config
+    from odgpf_sumo.sim.manoeuvre import manoeuvre
+
     net = read_road_network(find_network(network_dir))
-    p = place_scenario(net, ScenarioConfig(), VehicleConfig())
-    assert p.auto_chosen and p.lane_index == 1  # obstacle on the left: the ego passes into lane 0
-    mirrored = place_scenario(net, ScenarioConfig(obstacle_offset_m=-0.5), VehicleConfig())
-    assert mirrored.lane_index == 0
+    right = ScenarioConfig(obstacle_offset_m=0.5)
+    need = manoeuvre(list(AttractiveKind), Config(scenario=right))
+    assert 8.0 < need.right_m < 9.5 and need.left_m < 1.5
+    p = place_scenario(net, right, VehicleConfig(), need)
+    assert p.auto_chosen and p.lane_id == "n1_2_to_n2_2_3" and p.fit.fits  # obstacle on the left: passes right
+    left = ScenarioConfig(obstacle_offset_m=-0.5)
+    mirrored = place_scenario(net, left, VehicleConfig(), manoeuvre(list(AttractiveKind), Config(scenario=left)))
+    assert mirrored.lane_id == "n1_2_to_n2_2_0" and mirrored.fit.fits
+    # the room, measured on same-direction lanes of 3.2 m from the obstacle's lane centre (to 5 cm)
+    assert p.fit.left_room_m == pytest.approx(1.6, abs=0.06) and p.fit.right_room_m == pytest.approx(11.2, abs=0.06)
+
+
+def test_a_forced_lane_without_room_warns_or_refuses(network_dir: Path):
+    from odgpf_sumo.config import AttractiveKind, Config
+    from odgpf_sumo.sim.manoeuvre import manoeuvre
+
+    net = read_road_network(find_network(network_dir))
+    scen = ScenarioConfig(lane="n2_2_to_n3_2_1", ego_start_m=40.0)  # a two-lane block: 4.8 m on the right
+    need = manoeuvre([AttractiveKind.EXPONENTIAL], Config(scenario=scen))
+    p = place_scenario(net, scen, VehicleConfig(), need)
+    assert not p.fit.fits and p.fit.lacks_right_m == pytest.approx(need.right_m - p.fit.right_room_m)
+    assert "cannot hold the manoeuvre" in p.fit_warning
+    with pytest.raises(ScenarioError, match="no straight stretch has room"):
+        place_scenario(net, scen, VehicleConfig(), need, require_fit=True)
 
 
 def test_scenario_that_does_not_fit(network_dir: Path):

@@ -1,0 +1,167 @@
+"""From a run's arguments to what it runs: the network, the effective configuration, the functions, the placement.
+
+Each step is a function, so that the command line can name its own flags in
+error messages; ``prepare`` chains them for the API. Everything here is
+checked before anything is written.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+from pathlib import Path
+from typing import Any, Iterable, Mapping
+
+from odgpf_sumo.config import Config, RunConfig, config_from_dict, load_config
+from odgpf_sumo.core.functions import AttractiveFunction, resolve_functions
+from odgpf_sumo.errors import ConfigError, UserError
+from odgpf_sumo.sim.driver import RunSetup
+from odgpf_sumo.sim.scenario import Placement
+from odgpf_sumo.sumo.network import SCENARIO_FILE, NetworkInput, resolve_network
+
+
+@dataclass(frozen=True)
+class Prepared:
+    """A run, checked and placed, before anything is written."""
+
+    network: NetworkInput
+    config: Config
+    """The effective configuration: the functions, the lane and start that were used, absolute file paths."""
+    functions: tuple[AttractiveFunction, ...]
+    placement: Placement
+
+    def run_setup(self, cache_dir: Path) -> RunSetup:
+        """The picklable setup of every run, with the demand when there is traffic (random trips cached
+        in ``cache_dir``)."""
+        from odgpf_sumo.sim.traffic import build_demand
+
+        net_file = self.network.net_file
+        demand = build_demand(net_file, self.config, cache_dir) if self.config.traffic.enabled else None
+        return RunSetup(net_file, self.placement, self.config, demand,
+                        tuple(Path(p) for p in self.config.simulation.additional_files))
+
+
+def base_config(network: NetworkInput, config: Config | str | Path | None) -> tuple[Config, Path]:
+    """(the configuration, the folder its relative file names are relative to).
+
+    ``config``: None for the network folder's scenario.toml (or the defaults), a ``Config``, or a TOML file."""
+    if config is None:
+        folder = network.folder
+        if folder is not None and (folder / SCENARIO_FILE).is_file():
+            return load_config(folder / SCENARIO_FILE), folder
+        return Config(), folder or network.net_file.parent
+    if isinstance(config, Config):
+        return config, Path.cwd()
+    if not isinstance(config, (str, Path)):
+        raise ConfigError(f"config must be a Config or the path of a TOML file, got {type(config).__name__}")
+    return load_config(Path(config)), Path(config).parent
+
+
+def apply_overrides(config: Config, overrides: Mapping[str, Mapping[str, Any]] | None) -> Config:
+    """``overrides`` ({section: {key: value}}) on top of ``config``, checked like a TOML file."""
+    if not overrides:
+        return config
+    if not isinstance(overrides, Mapping):
+        raise ConfigError("overrides must be a mapping by section, e.g. {'scenario': {'speed_mps': 8}}")
+    return config_from_dict({k: dict(v) if isinstance(v, Mapping) else v for k, v in overrides.items()}, config)
+
+
+def _files(text: str, folder: Path, what: str, error: type[UserError] = ConfigError) -> list[Path]:
+    """A comma list of files, each relative to ``folder`` unless absolute, each existing."""
+    found = []
+    for item in (p.strip() for p in text.split(",")):
+        if not item:
+            continue
+        path = Path(item).expanduser()
+        path = path if path.is_absolute() else folder / path
+        if not path.is_file():
+            raise error(f"{what}: no such file: {path}")
+        found.append(path.resolve())
+    return found
+
+
+def apply_traffic(config: Config, network: NetworkInput, config_dir: Path, vehicles: int | None = None,
+                  route_files: str | Path | Iterable[str | Path] | None = None,
+                  names: tuple[str, str] = ("traffic", "traffic_file")) -> Config:
+    """Random traffic of about ``vehicles`` vehicles, or the demand in ``route_files``, on top of [traffic];
+    a .sumocfg's route files and begin when neither is configured. Route files become absolute paths.
+    ``names``: how the two are named in error messages."""
+    tr = config.traffic
+    if vehicles is not None and route_files is not None:
+        raise UserError(f"{names[0]} and {names[1]} exclude each other")
+    if vehicles is not None:
+        if isinstance(vehicles, bool) or not isinstance(vehicles, int) or vehicles < 0:
+            raise UserError(f"{names[0]} must be a non-negative integer, got {vehicles!r}")
+        tr = replace(tr, vehicles=vehicles, route_file="")
+    if route_files is not None:
+        items = [route_files] if isinstance(route_files, (str, Path)) else list(route_files)
+        files = [p for item in items for p in _files(str(item), Path.cwd(), names[1], UserError)]
+        if not files:
+            raise UserError(f"{names[1]} names no file")
+        tr = replace(tr, vehicles=0, route_file=",".join(str(p) for p in files))
+    elif tr.route_file:
+        tr = replace(tr, route_file=",".join(str(p) for p in _files(tr.route_file, config_dir, "traffic.route_file")))
+    elif vehicles is None and not tr.enabled and network.route_files:
+        # a .sumocfg's demand, from its begin
+        begin = network.begin_s if network.begin_s is not None and tr.begin_s < 0 else tr.begin_s
+        tr = replace(tr, route_file=",".join(str(p) for p in network.route_files), begin_s=begin)
+    return replace(config, traffic=tr)
+
+
+def apply_additional(config: Config, network: NetworkInput, config_dir: Path,
+                     additional: str | Path | Iterable[str | Path] | None = None,
+                     name: str = "additional") -> Config:
+    """SUMO additional files: a .sumocfg's, the configuration's and ``additional``'s, each once, absolute."""
+    files = list(network.additional_files)
+    for item in config.simulation.additional_files:
+        files += _files(item, config_dir, "simulation.additional_files")
+    if additional is not None:
+        items = [additional] if isinstance(additional, (str, Path)) else list(additional)
+        for item in items:
+            files += _files(str(item), Path.cwd(), name, UserError)
+    unique = tuple(dict.fromkeys(str(p) for p in files))
+    return replace(config, simulation=replace(config.simulation, additional_files=unique))
+
+
+def apply_seed(config: Config, seed: int | None) -> Config:
+    if seed is None:
+        return config
+    return replace(config, simulation=replace(config.simulation, seed=seed))
+
+
+def choose_functions(config: Config, functions: Any = None, *,
+                     for_workers: bool = False) -> tuple[Config, tuple[AttractiveFunction, ...]]:
+    """The functions to run (``functions``, or the configuration's [run] functions), imported and checked;
+    the configuration records them so that it repeats the run."""
+    chosen = resolve_functions(config.run.functions if functions is None else functions, for_workers=for_workers)
+    return replace(config, run=RunConfig(tuple(f.entry for f in chosen))), chosen
+
+
+def place(network: NetworkInput, config: Config, functions: tuple[AttractiveFunction, ...]) -> Prepared:
+    """Read the network, let SUMO load it once, place the scenario; the configuration records the lane
+    and start that were used."""
+    from odgpf_sumo.sim.scenario import place_for
+    from odgpf_sumo.sumo.network import check_sumo_loads, read_road_network
+
+    road = read_road_network(network.net_file)
+    check_sumo_loads(network.net_file)
+    demand = [Path(config.traffic.route_file)] if config.traffic.route_file else []
+    placement = place_for(road, config, functions, [*demand, *network.route_files])
+    config = replace(config, scenario=replace(config.scenario, lane=placement.lane_id,
+                                              ego_start_m=placement.ego_start_lane_pos_m))
+    return Prepared(network, config, functions, placement)
+
+
+def prepare(network: str | Path, *, functions: Any = None, traffic: int | None = None,
+            traffic_file: str | Path | Iterable[str | Path] | None = None, seed: int | None = None,
+            config: Config | str | Path | None = None, overrides: Mapping[str, Mapping[str, Any]] | None = None,
+            for_workers: bool = False) -> Prepared:
+    """The API's arguments, resolved and checked, in this order: the network, its scenario.toml or
+    ``config``, ``overrides``, then ``seed``, ``traffic``/``traffic_file`` and ``functions``."""
+    net = resolve_network(network)
+    cfg, config_dir = base_config(net, config)
+    cfg = apply_overrides(cfg, overrides)
+    cfg = apply_seed(cfg, seed)
+    cfg = apply_traffic(cfg, net, config_dir, traffic, traffic_file)
+    cfg = apply_additional(cfg, net, config_dir)
+    cfg, chosen = choose_functions(cfg, functions, for_workers=for_workers)
+    return place(net, cfg, chosen)

@@ -1,0 +1,74 @@
+"""How wide the manoeuvre is: a dry run of the selected functions in the pure core, without SUMO.
+
+The scenario is laid out on an empty plane: the ego's straight path from the
+origin along +x, the obstacle (the ego's body size) ``obstacle_distance_m`` ahead
+and ``obstacle_offset_m`` to the left. Each function drives it with the same
+perception, controller and bicycle model as a run in SUMO (which moves nothing
+else here, so the ego's path is the same as on an empty road). The outline's
+farthest reach to either side, measured from the obstacle's lane centre, is what
+the placement needs of room on the carriageway.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Iterable
+
+import numpy as np
+
+from odgpf_sumo.config import AttractiveKind, Config
+from odgpf_sumo.core.bicycle import BicycleState, step
+from odgpf_sumo.core.controller import command_for, target_bearing_deg
+from odgpf_sumo.core.geometry import Boxes, box_corners
+from odgpf_sumo.core.path import StraightPath
+from odgpf_sumo.core.perception import Perception
+
+MARGIN_M = 0.1
+"""Added to the dry run's reach on each side: the placement's room is measured to ROOM_STEP_M [m]."""
+
+
+@dataclass(frozen=True)
+class Manoeuvre:
+    """Room the manoeuvre needs on each side of the obstacle's lane centre [m]."""
+
+    left_m: float
+    right_m: float
+    by_function: tuple[tuple[str, float, float], ...] = ()
+    """(function, left [m], right [m]) of each function's dry run."""
+
+    def lacks(self, left_room_m: float, right_room_m: float) -> tuple[float, float]:
+        """(missing on the left, missing on the right) [m] for the given room; (0, 0) when it fits."""
+        return max(0.0, self.left_m - left_room_m), max(0.0, self.right_m - right_room_m)
+
+
+def dry_run_reach(function, config: Config) -> tuple[float, float]:
+    """(left, right) reach of the ego's outline from the obstacle's lane centre [m] for one function."""
+    scen, veh, dt = config.scenario, config.vehicle, config.simulation.step_length_s
+    path = StraightPath(0.0, 0.0, 0.0, scen.goal_distance_m)
+    obstacle = Boxes.of(scen.obstacle_distance_m, scen.obstacle_offset_m, 0.0, veh.length_m, veh.width_m)
+    perception = Perception.of(function, config)
+    state = BicycleState(0.0, 0.0, 0.0, scen.speed_mps)
+    low = high = 0.0
+    for _ in range(int(math.ceil(scen.max_time_s / dt)) + 1):
+        corners = box_corners(Boxes.of(state.x_m, state.y_m, state.yaw_rad, veh.length_m, veh.width_m))[0]
+        low, high = min(low, float(corners[:, 1].min())), max(high, float(corners[:, 1].max()))
+        target = target_bearing_deg(state, path, config.controller.lookahead_m)
+        gap, _, chosen = perception.step(state.x_m, state.y_m, state.yaw_rad, obstacle, target)
+        if gap <= 0.0 or state.x_m >= path.length_m - scen.goal_tolerance_m:
+            break
+        state = step(state, command_for(chosen, state, scen.speed_mps, config.controller, veh), veh, dt)
+    return high - scen.obstacle_offset_m, scen.obstacle_offset_m - low
+
+
+def manoeuvre(functions: Iterable, config: Config) -> Manoeuvre:
+    """The room that every one of ``functions`` needs, from their dry runs (plus MARGIN_M)."""
+    rows = []
+    for function in functions:
+        left, right = dry_run_reach(function, config)
+        name = function.value if isinstance(function, AttractiveKind) else getattr(function, "name", str(function))
+        rows.append((name, left + MARGIN_M, right + MARGIN_M))
+    if not rows:
+        return Manoeuvre(0.0, 0.0)
+    lefts, rights = np.array([r[1] for r in rows]), np.array([r[2] for r in rows])
+    return Manoeuvre(float(lefts.max()), float(rights.max()), tuple(rows))
