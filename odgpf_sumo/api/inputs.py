@@ -137,15 +137,15 @@ def choose_functions(config: Config, functions: Any = None, *,
 
 
 def place(network: NetworkInput, config: Config, functions: tuple[AttractiveFunction, ...]) -> Prepared:
-    """Read the network, let SUMO load it once, place the scenario; the configuration records the lane
-    and start that were used."""
+    """Read the network, let SUMO load it once, place the scenario where ``functions``' manoeuvre fits
+    (preferring the demand's edges); the configuration records the lane and start that were used."""
     from odgpf_sumo.sim.scenario import place_for
     from odgpf_sumo.sumo.network import check_sumo_loads, read_road_network
 
     road = read_road_network(network.net_file)
     check_sumo_loads(network.net_file)
-    demand = [Path(config.traffic.route_file)] if config.traffic.route_file else []
-    placement = place_for(road, config, functions, [*demand, *network.route_files])
+    demand = [Path(p) for p in config.traffic.route_file.split(",") if p.strip()]
+    placement = place_for(road, config, functions, list(dict.fromkeys([*demand, *network.route_files])))
     config = replace(config, scenario=replace(config.scenario, lane=placement.lane_id,
                                               ego_start_m=placement.ego_start_lane_pos_m))
     return Prepared(network, config, functions, placement)

@@ -8,7 +8,7 @@ from typing import Mapping, Sequence
 import numpy as np
 import pandas as pd
 
-from odgpf_sumo.report.figures import COLORS, LABELS, _pyplot, _save
+from odgpf_sumo.report.figures import _pyplot, _save, label, palette
 from odgpf_sumo.batch.compare import COMPARED_METRICS
 from odgpf_sumo.batch.io import STATUS_OK
 from odgpf_sumo.batch.stats import mean_interval
@@ -37,17 +37,18 @@ def metric_figure(rows: Sequence[Mapping[str, object]], functions: Sequence[str]
                            and r[metric] is not None], dtype=float)
         data.append(values[np.isfinite(values)])
     positions = np.arange(1, len(functions) + 1)
+    colors = palette(functions)
     ax.boxplot([d if d.size else [np.nan] for d in data], positions=positions, widths=0.5, showfliers=False)
     for pos, f, d in zip(positions, functions, data):
         if d.size:
-            ax.scatter(pos + rng.uniform(-0.15, 0.15, d.size), d, s=10, alpha=0.5, color=COLORS.get(f, "0.4"))
+            ax.scatter(pos + rng.uniform(-0.15, 0.15, d.size), d, s=10, alpha=0.5, color=colors[f])
             iv = mean_interval(d)
             err = None if iv.n < 2 else [[iv.mean - iv.low], [iv.high - iv.mean]]
             ax.errorbar([pos + 0.32], [iv.mean], yerr=err, fmt="D", color="black", ms=4, capsize=3,
                         label="mean, 95 % interval" if pos == positions[0] else None)
     if any(d.size for d in data):
         ax.legend(fontsize=8, loc="best")
-    ax.set_xticks(positions, [LABELS.get(f, f) for f in functions])
+    ax.set_xticks(positions, [label(f) for f in functions])
     ax.set_ylabel(METRIC_LABELS.get(metric, metric))
     ax.set_title(f"{METRIC_LABELS.get(metric, metric)}: distribution over seeds")
     ax.grid(alpha=0.3, axis="y")
@@ -66,7 +67,7 @@ def rates_figure(comparison: pd.DataFrame, path: Path) -> Path:
         high = comparison[f"{rate}_ci95_high"].to_numpy(dtype=float) - mean
         ax.bar(x + offset, mean, width=0.36, color=colour, alpha=0.7, label=rate.replace("_", " "),
                yerr=np.vstack([low, high]), capsize=3)
-    ax.set_xticks(x, [LABELS.get(f, f) for f in comparison["function"]])
+    ax.set_xticks(x, [label(f) for f in comparison["function"]])
     ax.set_ylim(0, 1.2)
     ax.set_ylabel("share of finished runs")
     ax.set_title("Collision and goal rates (95 % Wilson intervals)")

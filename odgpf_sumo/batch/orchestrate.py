@@ -16,7 +16,8 @@ from contextlib import contextmanager
 from dataclasses import dataclass, replace
 from pathlib import Path
 
-from odgpf_sumo.config import Config, config_to_toml
+from odgpf_sumo.config import Config, config_to_dict, config_to_toml
+from odgpf_sumo.tomlio import dict_to_toml
 from odgpf_sumo.atomic import atomic_write_text
 from odgpf_sumo.report.tables import frame_to_csv
 from odgpf_sumo.sumo.traffic import GENERATOR_VERSION
@@ -70,11 +71,20 @@ class BatchOutcome:
 
 
 def fingerprint(request: BatchRequest) -> str:
-    """What must match for runs to belong to one batch: network, configuration but the seed, demand."""
+    """What must match for runs to belong to one batch: network, configuration but the seed and the
+    functions, demand, additional files, and each user function's module:attr and module source."""
     setup = request.spec.setup
     config = replace(setup.config, simulation=replace(setup.config.simulation, seed=0))
+    # the functions run are per row (the journal's keys); [run] and the additional files' paths are left
+    # out, so that a batch folder from before they were configuration keys still resumes
+    sections = {k: v for k, v in config_to_dict(config).items() if k != "run"}
+    if not sections["simulation"].get("additional_files"):
+        sections["simulation"].pop("additional_files", None)
     h = hashlib.sha256()
-    h.update(config_to_toml(config).encode())
+    h.update(dict_to_toml(sections).encode())
+    for f in request.spec.functions:
+        if f.builtin is None:
+            h.update(repr((f.name, f.reference, f.source_sha256)).encode())
     h.update(setup.net_file.read_bytes())
     d = setup.demand
     h.update(repr((d.label, d.vehicles, d.period_s, d.begin_s, d.end_s, d.min_distance_m, GENERATOR_VERSION)).encode())

@@ -23,6 +23,7 @@ from pathlib import Path
 import numpy as np
 
 from odgpf_sumo.config import AttractiveKind
+from odgpf_sumo.core.functions import AttractiveFunction
 from odgpf_sumo.errors import UserError
 from odgpf_sumo.sim.driver import FunctionRun, RunSetup, run_from_state, warm_up_seed
 from odgpf_sumo.sumo.simulation import Simulation
@@ -74,6 +75,15 @@ class BatchSpec:
     fault: Fault | None = None
     task_timeout_s: float = DEFAULT_TASK_TIMEOUT_S
     """Wall time a worker may spend on one warm-up or run before it is ended [s]."""
+    functions: tuple[AttractiveFunction, ...] = ()
+    """The batch's user functions (and built-ins), by name; they travel by reference (core.functions)."""
+
+    def function(self, name: str) -> AttractiveFunction | AttractiveKind:
+        """The function that runs.csv names ``name``: one of ``functions``, else the built-in of that name."""
+        for f in self.functions:
+            if f.name == name:
+                return f
+        return AttractiveKind(name)
 
 
 @dataclass(frozen=True)
@@ -176,7 +186,7 @@ def run_task(spec: BatchSpec, seed: int, function: str, warm: WarmUp) -> dict[st
         try:
             path.write_bytes(warm.state)
             _inject(spec.fault, seed, function)
-            run = run_from_state(_PROCESS.sim, spec.setup, seed, AttractiveKind(function), path)
+            run = run_from_state(_PROCESS.sim, spec.setup, seed, spec.function(function), path)
             return ok_row(spec, seed, run)
         except Exception as exc:  # noqa: BLE001 - a failing run is recorded, the batch goes on
             _PROCESS.sim.close()

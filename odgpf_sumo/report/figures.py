@@ -19,6 +19,21 @@ from odgpf_sumo.atomic import atomic_write_bytes
 COLORS = {"linear": "tab:blue", "parabola": "tab:orange", "exponential": "tab:green", "modified": "tab:red"}
 LABELS = {"linear": "linear", "parabola": "parabola", "exponential": "exponential", "modified": "linear + exponential"}
 
+USER_COLORS = ("tab:purple", "tab:brown", "tab:pink", "tab:olive", "tab:cyan", "tab:gray")
+"""Colours of user functions, a fixed cycle in the order they come (the built-ins keep theirs)."""
+
+
+def palette(names) -> dict[str, str]:
+    """Each function's colour in one figure: a built-in's own (COLORS), the others' from USER_COLORS."""
+    names = list(dict.fromkeys(names))
+    others = [n for n in names if n not in COLORS]
+    return {n: COLORS[n] if n in COLORS else USER_COLORS[others.index(n) % len(USER_COLORS)] for n in names}
+
+
+def label(name: str) -> str:
+    """A function's name in a legend: a built-in's description (LABELS), else its name."""
+    return LABELS.get(name, name)
+
 
 def _pyplot():
     import matplotlib
@@ -56,7 +71,7 @@ def field_figure(results: Sequence[EpisodeResult], path: Path) -> Path:
         i = int(np.argmin(np.abs(f.theta_deg - f.global_min_deg)))
         ax.plot([f.global_min_deg], [f.total[i]], "o", color="gold", mec="black", ms=8,
                 label=f"minimum {f.global_min_deg:.2f}°")
-        ax.set_title(f"{LABELS[r.function]} attractive function")
+        ax.set_title(f"{label(r.function)} attractive function")
         ax.set_xlabel("heading relative to the vehicle θ [deg] (counter-clockwise +)")
         ax.set_ylabel("potential [-]")
         ax.grid(alpha=0.3)
@@ -71,8 +86,9 @@ def field_figure(results: Sequence[EpisodeResult], path: Path) -> Path:
 def _series_figure(results, column: str, ylabel: str, title: str, path: Path, limit: float | None = None) -> Path:
     plt = _pyplot()
     fig, ax = plt.subplots(figsize=(7.5, 4.2))
+    colors = palette(r.function for r in results)
     for r in results:
-        ax.plot(_col(r, "t_s"), _col(r, column), color=COLORS[r.function], label=LABELS[r.function], lw=1.5)
+        ax.plot(_col(r, "t_s"), _col(r, column), color=colors[r.function], label=label(r.function), lw=1.5)
     if limit is not None:
         for sign in (1, -1):
             ax.axhline(sign * limit, color="black", ls="--", lw=1,
@@ -104,9 +120,10 @@ def path_figure(results: Sequence[EpisodeResult], path: StraightPath, config: Co
         for k, poly in enumerate(outlines[near]):
             closed = np.vstack([poly, poly[:1]])
             ax.fill(closed[:, 0], closed[:, 1], color="0.6", alpha=0.6, label="obstacle at t = 0" if k == 0 else None)
+    colors = palette(r.function for r in results)
     for r in results:
         s, e = _col(r, "path_s_m"), _col(r, "path_offset_m")
-        ax.plot(s, e, color=COLORS[r.function], label=LABELS[r.function], lw=1.5)
+        ax.plot(s, e, color=colors[r.function], label=label(r.function), lw=1.5)
         gaps = _col(r, "min_gap_m")
         if np.isfinite(gaps).any():
             i = int(np.nanargmin(np.where(np.isfinite(gaps), gaps, np.nan)))
@@ -114,9 +131,9 @@ def path_figure(results: Sequence[EpisodeResult], path: StraightPath, config: Co
             ego = Boxes.of(s[i], e[i], heading, veh.length_m, veh.width_m)
             poly = box_corners(ego)[0]
             closed = np.vstack([poly, poly[:1]])
-            ax.plot(closed[:, 0], closed[:, 1], color=COLORS[r.function], lw=0.8, ls=":")
+            ax.plot(closed[:, 0], closed[:, 1], color=colors[r.function], lw=0.8, ls=":")
             ax.annotate(f"gap {gaps[i]:.2f} m", (s[i], e[i]), textcoords="offset points", xytext=(4, -12),
-                        fontsize=7, color=COLORS[r.function])
+                        fontsize=7, color=colors[r.function])
     ax.axhline(0.0, color="black", lw=0.8, ls="--", label="reference path")
     ax.set_xlabel("distance along the path s [m]")
     ax.set_ylabel("lateral offset, left + [m]")

@@ -1,0 +1,102 @@
+"""What the API returns: a scenario's results and a batch's, as pandas tables, with the files the CLI writes."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import cached_property
+from pathlib import Path
+
+import pandas as pd
+
+from odgpf_sumo.config import Config
+from odgpf_sumo.core.functions import AttractiveFunction
+from odgpf_sumo.sim.driver import FunctionRun
+from odgpf_sumo.sim.scenario import Placement
+
+
+@dataclass(frozen=True)
+class Results:
+    """One seed's run of every function (``odgpf_sumo.run_scenario``)."""
+
+    runs: tuple[FunctionRun, ...]
+    """Each function's run, in the order of ``functions``."""
+    config: Config
+    """The effective configuration (``config.toml``): ``load_config`` on it repeats the run."""
+    functions: tuple[AttractiveFunction, ...]
+    placement: Placement
+    """Where the scenario went (``placement.describe()``; ``auto_chosen`` if no lane was given)."""
+    net_file: Path
+    header: str = ""
+    """The comment at the top of config.toml."""
+    in_traffic: bool = False
+
+    @cached_property
+    def summary(self) -> pd.DataFrame:
+        """summary.csv: one row per function."""
+        from odgpf_sumo.report.tables import summary_frame
+
+        return summary_frame([r.result for r in self.runs])
+
+    @cached_property
+    def timeseries(self) -> pd.DataFrame:
+        """timeseries.csv: one row per function and step."""
+        from odgpf_sumo.report.tables import timeseries_frame
+
+        return timeseries_frame([r.result for r in self.runs])
+
+    @property
+    def warnings(self) -> list[str]:
+        """Lines on runs that left their road, and on traffic that never came within lidar range."""
+        from odgpf_sumo.report.validity import run_warnings, traffic_warnings
+
+        found = [w for r in self.runs for w in run_warnings(r.result.summary)]
+        if self.in_traffic:
+            found += traffic_warnings([r.result.summary for r in self.runs])
+        return found
+
+    def save(self, folder: str | Path, *, figures: bool = True) -> list[Path]:
+        """Write what the command line writes into ``folder``: summary.csv, timeseries.csv, config.toml
+        and (unless ``figures=False``) the figures. Returns the paths."""
+        from odgpf_sumo.report.tables import write_results
+
+        folder = Path(folder)
+        paths = write_results(folder, [r.result for r in self.runs], self.config, self.header)
+        return paths + (self.figures(folder) if figures else [])
+
+    def figures(self, folder: str | Path) -> list[Path]:
+        """Draw the paper's Figs. 7-11 for these runs into ``folder``; returns the paths."""
+        from odgpf_sumo.report.figures import write_figures
+
+        return write_figures(Path(folder), [r.result for r in self.runs], self.placement.path, self.config)
+
+
+@dataclass(frozen=True)
+class BatchResults:
+    """A batch's results (``odgpf_sumo.run_batch``), read back from its folder."""
+
+    out: Path
+    """The batch's folder: runs.csv, comparison.csv, config.toml, the journal of finished runs."""
+    config: Config
+    functions: tuple[AttractiveFunction, ...]
+    planned: int
+    """Runs in the batch (seeds x functions)."""
+    done_before: int
+    """Runs the folder held already (a resumed batch)."""
+    failures: int
+    complete: bool
+    """Whether every run is there (then comparison.csv is written)."""
+    warnings: tuple[str, ...] = ()
+
+    @cached_property
+    def runs(self) -> pd.DataFrame:
+        """runs.csv: one row per seed and function, failed runs included."""
+        return pd.read_csv(self.out / "runs.csv")
+
+    @cached_property
+    def comparison(self) -> pd.DataFrame | None:
+        """comparison.csv: one row per function, against linear; None while the batch is incomplete."""
+        path = self.out / "comparison.csv"
+        return pd.read_csv(path) if self.complete and path.is_file() else None
+
+
+__all__ = ["BatchResults", "Results"]

@@ -1,0 +1,160 @@
+"""``run_scenario`` and ``run_batch``: the public API that the command line is a layer over."""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from contextlib import contextmanager
+from dataclasses import replace
+from pathlib import Path
+from typing import Any, Iterable, Iterator, Mapping
+
+from odgpf_sumo.api.inputs import Prepared, prepare
+from odgpf_sumo.api.results import BatchResults, Results
+from odgpf_sumo.config import MAX_SEED, Config
+from odgpf_sumo.errors import UserError
+
+Overrides = Mapping[str, Mapping[str, Any]]
+
+
+def check_out_dir(out: Path, name: str = "out") -> None:
+    if out.exists() and not out.is_dir():
+        raise UserError(f"{name} {out} exists and is not a folder")
+
+
+@contextmanager
+def _cache_folder(out: Path | None) -> Iterator[Path]:
+    """Where random trips are cached: the results folder's cache/, or a temporary folder without one."""
+    from odgpf_sumo.sim.traffic import CACHE_DIR
+
+    if out is not None:
+        yield out.resolve() / CACHE_DIR
+        return
+    with tempfile.TemporaryDirectory(prefix="odgpf-trips-") as tmp:
+        yield Path(tmp)
+
+
+def scenario_header(command: str, prepared: Prepared, repeat: str) -> str:
+    """config.toml's comment: what produced it and how to repeat it."""
+    names = ", ".join(f.name for f in prepared.functions)
+    return (f"Effective configuration of: {command}\nnetwork: {prepared.network.net_file}\nfunctions: {names}\n"
+            f"Repeat with: {repeat}")
+
+
+def run_prepared(prepared: Prepared, out: Path | None, header: str) -> Results:
+    """Run every function of ``prepared`` in its seed's conditions (nothing is written but the trips cache)."""
+    from odgpf_sumo.sim.driver import run_functions
+
+    with _cache_folder(out) as cache:
+        setup = prepared.run_setup(cache)
+        runs = run_functions(setup, prepared.functions)
+    return Results(tuple(runs), prepared.config, prepared.functions, prepared.placement, prepared.network.net_file,
+                   header, in_traffic=setup.demand is not None)
+
+
+def run_scenario(network: str | Path, *, functions: Any = None, traffic: int | None = None,
+                 traffic_file: str | Path | Iterable[str | Path] | None = None, seed: int | None = None,
+                 config: Config | str | Path | None = None, out: str | Path | None = None,
+                 overrides: Overrides | None = None, figures: bool = True) -> Results:
+    """Run the paper's scenario on ``network`` for each attractive function, in one seed's conditions.
+
+    ``network``: a folder holding a .net.xml, a .net.xml(.gz) or .sumocfg file, or a bundled network's
+    name. ``functions``: built-in names, ``module:attr`` references, callables, or a mapping
+    {name: callable}. ``traffic``: about that many random vehicles; ``traffic_file``: a SUMO demand.
+    An argument left at None keeps the configuration's value: the network folder's scenario.toml,
+    or ``config`` (a Config or a TOML file), with ``overrides`` ({section: {key: value}}) on top.
+    With ``out``, the results are saved there as the command line saves them (``Results.save``).
+    Raises UserError (one line) for bad input, before anything is written.
+    """
+    prepared = prepare(network, functions=functions, traffic=traffic, traffic_file=traffic_file, seed=seed,
+                       config=config, overrides=overrides)
+    out_dir = None if out is None else Path(out)
+    if out_dir is not None:
+        check_out_dir(out_dir)
+    header = scenario_header(f"odgpf_sumo.run_scenario({str(network)!r})", prepared,
+                             f"odgpf-sumo {network} --config <this file>")
+    results = run_prepared(prepared, out_dir, header)
+    if out_dir is not None:
+        results.save(out_dir, figures=figures)
+    return results
+
+
+def batch_seeds(seeds: int | Iterable[int], config: Config, name: str = "seeds") -> range:
+    """The batch's seeds: a count (from the configuration's seed on) or consecutive seeds (e.g. a range)."""
+    if isinstance(seeds, bool):
+        raise UserError(f"{name} must be a count or consecutive seeds, got {seeds!r}")
+    if isinstance(seeds, int):
+        if seeds < 1:
+            raise UserError(f"{name} must be at least 1, got {seeds}")
+        found = range(config.simulation.seed, config.simulation.seed + seeds)
+    else:
+        values = sorted(set(seeds))
+        if not values or not all(isinstance(s, int) and not isinstance(s, bool) for s in values):
+            raise UserError(f"{name} must be a count or consecutive integer seeds")
+        if values != list(range(values[0], values[-1] + 1)) or values[0] < 0:
+            raise UserError(f"{name} must be consecutive non-negative seeds, e.g. range(0, 20)")
+        found = range(values[0], values[-1] + 1)
+    if found[-1] > MAX_SEED:
+        raise UserError(f"the last seed {found[-1]} exceeds SUMO's largest seed {MAX_SEED}")
+    return found
+
+
+def start_batch(prepared: Prepared, seeds: range, out: Path, *, workers: int | None = None,
+                scheduler: str | None = None, retry_failed: bool = False, figures: bool = True,
+                task_timeout_s: float | None = None, progress: bool = True, header: str = "") -> BatchResults:
+    """Run ``prepared`` for every seed of ``seeds`` (its seed is the first): the batch layer's request."""
+    from odgpf_sumo.batch import DEFAULT_TASK_TIMEOUT_S
+    from odgpf_sumo.batch.orchestrate import BatchRequest, run_batch as orchestrate
+    from odgpf_sumo.batch.tasks import BatchSpec, fault_from_env
+
+    if not prepared.config.traffic.enabled:
+        raise UserError("a batch needs surrounding traffic: traffic=N or traffic_file=ROUTES")
+    if workers is not None and scheduler is not None:
+        raise UserError("workers and scheduler exclude each other (Dask decides the workers)")
+    if scheduler is not None and not scheduler.strip():
+        raise UserError("scheduler is empty")
+    fault = fault_from_env()
+    setup = prepared.run_setup(out.resolve() / "cache")
+    spec = BatchSpec(setup, fault, task_timeout_s or DEFAULT_TASK_TIMEOUT_S, functions=prepared.functions)
+    request = BatchRequest(spec=spec, functions=tuple(f.name for f in prepared.functions), first_seed=seeds[0],
+                           count=len(seeds), out_dir=out, workers=workers or os.cpu_count() or 1,
+                           scheduler=scheduler, retry_failed=retry_failed, progress=progress, figures=figures,
+                           header=header)
+    outcome = orchestrate(request)
+    return BatchResults(out, prepared.config, prepared.functions, outcome.planned, outcome.done_before,
+                        outcome.failures, outcome.complete, tuple(getattr(outcome, "warnings", ())))
+
+
+def run_batch(network: str | Path, *, seeds: int | Iterable[int], functions: Any = None, traffic: int | None = None,
+              traffic_file: str | Path | Iterable[str | Path] | None = None, workers: int | None = None,
+              scheduler: str | None = None, out: str | Path, config: Config | str | Path | None = None,
+              overrides: Overrides | None = None, retry_failed: bool = False, figures: bool = True,
+              task_timeout_s: float | None = None, progress: bool = False) -> BatchResults:
+    """Run every function in identical traffic for each seed (a paired design), on ``workers`` local
+    processes (default: one per core) or the Dask cluster at ``scheduler``.
+
+    ``seeds``: a count (from the configuration's seed on) or consecutive seeds (``range(0, 20)``).
+    ``traffic`` / ``traffic_file`` as for ``run_scenario`` (one is needed, here or in the configuration).
+    ``out`` is required: the batch journals every finished run there, and the same call again runs
+    only what is missing. User functions must import by reference (``module:attr``): the workers import
+    them. Returns the runs and, once all are there, the comparison with linear.
+    """
+    if out is None:
+        raise UserError("run_batch needs out: the folder where the batch journals its runs")
+    base = prepare(network, functions=functions, traffic=traffic, traffic_file=traffic_file, config=config,
+                   overrides=overrides, for_workers=True)
+    chosen = batch_seeds(seeds, base.config)
+    prepared = replace(base, config=replace(base.config, simulation=replace(base.config.simulation,
+                                                                           seed=chosen[0])))
+    out_dir = Path(out)
+    check_out_dir(out_dir)
+    names = ", ".join(f.name for f in prepared.functions)
+    header = (f"Effective configuration of a batch: odgpf_sumo.run_batch({str(network)!r}, seeds=range({chosen[0]}, "
+              f"{chosen[-1] + 1}))\nnetwork: {prepared.network.net_file}\nseeds {chosen[0]} to {chosen[-1]} "
+              f"(traffic and SUMO), the first one below; functions: {names}\n"
+              f"Repeat with: odgpf-sumo {network} --config <this file> --batch {len(chosen)} --seed {chosen[0]}")
+    return start_batch(prepared, chosen, out_dir, workers=workers, scheduler=scheduler, retry_failed=retry_failed,
+                       figures=figures, task_timeout_s=task_timeout_s, progress=progress, header=header)
+
+
+__all__ = ["run_batch", "run_scenario"]
