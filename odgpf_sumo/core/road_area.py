@@ -144,6 +144,19 @@ def _segment_distance(px, py, ax, ay, bx, by):
 
 
 @kernel
+def _strip_distance(px, py, ax, ay, bx, by, half):
+    """Distance from p to the rectangle around segment a-b that reaches ``half`` to either side, with
+    flat ends (0 inside) [m]."""
+    ux, uy = bx - ax, by - ay
+    length = math.hypot(ux, uy)
+    u = ((px - ax) * ux + (py - ay) * uy) / length
+    v = (-(px - ax) * uy + (py - ay) * ux) / length
+    du = max(0.0, -u, u - length)
+    dv = max(0.0, abs(v) - half)
+    return math.hypot(du, dv)
+
+
+@kernel
 def _polygon_distance(px, py, xy, lo, hi):
     """(inside: bool, distance to the outline [m]) of point p and polygon xy[lo:hi] (even-odd rule)."""
     inside = False
@@ -172,10 +185,10 @@ def _point_state(px, py, yaw, segments, joints, junction_xy, junction_start):
     cos_limit = math.cos(math.radians(WRONG_WAY_DEG))
     for i in range(segments.shape[0]):
         half, allowed, internal = segments[i, 4], segments[i, 5] > 0.5, segments[i, 6] > 0.5
-        d, t = _segment_distance(px, py, segments[i, 0], segments[i, 1], segments[i, 2], segments[i, 3])
-        if allowed and d - half < outside:
-            outside = d - half
-        if d <= half and 0.0 <= t <= 1.0:
+        d = _strip_distance(px, py, segments[i, 0], segments[i, 1], segments[i, 2], segments[i, 3], half)
+        if allowed and d < outside:
+            outside = d
+        if d <= 0.0:
             if allowed:
                 on_allowed = True
                 if not internal:
@@ -186,8 +199,10 @@ def _point_state(px, py, yaw, segments, joints, junction_xy, junction_start):
             else:
                 on_forbidden = True
     for i in range(joints.shape[0]):
-        d = math.hypot(px - joints[i, 0], py - joints[i, 1])
-        if d <= joints[i, 2]:
+        d = math.hypot(px - joints[i, 0], py - joints[i, 1]) - joints[i, 2]
+        if joints[i, 3] > 0.5 and d < outside:
+            outside = d
+        if d <= 0.0:
             if joints[i, 3] > 0.5:
                 on_allowed = True
             else:
@@ -212,9 +227,8 @@ def road_check(segments, joints, junction_xy, junction_start, x, y, yaw, half_le
     """(off_road_m, on_forbidden_lane, wrong_way) of a box against the road (see ``RoadCheck``).
 
     The outline is sampled at its four corners and the middle of each side; the
-    centre decides the lane flags. A point's distance outside is exact inside the
-    lanes' reach and, beyond a lane's flat end, the distance to its round-capped
-    centre line less half its width (never more than the true distance)."""
+    centre decides the lane flags. A point's distance outside is its exact distance
+    to the union of the lanes' strips, their round joints and the junction polygons."""
     c, s = math.cos(yaw), math.sin(yaw)
     worst = 0.0
     for k in range(8):
