@@ -99,13 +99,14 @@ def batch_seeds(seeds: int | Iterable[int], config: Config, name: str = "seeds")
     return found
 
 
-def start_batch(prepared: Prepared, seeds: range, out: Path, *, workers: int | None = None,
-                scheduler: str | None = None, retry_failed: bool = False, figures: bool = True,
-                task_timeout_s: float | None = None, progress: bool = True, header: str = "") -> BatchResults:
-    """Run ``prepared`` for every seed of ``seeds`` (its seed is the first): the batch layer's request."""
+def batch_request(prepared: Prepared, seeds: range, out: Path, *, workers: int | None = None,
+                  scheduler: str | None = None, retry_failed: bool = False, figures: bool = True,
+                  task_timeout_s: float | None = None, progress: bool = True, header: str = ""):
+    """The batch layer's request for ``prepared`` over ``seeds`` (whose first is the configuration's seed)."""
     from odgpf_sumo.batch import DEFAULT_TASK_TIMEOUT_S
-    from odgpf_sumo.batch.orchestrate import BatchRequest, run_batch as orchestrate
+    from odgpf_sumo.batch.orchestrate import BatchRequest
     from odgpf_sumo.batch.tasks import BatchSpec, fault_from_env
+    from odgpf_sumo.sim.traffic import CACHE_DIR
 
     if not prepared.config.traffic.enabled:
         raise UserError("a batch needs surrounding traffic: traffic=N or traffic_file=ROUTES")
@@ -114,14 +115,20 @@ def start_batch(prepared: Prepared, seeds: range, out: Path, *, workers: int | N
     if scheduler is not None and not scheduler.strip():
         raise UserError("scheduler is empty")
     fault = fault_from_env()
-    setup = prepared.run_setup(out.resolve() / "cache")
+    setup = prepared.run_setup(out.resolve() / CACHE_DIR)
     spec = BatchSpec(setup, fault, task_timeout_s or DEFAULT_TASK_TIMEOUT_S, functions=prepared.functions)
-    request = BatchRequest(spec=spec, functions=tuple(f.name for f in prepared.functions), first_seed=seeds[0],
-                           count=len(seeds), out_dir=out, workers=workers or os.cpu_count() or 1,
-                           scheduler=scheduler, retry_failed=retry_failed, progress=progress, figures=figures,
-                           header=header)
+    return BatchRequest(spec=spec, functions=tuple(f.name for f in prepared.functions), first_seed=seeds[0],
+                        count=len(seeds), out_dir=out, workers=workers or os.cpu_count() or 1,
+                        scheduler=scheduler, retry_failed=retry_failed, progress=progress, figures=figures,
+                        header=header)
+
+
+def run_request(request, prepared: Prepared) -> BatchResults:
+    """Run what ``request``'s folder does not hold yet; the batch's results."""
+    from odgpf_sumo.batch.orchestrate import run_batch as orchestrate
+
     outcome = orchestrate(request)
-    return BatchResults(out, prepared.config, prepared.functions, outcome.planned, outcome.done_before,
+    return BatchResults(request.out_dir, prepared.config, prepared.functions, outcome.planned, outcome.done_before,
                         outcome.failures, outcome.complete, tuple(getattr(outcome, "warnings", ())))
 
 
@@ -153,8 +160,10 @@ def run_batch(network: str | Path, *, seeds: int | Iterable[int], functions: Any
               f"{chosen[-1] + 1}))\nnetwork: {prepared.network.net_file}\nseeds {chosen[0]} to {chosen[-1]} "
               f"(traffic and SUMO), the first one below; functions: {names}\n"
               f"Repeat with: odgpf-sumo {network} --config <this file> --batch {len(chosen)} --seed {chosen[0]}")
-    return start_batch(prepared, chosen, out_dir, workers=workers, scheduler=scheduler, retry_failed=retry_failed,
-                       figures=figures, task_timeout_s=task_timeout_s, progress=progress, header=header)
+    request = batch_request(prepared, chosen, out_dir, workers=workers, scheduler=scheduler,
+                            retry_failed=retry_failed, figures=figures, task_timeout_s=task_timeout_s,
+                            progress=progress, header=header)
+    return run_request(request, prepared)
 
 
 __all__ = ["run_batch", "run_scenario"]

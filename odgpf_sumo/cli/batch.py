@@ -1,48 +1,39 @@
-"""The command line's batch path."""
+"""The command line's batch path: ``--batch K`` over the API's batch request."""
 
 from __future__ import annotations
 
 import argparse
-import os
 import sys
 from pathlib import Path
 
-from odgpf_sumo.config import AttractiveKind, Config
-from odgpf_sumo.errors import UserError
-from odgpf_sumo.sim.driver import RunSetup
+from odgpf_sumo.api.inputs import Prepared
+from odgpf_sumo.api.run import batch_request, run_request
+from odgpf_sumo.cli.parser import invocation
 
 
-def _command(args: argparse.Namespace, kinds: list[AttractiveKind], config: Config) -> str:
-    tr = config.traffic
+def _command(args: argparse.Namespace, prog: str, prepared: Prepared) -> str:
+    tr, config = prepared.config.traffic, prepared.config
     traffic = f"--traffic {tr.vehicles}" if tr.vehicles else f"--traffic-file {tr.route_file}"
-    return (f"run_scenario.py {args.network} {traffic} --batch {args.batch} --seed {config.simulation.seed} "
-            f"--functions {','.join(k.value for k in kinds)}")
+    return (f"{prog} {args.network} {traffic} --batch {args.batch} --seed {config.simulation.seed} "
+            f"--functions {','.join(config.run.functions)}")
 
 
-def run_batch_command(args: argparse.Namespace, setup: RunSetup, kinds: list[AttractiveKind], out_dir: Path,
-                      net_file: Path) -> int:
-    from odgpf_sumo.batch import DEFAULT_TASK_TIMEOUT_S
-    from odgpf_sumo.batch.orchestrate import BatchRequest, run_batch
-    from odgpf_sumo.batch.tasks import BatchSpec, fault_from_env
-
-    fault = fault_from_env()
-    config = setup.config
+def run_batch_command(args: argparse.Namespace, prog: str, prepared: Prepared, out_dir: Path) -> int:
+    config = prepared.config
     first, count = config.simulation.seed, args.batch
-    header = (f"Effective configuration of a batch: {_command(args, kinds, config)}\n"
-              f"network: {net_file}\nseeds {first} to {first + count - 1} (traffic and SUMO), "
-              f"the first one below; functions: {', '.join(k.value for k in kinds)}\n"
-              f"Repeat with: python run_scenario.py {args.network} --config <this file> --batch {count} "
-              f"--seed {first} --functions {','.join(k.value for k in kinds)}")
-    request = BatchRequest(
-        spec=BatchSpec(setup, fault, args.task_timeout or DEFAULT_TASK_TIMEOUT_S), functions=tuple(k.value for k in kinds), first_seed=first, count=count,
-        out_dir=out_dir, workers=args.workers or os.cpu_count() or 1, scheduler=args.scheduler,
-        retry_failed=args.retry_failed, figures=not args.no_figures, header=header,
-    )
+    names = ", ".join(f.name for f in prepared.functions)
+    header = (f"Effective configuration of a batch: {_command(args, prog, prepared)}\n"
+              f"network: {prepared.network.net_file}\nseeds {first} to {first + count - 1} (traffic and SUMO), "
+              f"the first one below; functions: {names}\n"
+              f"Repeat with: {invocation(prog)} {args.network} --config <this file> --batch {count} --seed {first}")
+    request = batch_request(prepared, range(first, first + count), out_dir, workers=args.workers,
+                            scheduler=args.scheduler, retry_failed=args.retry_failed, figures=not args.no_figures,
+                            task_timeout_s=args.task_timeout, header=header)
     where = f"the Dask cluster at {args.scheduler}" if args.scheduler else f"{request.workers} worker process(es)"
-    print(f"batch: seeds {first}..{first + count - 1} x {len(kinds)} function(s), traffic {setup.demand.label}, "
-          f"on {where}")
+    print(f"batch: seeds {first}..{first + count - 1} x {len(prepared.functions)} function(s), "
+          f"traffic {request.spec.setup.demand.label}, on {where}")
     try:
-        outcome = run_batch(request)
+        outcome = run_request(request, prepared)
     except KeyboardInterrupt:
         print(f"interrupted: finished runs are in {out_dir / 'runs.csv'}; the same command again runs the rest")
         raise

@@ -55,7 +55,7 @@ def unknown_key(tmp_path, network_dir):
 
 
 CASES = {
-    "missing folder": (lambda tmp, net, broken, unknown: [tmp / "nope"], "no such folder"),
+    "missing folder": (lambda tmp, net, broken, unknown: [tmp / "nope"], "no such file, folder or bundled network"),
     "no net.xml": (lambda tmp, net, broken, unknown: [tmp], "no .net.xml"),
     "broken net.xml": (lambda tmp, net, broken, unknown: [broken], "cannot read"),
     "unknown key": (lambda tmp, net, broken, unknown: [unknown], "unknown key scenario.speeed_mps"),

@@ -1,0 +1,155 @@
+"""The command line's options: argparse, named as the program was called, each default shown, three examples."""
+
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+from pathlib import Path
+
+from odgpf_sumo import __version__
+from odgpf_sumo.batch import DEFAULT_TASK_TIMEOUT_S
+from odgpf_sumo.config import Config, MinimumRule
+from odgpf_sumo.core.functions import BUILTIN_FUNCTIONS
+from odgpf_sumo.errors import UserError
+
+SCENARIO_FLAGS = {
+    "obstacle_distance": ("obstacle_distance_m", "--obstacle-distance"),
+    "obstacle_offset": ("obstacle_offset_m", "--obstacle-offset"),
+    "goal_distance": ("goal_distance_m", "--goal-distance"),
+    "speed": ("speed_mps", "--speed"),
+}
+"""argparse destination -> (scenario key it overrides, the flag named in error messages)."""
+
+
+def program_name(argv0: str | None = None) -> str:
+    """How the program was called: ``run_scenario.py``, ``odgpf-sumo`` or ``python -m odgpf_sumo``."""
+    name = Path(sys.argv[0] if argv0 is None else argv0).name
+    if name in ("__main__.py", "-m", "-c", ""):
+        return "python -m odgpf_sumo"
+    return name
+
+
+def invocation(prog: str) -> str:
+    """The command a user types for ``prog``: a script needs ``python`` in front."""
+    return f"python {prog}" if prog.endswith(".py") else prog
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse, but a usage error is one ``error:`` line (no usage dump)."""
+
+    def error(self, message: str):  # noqa: D102 - argparse API
+        raise UserError(message)
+
+
+def _non_negative_int(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not an integer: {text!r}") from None
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"must not be negative: {text}")
+    return value
+
+
+def _positive_int(text: str) -> int:
+    value = _non_negative_int(text)
+    if value == 0:
+        raise argparse.ArgumentTypeError("must be at least 1")
+    return value
+
+
+def _non_negative_float(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
+    if not math.isfinite(value) or value < 0:
+        raise argparse.ArgumentTypeError(f"must be a non-negative number: {text}")
+    return value
+
+
+def _positive_float(text: str) -> float:
+    value = _non_negative_float(text)
+    if value == 0:
+        raise argparse.ArgumentTypeError("must be more than 0")
+    return value
+
+
+def _examples(prog: str) -> str:
+    cmd = invocation(prog)
+    return (
+        "examples:\n"
+        f"  {cmd} square_crossroad --out results/paper\n"
+        "      the paper's scenario, all four functions, with its figures\n"
+        f"  {cmd} square_crossroad --functions linear,mymodule:steep\n"
+        "      your own attractive function (steep in mymodule.py) beside linear\n"
+        f"  {cmd} square_crossroad --traffic 100 --batch 50 --seed 0\n"
+        "      50 seeds in about 100 random vehicles, every function in each, paired"
+    )
+
+
+def build_parser(prog: str | None = None) -> argparse.ArgumentParser:
+    prog = prog or program_name()
+    d = Config()
+    conf = "(default: the configuration's, {} built in)".format
+    p = _Parser(
+        prog=prog,
+        description="Run the paper's ODG-PF obstacle-avoidance scenario in SUMO for the chosen attractive functions. "
+                    "An option left out keeps the configuration's value: the network folder's scenario.toml, "
+                    "or --config.",
+        epilog=_examples(prog), formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    p.add_argument("network", nargs="?",
+                   help="a folder holding a .net.xml (and optionally scenario.toml), a .net.xml, .net.xml.gz or "
+                        ".sumocfg file, or a bundled network's name (--list-networks)")
+    p.add_argument("--out", type=Path, metavar="DIR",
+                   help="results folder (default: results/<network>-<time>; a batch's: named by its command)")
+    p.add_argument("--config", type=Path, metavar="FILE",
+                   help="a TOML configuration instead of the network folder's scenario.toml, e.g. a run's "
+                        "config.toml (default: scenario.toml if there is one, else the built-in values)")
+    p.add_argument("--functions", metavar="LIST",
+                   help="comma list of " + ", ".join(BUILTIN_FUNCTIONS) + ", all, or your own as module:attr "
+                        "(default: the configuration's [run] functions, all built in)")
+    p.add_argument("--obstacle-distance", type=float, metavar="M",
+                   help="obstacle centre ahead of the ego [m] " + conf(d.scenario.obstacle_distance_m))
+    p.add_argument("--obstacle-offset", type=float, metavar="M",
+                   help="obstacle left of the ego's path [m], signed " + conf(d.scenario.obstacle_offset_m))
+    p.add_argument("--goal-distance", type=float, metavar="M",
+                   help="goal straight ahead of the start [m] " + conf(d.scenario.goal_distance_m))
+    p.add_argument("--speed", type=float, metavar="MPS", help="ego speed [m/s] " + conf(d.scenario.speed_mps))
+    p.add_argument("--seed", type=_non_negative_int, metavar="N",
+                   help="SUMO and traffic seed " + conf(d.simulation.seed))
+    p.add_argument("--minimum-rule", choices=[r.value for r in MinimumRule],
+                   help="how the field's minimum is picked " + conf(d.field.minimum_rule.value))
+    p.add_argument("--require-fit", action="store_true", default=None,
+                   help="refuse a placement without room for the manoeuvre on same-direction lanes "
+                        "(default: the configuration's, off built in)")
+    p.add_argument("--additional", metavar="FILE[,FILE]",
+                   help="SUMO additional files (vTypes, detectors, ...) to load with the network (default: none "
+                        "but the configuration's and a .sumocfg's)")
+    p.add_argument("--no-figures", action="store_true",
+                   help="write the CSV files and configuration only (default: figures too)")
+    p.add_argument("--list-networks", action="store_true", help="name the bundled networks and exit")
+    p.add_argument("--version", action="version", version=f"%(prog)s {__version__}",
+                   help="print the version and exit")
+    t = p.add_argument_group("surrounding traffic and batches (docs/batch.md)")
+    t.add_argument("--traffic", type=_non_negative_int, metavar="N",
+                   help="about N random vehicles in the network (SUMO's randomTrips, seeded); 0: none "
+                        "(default: the configuration's, none built in)")
+    t.add_argument("--traffic-file", metavar="ROUTES[,ROUTES]",
+                   help="a given SUMO demand (routes or trips) instead (default: a .sumocfg's route files, if any)")
+    t.add_argument("--warmup", type=_non_negative_float, metavar="S",
+                   help="traffic runs S seconds around the parked obstacle before the ego starts "
+                        + conf(d.traffic.warmup_s))
+    t.add_argument("--batch", type=_positive_int, metavar="K", help="run K traffic seeds, --seed S to S+K-1, "
+                   "each with every function (writes runs.csv and comparison.csv; default: one run)")
+    t.add_argument("--workers", type=_positive_int, metavar="W",
+                   help="worker processes (default: one per core)")
+    t.add_argument("--scheduler", metavar="ADDRESS", help="run the batch on the Dask cluster at ADDRESS instead "
+                   "(default: local workers)")
+    t.add_argument("--retry-failed", action="store_true", help="run the batch's failed runs again (default: keep them)")
+    t.add_argument("--task-timeout", type=_positive_float, metavar="S",
+                   help=f"end a warm-up or run that takes more than S seconds of wall time and record it as failed "
+                        f"(default: {DEFAULT_TASK_TIMEOUT_S:g})")
+    return p
