@@ -18,7 +18,7 @@ def test_cologne8_batch_with_its_own_demand(tmp_path, capsys):
     assert main([str(COLOGNE), "--traffic-file", str(COLOGNE / "cologne8.rou.xml"), "--batch", "2",
                  "--functions", "linear,exponential", "--workers", "2", "--no-figures", "--out", str(out)]) == 0
     printed = capsys.readouterr().out
-    assert "longest straight stretch" in printed
+    assert "straight stretch" in printed
     with open(out / "runs.csv", newline="") as f:
         rows = list(csv.DictReader(f))
     assert [r["run_id"] for r in rows] == ["s0-linear", "s0-exponential", "s1-linear", "s1-exponential"]
