@@ -8,6 +8,10 @@ the mean free-flow time of a sample of trips routed by duarouter, times
 ``DELAY_FACTOR``. The network fills within about two trip times, which the
 warm-up (at a coarse step, see sim/traffic.py) covers.
 
+A demand can be focused (``Focus``): its trips' first and last edges are then
+drawn with weights that fall off with the distance from a point, so that more
+of them pass by it (e.g. the ego's stretch, to put traffic within lidar range).
+
 Each seed's trips are generated once and cached under ``cache_dir``, named by
 a hash of everything that shapes them; an existing file is used as it is.
 """
@@ -46,6 +50,46 @@ TRIP_ATTRIBUTES = 'departLane="best" departSpeed="max"'
 
 
 @dataclass(frozen=True)
+class Focus:
+    """Trips weighted towards a point: an edge's weight as a trip's first or last edge is
+    ``floor + exp(-(d / scale_m)^2)``, d from the midpoint between the edge's ends to (x_m, y_m) [m]
+    (randomTrips' ``--weights-prefix``). With the defaults, an edge 250 m away weighs 0.42 of one at the
+    point, and one 500 m or more away about 0.05."""
+
+    x_m: float
+    y_m: float
+    scale_m: float = 250.0
+    floor: float = 0.05
+
+    def __post_init__(self) -> None:
+        if not (self.scale_m > 0.0 and math.isfinite(self.scale_m)):
+            raise ConfigError(f"a focus needs a positive scale, got {self.scale_m!r}")
+        if not (self.floor >= 0.0 and math.isfinite(self.floor)):
+            raise ConfigError(f"a focus needs a non-negative floor, got {self.floor!r}")
+
+    def edge_weights(self, net) -> dict[str, float]:
+        """The weight of every passenger edge of the sumolib ``net`` (internal edges have none)."""
+        weights = {}
+        for edge in net.getEdges():
+            if edge.getFunction() == "internal" or not edge.allows("passenger"):
+                continue
+            shape = edge.getShape()
+            mx, my = 0.5 * (shape[0][0] + shape[-1][0]), 0.5 * (shape[0][1] + shape[-1][1])
+            d = math.hypot(mx - self.x_m, my - self.y_m)
+            weights[edge.getID()] = self.floor + math.exp(-((d / self.scale_m) ** 2))
+        return weights
+
+    def write_weight_files(self, net, prefix: Path) -> None:
+        """randomTrips' ``PREFIX.src.xml`` and ``PREFIX.dst.xml`` (edgedata), the same weights in both."""
+        lines = ["<edgedata>", '    <interval id="focus" begin="0" end="1e9">']
+        lines += [f'        <edge id="{edge}" value="{100.0 * w:.4f}"/>'
+                  for edge, w in sorted(self.edge_weights(net).items())]
+        text = "\n".join([*lines, "    </interval>", "</edgedata>", ""])
+        for suffix in (".src.xml", ".dst.xml"):
+            Path(f"{prefix}{suffix}").write_text(text)
+
+
+@dataclass(frozen=True)
 class Demand:
     """The traffic of one batch: route files per seed and the simulation's begin [s].
 
@@ -64,6 +108,8 @@ class Demand:
     cache_dir: Path | None = None
     route_files: tuple[Path, ...] = ()
     """A given demand's route files (absolute), in SUMO's loading order; () for a random demand."""
+    focus: Focus | None = None
+    """Weight the trips' first and last edges towards a point; None (the default): uniform."""
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "route_files", tuple(Path(p) for p in self.route_files))
@@ -142,8 +188,12 @@ def free_flow_trip_time_s(net_file: Path, net, min_distance_m: float) -> float:
     return sum(times) / len(times)
 
 
-def random_demand(net_file: Path, vehicles: int, begin_s: float, end_s: float, cache_dir: Path) -> Demand:
-    """A random demand of about ``vehicles`` vehicles, departing from ``begin_s`` to ``end_s`` [s]."""
+def random_demand(net_file: Path, vehicles: int, begin_s: float, end_s: float, cache_dir: Path,
+                  focus: Focus | None = None) -> Demand:
+    """A random demand of about ``vehicles`` vehicles, departing from ``begin_s`` to ``end_s`` [s].
+
+    The period comes from the unfocused calibration sample even with a ``focus``.
+    """
     from odgpf_sumo.sumo.network import read_network
 
     if vehicles <= 0:
@@ -155,7 +205,7 @@ def random_demand(net_file: Path, vehicles: int, begin_s: float, end_s: float, c
     trip_time = DELAY_FACTOR * free_flow_trip_time_s(net_file, net, min_distance)
     return Demand(label=str(vehicles), begin_s=float(begin_s), net_file=net_file, vehicles=vehicles,
                   period_s=trip_time / vehicles, end_s=float(end_s), min_distance_m=min_distance,
-                  cache_dir=cache_dir)
+                  cache_dir=cache_dir, focus=focus)
 
 
 def file_demand(net_file: Path, route_files: Path | Sequence[Path], begin_s: float) -> Demand:
@@ -201,16 +251,27 @@ def random_trips(demand: Demand, seed: int) -> Path:
     """The trip file of ``seed``'s random traffic, generated and cached on first use."""
     from odgpf_sumo.atomic import atomic_write_bytes
 
-    key = _key(GENERATOR_VERSION, _file_digest(demand.net_file), demand.vehicles, demand.period_s,
-               demand.begin_s, demand.end_s, demand.min_distance_m, TRIP_ATTRIBUTES)
+    parts = [GENERATOR_VERSION, _file_digest(demand.net_file), demand.vehicles, demand.period_s,
+             demand.begin_s, demand.end_s, demand.min_distance_m, TRIP_ATTRIBUTES]
+    if demand.focus is not None:  # only then: an unfocused demand keeps the cache files it always had
+        f = demand.focus
+        parts.append(f"focus {f.x_m!r} {f.y_m!r} {f.scale_m!r} {f.floor!r}")
+    key = _key(*parts)
     target = demand.cache_dir / f"traffic-{demand.vehicles}-{key}" / f"seed{seed}.trips.xml"
     if target.is_file():
         return target
     with tempfile.TemporaryDirectory(prefix="odgpf-trips-") as tmp:
         raw = Path(tmp) / "raw.trips.xml"
+        weights = []
+        if demand.focus is not None:
+            from odgpf_sumo.sumo.network import read_network
+
+            prefix = Path(tmp) / "focus"
+            demand.focus.write_weight_files(read_network(demand.net_file), prefix)
+            weights = ["--weights-prefix", str(prefix)]
         _run_random_trips([*_common_args(demand.net_file, demand.min_distance_m, seed), "-o", str(raw),
                            "--no-validate", "--prefix", "t", "-b", repr(demand.begin_s), "-e", repr(demand.end_s),
-                           "-p", repr(demand.period_s)])
+                           "-p", repr(demand.period_s), *weights])
         root = ET.parse(raw).getroot()
     # written again without randomTrips' header comment, which holds the time of day
     tree = ET.ElementTree(root)

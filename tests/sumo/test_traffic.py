@@ -1,5 +1,6 @@
-"""Traffic demand: departure times from route files, seeded random trips, Little's law."""
+"""Traffic demand: departure times from route files, seeded random trips, Little's law, focused trips."""
 
+import math
 from dataclasses import replace
 from pathlib import Path
 import xml.etree.ElementTree as ET
@@ -74,3 +75,62 @@ def test_period_follows_littles_law(square_net, tmp_path):
     # a trip is no faster than the straight line between its ends at 50 km/h
     assert free_flow > demand.min_distance_m / 13.89
     assert list(tmp_path.iterdir()) == []  # planning writes nothing; trips come per seed
+
+
+def _midpoints(net):
+    out = {}
+    for edge in net.getEdges():
+        shape = edge.getShape()
+        out[edge.getID()] = (0.5 * (shape[0][0] + shape[-1][0]), 0.5 * (shape[0][1] + shape[-1][1]))
+    return out
+
+
+def test_focus_weights_fall_off_with_distance(square_net):
+    net = square_net[1]
+    mid = _midpoints(net)
+    edge_id = sorted(mid)[0]
+    focus = traffic.Focus(*mid[edge_id], scale_m=250.0, floor=0.05)
+    weights = focus.edge_weights(net)
+    assert weights[edge_id] == pytest.approx(1.05)  # at the point: floor + exp(0)
+    for e, w in weights.items():  # 0.05 + exp(-(d / 250)^2)
+        d = math.dist(mid[e], mid[edge_id])
+        assert w == pytest.approx(0.05 + math.exp(-((d / 250.0) ** 2)))
+    with pytest.raises(ConfigError):
+        traffic.Focus(0.0, 0.0, scale_m=0.0)
+
+
+def test_focused_trips_start_and_end_near_the_focus(square_net, tmp_path):
+    # square_crossroad: 5 x 5 junctions 200 m apart, 80 edges; 8 of them (4 streets, both directions) touch
+    # the centre junction, their midpoints 100 m from it. Uniform, they get about 8/80 of the trips' ends.
+    # Focused there with a 150 m scale, each weighs 0.05 + exp(-(100/150)^2) = 0.69 and no other more than
+    # 0.05 + exp(-(221/150)^2) = 0.16: the eight hold half of all the weight (0.50). A trip whose ends are
+    # closer than min_distance (280 m) is drawn again, which takes a little of that, but well over 0.3 stays
+    net_file, net = square_net
+    (x0, y0), (x1, y1) = net.getBBoxXY()
+    centre = (0.5 * (x0 + x1), 0.5 * (y0 + y1))
+    near = {e for e, m in _midpoints(net).items() if math.dist(m, centre) < 150.0}
+    assert len(near) == 8
+    demand = _demand(net_file, tmp_path, vehicles=200, period_s=0.5, end_s=100.0)
+    focused = replace(demand, focus=traffic.Focus(*centre, scale_m=150.0))
+    shares = {}
+    for name, d in (("uniform", demand), ("focused", focused)):
+        trips = ET.parse(random_trips(d, seed=3)).getroot().findall("trip")
+        assert len(trips) == 200
+        shares[name] = [sum(t.get(end) in near for t in trips) / len(trips) for end in ("from", "to")]
+    weights = focused.focus.edge_weights(net)
+    assert sum(weights[e] for e in near) / sum(weights.values()) == pytest.approx(0.50, abs=0.01)
+    assert all(s < 0.15 for s in shares["uniform"])
+    assert all(s > 0.3 for s in shares["focused"])
+
+
+def test_a_focus_is_part_of_the_cache_key_only_when_set(square_net, tmp_path):
+    net_file = square_net[0]
+    plain = random_trips(_demand(net_file, tmp_path), seed=1)
+    # an unfocused demand keeps the key it had before focus existed
+    d = _demand(net_file, tmp_path)
+    old_key = traffic._key(traffic.GENERATOR_VERSION, traffic._file_digest(net_file), d.vehicles, d.period_s,
+                           d.begin_s, d.end_s, d.min_distance_m, traffic.TRIP_ATTRIBUTES)
+    assert plain.parent.name == f"traffic-10-{old_key}"
+    a = random_trips(_demand(net_file, tmp_path, focus=traffic.Focus(0.0, 0.0)), seed=1)
+    b = random_trips(_demand(net_file, tmp_path, focus=traffic.Focus(0.0, 0.0, scale_m=100.0)), seed=1)
+    assert len({plain, a, b}) == 3
