@@ -32,9 +32,11 @@ sys.path.insert(0, str(ROOT))
 
 from odgpf_sumo.batch.orchestrate import BatchRequest, run_batch  # noqa: E402
 from odgpf_sumo.batch.tasks import BatchSpec  # noqa: E402
-from odgpf_sumo.cli.batch import traffic_setup  # noqa: E402
 from odgpf_sumo.config import AttractiveKind, load_config  # noqa: E402
-from odgpf_sumo.sumo.network import find_network, place_scenario, read_network  # noqa: E402
+from odgpf_sumo.sim.driver import RunSetup  # noqa: E402
+from odgpf_sumo.sim.scenario import place_scenario  # noqa: E402
+from odgpf_sumo.sim.traffic import CACHE_DIR, build_demand  # noqa: E402
+from odgpf_sumo.sumo.network import find_network, read_road_network  # noqa: E402
 from dataclasses import replace  # noqa: E402
 
 NETWORK = ROOT / "networks" / "square_crossroad"
@@ -66,13 +68,12 @@ def main() -> int:
     args = p.parse_args()
     config = load_config(NETWORK / "scenario.toml")
     config = replace(config, traffic=replace(config.traffic, vehicles=args.traffic))
-    net_file = find_network(NETWORK)
-    net = read_network(net_file)
-    placement = place_scenario(net, config.scenario, config.vehicle)
+    net_file = find_network(NETWORK).resolve()
+    placement = place_scenario(read_road_network(net_file), config.scenario, config.vehicle)
     load_before = os.getloadavg()[0]  # other work on the machine lowers both rates
     with tempfile.TemporaryDirectory(prefix="odgpf-bench-") as tmp:
         t0 = time.perf_counter()
-        setup = traffic_setup(net_file, net, placement, config, Path(tmp))
+        setup = RunSetup(net_file, placement, config, build_demand(net_file, config, Path(tmp).resolve() / CACHE_DIR))
         calibration_s = time.perf_counter() - t0
         wall_w, runs_w, failed_w, share_w = _batch(setup, args.seeds, args.workers, Path(tmp) / f"w{args.workers}")
         wall_1, runs_1, failed_1, share_1 = _batch(setup, args.seeds, 1, Path(tmp) / "w1")

@@ -1,8 +1,7 @@
-"""Timing helpers for the benchmarks: a connection that times SUMO's steps, and per-stage timers.
+"""Timing helpers for the benchmarks: a simulation that times SUMO's steps, and per-stage timers.
 
-``TimedConnection`` wraps the libsumo module that ``run_episode`` receives: it
-forwards ``vehicle``, ``simulation`` and ``constants`` and times every
-``simulationStep``. ``stage_timers`` temporarily wraps the functions the episode
+``TimedSimulation`` is the ``Simulation`` that ``run_episode`` receives, on the
+same libsumo connection, with every ``step`` timed. ``stage_timers`` temporarily wraps the functions the episode
 loop calls, so the loop itself runs unchanged while each stage's time is summed.
 The wrappers add about half a microsecond per call; the totals of the headline
 measurement are taken without them.
@@ -15,22 +14,22 @@ import time
 from collections import Counter
 from typing import Callable, Iterator
 
+from odgpf_sumo.sumo.simulation import Simulation
 
-class TimedConnection:
-    """The libsumo module, with ``simulationStep`` timed (ns) and counted; optional hook per step."""
 
-    def __init__(self, conn, on_step: Callable[[int], None] | None = None) -> None:
-        self._conn = conn
-        self.vehicle = conn.vehicle
-        self.simulation = conn.simulation
-        self.constants = conn.constants
+class TimedSimulation(Simulation):
+    """A ``Simulation`` on the same libsumo connection, with ``step`` timed (ns) and counted; optional hook
+    per step. Every other method is the facade's own (no wrapper between the loop and SUMO)."""
+
+    def __init__(self, sim: Simulation, on_step: Callable[[int], None] | None = None) -> None:
+        super().__init__(sim.raw)
         self.step_ns = 0
         self.steps = 0
         self._on_step = on_step
 
-    def simulationStep(self, *args) -> None:  # noqa: N802 - libsumo's name
+    def step(self, until_s: float | None = None) -> None:
         t = time.perf_counter_ns()
-        self._conn.simulationStep(*args)
+        super().step(until_s)
         self.step_ns += time.perf_counter_ns() - t
         self.steps += 1
         if self._on_step is not None:
@@ -38,15 +37,15 @@ class TimedConnection:
 
 
 STAGES = (
-    ("read_surroundings", "odgpf_sumo.sumo.world", "read_surroundings"),
-    ("target_bearing", "odgpf_sumo.episode", "target_bearing_deg"),
+    ("read_surroundings", "odgpf_sumo.sumo.simulation", "Simulation.surroundings|Simulation.read_surroundings"),
+    ("target_bearing", "odgpf_sumo.sim.episode", "target_bearing_deg"),
     # one compiled call: outline gap, lidar rays, clustering, field and minimum
-    ("sense_and_plan", "odgpf_sumo.perception", "Perception.step"),
-    ("sumo_collisions", "odgpf_sumo.sumo.world", "ego_in_sumo_collision"),
-    ("steering_command", "odgpf_sumo.episode", "command_for"),
-    ("bicycle_step", "odgpf_sumo.episode", "step"),
-    ("move_ego", "odgpf_sumo.sumo.vehicles", "move_ego"),
-    ("record_row", "odgpf_sumo.metrics", "Recorder.append"),
+    ("sense_and_plan", "odgpf_sumo.core.perception", "Perception.step"),
+    ("sumo_collisions", "odgpf_sumo.sumo.simulation", "Simulation.in_collision"),
+    ("steering_command", "odgpf_sumo.sim.episode", "command_for"),
+    ("bicycle_step", "odgpf_sumo.sim.episode", "step"),
+    ("move_ego", "odgpf_sumo.sumo.simulation", "Simulation.move"),
+    ("record_row", "odgpf_sumo.sim.metrics", "Recorder.append"),
 )
 """(stage name, module, attribute) of every function the episode loop calls per step;
 ``a|b`` names alternatives, the first that exists is timed."""

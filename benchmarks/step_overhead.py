@@ -1,9 +1,9 @@
 """Per-step cost of the co-simulation against bare SUMO, measured in one invocation.
 
 For each traffic level (the paper's scenario alone, then about 20, 200 and 500
-surrounding vehicles from randomTrips.py with a fixed seed on
-networks/square_crossroad) the same warmed-up traffic is run twice per repeat,
-interleaved:
+surrounding vehicles on networks/square_crossroad, from the package's random
+demand with a fixed seed, focused on the ego's stretch: ``traffic.Focus``) the
+same warmed-up traffic is run in turn, per repeat:
 
 * bare: SUMO steps only (no ego, no obstacle, no subscription);
 * cosim: the paper's scenario placed in that traffic and ``run_episode`` for
@@ -15,7 +15,7 @@ Both runs step SUMO the same number of times from the same saved state.
 co-simulation adds, SUMO's share for the ego and the subscription included);
 ``python_us_per_step`` is the part spent outside ``simulationStep``. A third run,
 replay, drives the ego along the cosim run's recorded poses with only the
-subscription read-out, ``move_ego`` and SUMO's step: ``replay_us_per_step`` is what
+subscription read-out, ``Simulation.move`` and SUMO's step: ``replay_us_per_step`` is what
 any externally moved ego costs in SUMO and libsumo, and ``own_controller_us_per_step``
 = cosim - replay is what our sensing, planning and recording add on top. Medians over
 the repeats; min and max are given too. Then a pass with per-stage timers, a
@@ -46,23 +46,27 @@ for p in (str(ROOT), str(Path(__file__).resolve().parent)):
     if p not in sys.path:
         sys.path.insert(0, p)
 
-from random_traffic import generate_trips  # noqa: E402
 from memory_checks import memory_growth, memory_peak  # noqa: E402
-from stage_timing import STAGES, TimedConnection, stage_timers  # noqa: E402
-from sumo_side import sumo_side  # noqa: E402
+from stage_timing import STAGES, TimedSimulation, stage_timers  # noqa: E402
 
-from odgpf_sumo.core.bicycle import BicycleState  # noqa: E402
 from odgpf_sumo.config import AttractiveKind, load_config  # noqa: E402
+from odgpf_sumo.core.lidar import BeamTable, beam_angles_deg, cast_rays_table  # noqa: E402
 from odgpf_sumo.sim.episode import place_vehicles, run_episode  # noqa: E402
-from odgpf_sumo.core.lidar import beam_angles_deg, cast_rays  # noqa: E402
 from odgpf_sumo.sim.metrics import TIMESERIES_COLUMNS  # noqa: E402
-from odgpf_sumo.sumo.launch import SumoSession, sumo_args  # noqa: E402
-from odgpf_sumo.sumo import vehicles, world  # noqa: E402
-from odgpf_sumo.sumo.network import find_network, place_scenario, read_network  # noqa: E402
+from odgpf_sumo.sim.scenario import place_scenario  # noqa: E402
+from odgpf_sumo.sim.traffic import DEMAND_MARGIN_S  # noqa: E402
+from odgpf_sumo.sumo.launch import sumo_args  # noqa: E402
+from odgpf_sumo.sumo.network import find_network, read_road_network  # noqa: E402
+from odgpf_sumo.sumo.simulation import EGO_ID, Simulation  # noqa: E402
+from odgpf_sumo.sumo.traffic import Focus, random_demand, random_trips  # noqa: E402
 
 NETWORK_DIR = ROOT / "networks" / "square_crossroad"
-WARMUP_S = 150.0
-"""Simulated time before measuring: every background vehicle has departed by 100 s."""
+WARMUP_S = 300.0
+"""Simulated time before measuring: the random demand fills the network in about two mean trip times
+(traffic.warmup_s's default, docs/batch.md)."""
+FOCUS_SCALE_M = 250.0
+"""The demand's trips begin and end preferably within about this distance of the ego's stretch [m],
+so that many vehicles come within lidar range."""
 LEVELS = {"paper": 0, "20": 20, "200": 200, "500": 500}
 
 
@@ -71,16 +75,16 @@ def log(text: str = "") -> None:
 
 
 class Bench:
-    """The network, scenario and one SUMO session shared by every measurement."""
+    """The network, scenario and one SUMO simulation shared by every measurement."""
 
     def __init__(self, seed: int, tmp: Path) -> None:
         self.net_file = find_network(NETWORK_DIR)
         config = load_config(NETWORK_DIR / "scenario.toml")
         self.config = replace(config, simulation=replace(config.simulation, seed=seed))
-        self.placement = place_scenario(read_network(self.net_file), self.config.scenario, self.config.vehicle)
+        self.placement = place_scenario(read_road_network(self.net_file), self.config.scenario, self.config.vehicle)
         self.seed = seed
         self.tmp = tmp
-        self.session = SumoSession()
+        self.sim = Simulation()
         self.dt = self.config.simulation.step_length_s
 
     def level_args(self, n_vehicles: int) -> tuple[list[str], int]:
@@ -89,59 +93,63 @@ class Bench:
             return sumo_args(self.net_file, self.dt, self.seed), 0
         path = self.placement.path
         centre = path.point_at(0.5 * path.length_m)
-        trips = generate_trips(self.net_file, self.tmp, n_vehicles, self.seed, centre)
-        conn = self.session.reset(sumo_args(self.net_file, self.dt, self.seed, route_files=[trips]))
+        end_s = WARMUP_S + self.config.scenario.max_time_s + DEMAND_MARGIN_S
+        demand = random_demand(self.net_file, n_vehicles, 0.0, end_s, self.tmp / "cache",
+                               focus=Focus(centre[0], centre[1], scale_m=FOCUS_SCALE_M))
+        trips = random_trips(demand, self.seed)
+        sim = self.sim.reset(sumo_args(self.net_file, self.dt, self.seed, route_files=[trips]))
         for _ in range(int(round(WARMUP_S / self.dt))):
-            conn.simulationStep()
+            sim.step()
         state = self.tmp / f"state_{n_vehicles}.xml"
-        conn.simulation.saveState(str(state))
-        count = conn.vehicle.getIDCount()
+        sim.save_state(state)
+        count = sim.vehicle_count()
         return sumo_args(self.net_file, self.dt, self.seed, begin_s=WARMUP_S, state_file=state), count
 
-    def fresh(self, args: list[str]):
+    def fresh(self, args: list[str]) -> Simulation:
         """The warmed-up traffic with the scenario's edge cleared (same in bare and cosim runs)."""
-        conn = self.session.reset(args)
-        for vid in conn.vehicle.getIDList():
-            if conn.vehicle.getRoadID(vid) == self.placement.edge_id:
-                conn.vehicle.remove(vid)
-        return conn
+        sim = self.sim.reset(args)
+        vehicle = sim.raw.vehicle
+        for vid in vehicle.getIDList():
+            if vehicle.getRoadID(vid) == self.placement.edge_id:
+                vehicle.remove(vid)
+        return sim
 
     def bare(self, args: list[str], sumo_steps: int) -> float:
         """Mean time of one bare SUMO step [us], after the same two untimed steps place_vehicles takes."""
-        conn = self.fresh(args)
-        conn.simulationStep()
-        conn.simulationStep()
+        sumo_step = self.fresh(args).raw.simulationStep
+        sumo_step()
+        sumo_step()
         t = time.perf_counter_ns()
         for _ in range(sumo_steps):
-            conn.simulationStep()
+            sumo_step()
         return (time.perf_counter_ns() - t) / sumo_steps / 1e3
 
     def replay(self, args: list[str], result) -> float:
         """Mean time of one SUMO step [us] with the ego driven along ``result``'s recorded poses and
-        nothing else: the subscription read-out, ``move_ego`` and SUMO's step, as ``run_episode``
+        nothing else: the subscription read-out, ``Simulation.move`` and SUMO's step, as ``run_episode``
         calls them, but no lidar, field, bicycle or recording. What any external ego costs."""
-        conn = self.fresh(args)
-        place_vehicles(conn, self.placement, self.config)
+        sim = self.fresh(args)
+        place_vehicles(sim, self.placement, self.config)
         ts = result.timeseries
         cols = TIMESERIES_COLUMNS
         x, y, heading = (ts[1:, cols.index(c)] for c in ("x_m", "y_m", "heading_deg"))
         base = self.placement.path.heading_rad
-        speed = self.config.scenario.speed_mps
-        poses = [BicycleState(float(a), float(b), base + math.radians(float(h)), speed) for a, b, h in zip(x, y, heading)]
-        veh = self.config.vehicle
+        poses = [(float(a), float(b), base + math.radians(float(h))) for a, b, h in zip(x, y, heading)]
+        length = self.config.vehicle.length_m
+        read = getattr(sim, "surroundings", sim.read_surroundings)  # the read-out run_episode calls
         t = time.perf_counter_ns()
-        for pose in poses:
-            world.read_surroundings(conn, vehicles.EGO_ID)
-            vehicles.move_ego(conn, pose, veh)
-            conn.simulationStep()
+        for px, py, yaw in poses:
+            read(EGO_ID)
+            sim.move(EGO_ID, px, py, yaw, length)
+            sim.step()
         return (time.perf_counter_ns() - t) / max(len(poses), 1) / 1e3
 
     def cosim(self, args: list[str], kind: AttractiveKind, config=None, on_step=None):
         """One episode: (mean time per SUMO step [us], time in simulationStep per step [us], steps, result)."""
         config = config or self.config
-        conn = self.fresh(args)
-        state = place_vehicles(conn, self.placement, config)
-        timed = TimedConnection(conn, on_step)
+        sim = self.fresh(args)
+        state = place_vehicles(sim, self.placement, config)
+        timed = TimedSimulation(sim, on_step)
         t = time.perf_counter_ns()
         result = run_episode(timed, self.placement, kind, config, state)
         total = time.perf_counter_ns() - t
@@ -198,6 +206,7 @@ def measure_level(bench: Bench, name: str, args: list[str], vehicles: int, repea
 def _boxes_seen(scans: list[tuple], range_m: float, angles: np.ndarray) -> tuple[float, float]:
     """Mean number of boxes within range and of boxes that are the nearest return of some beam."""
     in_range, seen = [], []
+    beams = BeamTable.of(angles)  # beam_angles_deg: sorted, within [-180, 180)
     for origin, heading, boxes, ranges in scans:
         if len(boxes) == 0:
             in_range.append(0)
@@ -208,7 +217,7 @@ def _boxes_seen(scans: list[tuple], range_m: float, angles: np.ndarray) -> tuple
         in_range.append(idx.size)
         count = 0
         for i in idx:
-            own = cast_rays(origin, heading, angles, boxes.select(np.arange(len(boxes)) == i), range_m)
+            own = cast_rays_table(origin, heading, beams, boxes.select(np.arange(len(boxes)) == i), range_m)
             count += bool(np.any((own < range_m) & (own <= ranges)))
         seen.append(count)
     return float(np.mean(in_range)), float(np.mean(seen))
@@ -234,9 +243,9 @@ def stage_breakdown(bench: Bench, name: str, args: list[str], passes: int = 2) -
         total_ns = sumo_ns = steps = 0
         with stage_timers(observe) as totals:
             for kind in AttractiveKind:
-                conn = bench.fresh(args)
-                state = place_vehicles(conn, bench.placement, bench.config)
-                timed = TimedConnection(conn)
+                sim = bench.fresh(args)
+                state = place_vehicles(sim, bench.placement, bench.config)
+                timed = TimedSimulation(sim)
                 t = time.perf_counter_ns()
                 run_episode(timed, bench.placement, kind, bench.config, state)
                 total_ns += time.perf_counter_ns() - t
@@ -338,12 +347,10 @@ def main(argv=None) -> int:
                 emit(stage_breakdown(bench, name, level_args))
                 if not args.no_memory:
                     emit(memory_peak(bench, name, level_args))
-                if name == "200":
-                    emit(sumo_side(bench, name, level_args))
             if not args.no_memory:
                 emit(memory_growth(bench, sumo_args(bench.net_file, bench.dt, bench.seed)))
         finally:
-            bench.session.close()
+            bench.sim.close()
     print_tables(results)
     if not args.no_scaling:
         import lidar_scaling  # here, so the traffic measurement runs on code without the reference module

@@ -1,11 +1,27 @@
-"""SUMO's own step in the co-simulation's conditions, one cause at a time (used by step_overhead.py)."""
+"""SUMO's own step in the co-simulation's conditions, one cause at a time: does our work between steps slow it?
+
+    python benchmarks/studies/sumo_side.py [--level 200] [--seed 0]
+
+From the warmed-up traffic of one of step_overhead.py's levels (its ``Bench``),
+SUMO's step alone, timed: bare; with the parked obstacle; with the obstacle and
+the episode's context subscription; and bare with four lidar scans of a 20-box
+scene done (untimed) between the steps. stdout: one JSON line.
+"""
 
 from __future__ import annotations
 
+import argparse
+import json
 import math
+import os
+import sys
+import tempfile
 import time
+from pathlib import Path
 
 import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # benchmarks/, for step_overhead
 
 
 def sumo_side(bench, name: str, args: list[str], sumo_steps: int = 1143) -> dict:
@@ -16,32 +32,33 @@ def sumo_side(bench, name: str, args: list[str], sumo_steps: int = 1143) -> dict
     about the controller's amount of numpy work between the steps (not timed),
     which shows how much SUMO slows down when its data no longer sits in the cache.
     """
-    from odgpf_sumo.sim.episode import CONTEXT_MARGIN_M
     from odgpf_sumo.core.lidar import Lidar
-    from odgpf_sumo.sumo import vehicles, world
+    from odgpf_sumo.sim.episode import CONTEXT_MARGIN_M, obstacle_spot
+    from odgpf_sumo.sumo.simulation import OBSTACLE_ID
 
     scene = lidar_scene(bench)
     lidar = Lidar.from_config(bench.config.lidar)
 
     def run(setup, between) -> float:
-        conn = bench.fresh(args)
-        setup(conn)
-        conn.simulationStep()
-        conn.simulationStep()
+        sim = bench.fresh(args)
+        setup(sim)
+        sumo_step = sim.raw.simulationStep
+        sumo_step()
+        sumo_step()
         total = 0
         for _ in range(sumo_steps):
             between()
             t = time.perf_counter_ns()
-            conn.simulationStep()
+            sumo_step()
             total += time.perf_counter_ns() - t
         return total / sumo_steps / 1e3
 
-    def obstacle(conn):
-        vehicles.add_obstacle(conn, bench.placement, bench.config.vehicle)
+    def obstacle(sim):
+        sim.add_parked(OBSTACLE_ID, obstacle_spot(bench.placement), bench.config.vehicle)
 
-    def subscribed(conn):
-        obstacle(conn)
-        world.subscribe_surroundings(conn, vehicles.OBSTACLE_ID, bench.config.lidar.range_m + CONTEXT_MARGIN_M)
+    def subscribed(sim):
+        obstacle(sim)
+        sim.subscribe_surroundings(OBSTACLE_ID, bench.config.lidar.range_m + CONTEXT_MARGIN_M)
 
     work_ns = [0, 0]  # total, calls
 
@@ -72,3 +89,26 @@ def lidar_scene(bench):
     rng = np.random.default_rng(bench.seed)
     r, a = rng.uniform(4.0, 68.0, 20), rng.uniform(-math.pi, math.pi, 20)
     return Boxes.of(r * np.cos(a), r * np.sin(a), rng.uniform(-math.pi, math.pi, 20), np.full(20, 4.79), np.full(20, 2.16))
+
+
+def main(argv=None) -> int:
+    from step_overhead import LEVELS, Bench
+
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--level", default="200", choices=[k for k, v in LEVELS.items() if v > 0])
+    p.add_argument("--seed", type=int, default=0)
+    args = p.parse_args(argv)
+    with tempfile.TemporaryDirectory(prefix="odgpf-bench-") as tmp:
+        bench = Bench(args.seed, Path(tmp))
+        try:
+            level_args, _ = bench.level_args(LEVELS[args.level])
+            row = sumo_side(bench, args.level, level_args)
+        finally:
+            bench.sim.close()
+    row["loadavg_1min"] = round(os.getloadavg()[0], 2)
+    print(json.dumps(row), flush=True)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,6 +1,6 @@
 """cProfile of the paper's scenario (four episodes, no traffic): where a controller step spends its time.
 
-    python benchmarks/profile_episode.py [--top 15]
+    python benchmarks/studies/profile_episode.py [--top 15]
 
 Prints the functions with the largest cumulative time, in microseconds per
 step. cProfile inflates every call, so the numbers rank the stages; the
@@ -15,14 +15,16 @@ import pstats
 import sys
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 if str(ROOT) not in sys.path:
     sys.path.insert(0, str(ROOT))
 
 from odgpf_sumo.config import AttractiveKind, load_config  # noqa: E402
 from odgpf_sumo.sim.episode import place_vehicles, run_episode  # noqa: E402
-from odgpf_sumo.sumo.launch import SumoSession, sumo_args  # noqa: E402
-from odgpf_sumo.sumo.network import find_network, place_scenario, read_network  # noqa: E402
+from odgpf_sumo.sim.scenario import place_scenario  # noqa: E402
+from odgpf_sumo.sumo.launch import sumo_args  # noqa: E402
+from odgpf_sumo.sumo.network import find_network, read_road_network  # noqa: E402
+from odgpf_sumo.sumo.simulation import Simulation  # noqa: E402
 
 NETWORK_DIR = ROOT / "networks" / "square_crossroad"
 
@@ -33,24 +35,24 @@ def main(argv=None) -> int:
     args = p.parse_args(argv)
     net_file = find_network(NETWORK_DIR)
     config = load_config(NETWORK_DIR / "scenario.toml")
-    placement = place_scenario(read_network(net_file), config.scenario, config.vehicle)
-    session = SumoSession()
+    placement = place_scenario(read_road_network(net_file), config.scenario, config.vehicle)
+    sim = Simulation()
     profile = cProfile.Profile()
     steps = 0
     try:
         for warm_up in (True, False):  # the first, unprofiled pass loads (or compiles) the numba kernels
             for kind in AttractiveKind:
-                conn = session.reset(sumo_args(net_file, config.simulation.step_length_s, config.simulation.seed))
-                state = place_vehicles(conn, placement, config)
+                sim.reset(sumo_args(net_file, config.simulation.step_length_s, config.simulation.seed))
+                state = place_vehicles(sim, placement, config)
                 if warm_up:
-                    run_episode(conn, placement, kind, config, state)
+                    run_episode(sim, placement, kind, config, state)
                     continue
                 profile.enable()
-                result = run_episode(conn, placement, kind, config, state)
+                result = run_episode(sim, placement, kind, config, state)
                 profile.disable()
                 steps += int(result.summary["steps"])
     finally:
-        session.close()
+        sim.close()
     stats = pstats.Stats(profile)
     rows = sorted(stats.stats.items(), key=lambda kv: kv[1][3], reverse=True)  # by cumulative time
     print(f"{steps} steps; cumulative and own time per step [us] (cProfile-inflated)")
