@@ -247,16 +247,18 @@ def road_network_of(net, lefthand: bool = False) -> RoadNetwork:
     return RoadNetwork(tuple(lanes), lengths, successors, lefthand=lefthand, junction_shapes=junctions)
 
 
-def check_sumo_loads(net_file: Path) -> None:
-    """Let the ``sumo`` binary load the network once, so a network that sumolib reads but SUMO
-    rejects becomes a one-line NetworkError instead of a libsumo failure mid-run."""
+def check_sumo_loads(net_file: Path, additional_files: tuple[Path, ...] = ()) -> None:
+    """Let the ``sumo`` binary load the network (and ``additional_files``) once, so a network that sumolib
+    reads but SUMO rejects becomes a one-line NetworkError instead of a libsumo failure mid-run."""
     import subprocess
 
     from odgpf_sumo.sumo.launch import sumo_binary
 
-    proc = subprocess.run([sumo_binary(), "-n", str(net_file), "--begin", "0", "--end", "0", "--no-step-log", "true",
-                           "--no-warnings", "true"], capture_output=True, text=True)
+    extra = ["-a", ",".join(str(p) for p in additional_files)] if additional_files else []
+    proc = subprocess.run([sumo_binary(), "-n", str(net_file), *extra, "--begin", "0", "--end", "0", "--no-step-log",
+                           "true", "--no-warnings", "true"], capture_output=True, text=True)
     if proc.returncode != 0:
         lines = [ln.strip() for ln in (proc.stderr + proc.stdout).splitlines() if ln.strip()]
         reason = next((ln for ln in lines if ln.startswith("Error")), lines[0] if lines else f"exit {proc.returncode}")
-        raise NetworkError(f"SUMO cannot load {net_file}: {reason}")
+        what = net_file if not additional_files else f"{net_file} with {', '.join(p.name for p in additional_files)}"
+        raise NetworkError(f"SUMO cannot load {what}: {reason}")
