@@ -259,9 +259,12 @@ class SimulationConfig:
     """SUMO's random seed and the traffic seed."""
     additional_files: tuple[str, ...] = ()
     """SUMO additional files loaded with the network (``--additional``), absolute paths."""
+    lateral_resolution_m: float = 0.0
+    """SUMO's sublane model (``--lateral-resolution``), stripes this wide [m]; 0: off (docs/batch.md)."""
 
     def __post_init__(self) -> None:
         _positive("simulation.step_length_s", self.step_length_s)
+        _non_negative("simulation.lateral_resolution_m", self.lateral_resolution_m)
         if not isinstance(self.seed, int) or isinstance(self.seed, bool) or not 0 <= self.seed <= MAX_SEED:
             raise ConfigError(f"simulation.seed must be an integer from 0 to {MAX_SEED}, got {self.seed!r}")
         object.__setattr__(self, "additional_files", _strings("simulation.additional_files", self.additional_files))
@@ -269,13 +272,7 @@ class SimulationConfig:
 
 @dataclass(frozen=True)
 class TrafficConfig:
-    """Surrounding SUMO traffic. ``vehicles = 0`` and no ``route_file``: the paper's empty road.
-
-    The parked obstacle stands from ``begin_s`` on; traffic runs ``warmup_s``
-    around it before the ego appears. Traffic vehicles inside the ego's start
-    zone (its box, lengthened by ``clear_behind_m`` and ``clear_ahead_m``) are
-    removed at that moment and counted.
-    """
+    """Surrounding traffic, its warm-up, the ego's clear start (sim/traffic.py); no vehicles nor route_file: none."""
 
     vehicles: int = 0
     """Random traffic: about this many vehicles in the network, from SUMO's randomTrips [-]."""
@@ -284,8 +281,11 @@ class TrafficConfig:
     begin_s: float = -1.0
     """Simulation begin [s]; negative: 0 for random traffic, the earliest departure of route_file."""
     warmup_s: float = 300.0
-    """Traffic runs this long with the parked obstacle before the ego starts [s]; random
-    traffic needs about two mean trip times to fill the network (docs/batch.md)."""
+    """Traffic runs at least this long around the parked obstacle before the ego starts [s] (docs/batch.md)."""
+    warmup_until_traffic: bool = True
+    """Then on until traffic is on the ego's stretch or in lidar range of its start (--warmup auto)."""
+    warmup_max_s: float = 3600.0
+    """The longest warm-up while it waits for traffic [s]."""
     warmup_step_s: float = 1.0
     """SUMO's step during the warm-up [s] (SUMO's default); the runs use simulation.step_length_s."""
     clear_behind_m: float = 15.0
@@ -302,6 +302,8 @@ class TrafficConfig:
             raise ConfigError("traffic.vehicles and traffic.route_file exclude each other")
         _finite("traffic.begin_s", self.begin_s)
         _non_negative("traffic.warmup_s", self.warmup_s)
+        if self.warmup_until_traffic and not self.warmup_s <= self.warmup_max_s < math.inf:
+            raise ConfigError(f"traffic.warmup_max_s must be finite, at least warmup_s, got {self.warmup_max_s!r}")
         _positive("traffic.warmup_step_s", self.warmup_step_s)
         _non_negative("traffic.clear_behind_m", self.clear_behind_m)
         _non_negative("traffic.clear_ahead_m", self.clear_ahead_m)

@@ -87,3 +87,22 @@ def test_configs_are_frozen():
 
 def test_kind_values_are_the_csv_names():
     assert [k.value for k in AttractiveKind] == ["linear", "parabola", "exponential", "modified"]
+
+
+def test_the_warm_up_waits_for_traffic_by_default_within_its_bounds():
+    tr = Config().traffic
+    assert (tr.warmup_s, tr.warmup_until_traffic, tr.warmup_max_s) == (300.0, True, 3600.0)
+    assert Config().simulation.lateral_resolution_m == 0.0  # SUMO's lane-based model
+    with pytest.raises(ConfigError, match="traffic.warmup_max_s must be finite, at least warmup_s"):
+        config_from_dict({"traffic": {"warmup_s": 600, "warmup_max_s": 500}})
+    with pytest.raises(ConfigError, match="traffic.warmup_max_s"):
+        config_from_dict({"traffic": {"warmup_max_s": math.inf}})
+    # a fixed warm-up does not wait, so its maximum does not matter
+    fixed = config_from_dict({"traffic": {"warmup_s": 5000, "warmup_until_traffic": False}}).traffic
+    assert (fixed.warmup_s, fixed.warmup_until_traffic) == (5000.0, False)
+    with pytest.raises(ConfigError, match="traffic.warmup_until_traffic must be true or false"):
+        config_from_dict({"traffic": {"warmup_until_traffic": "auto"}})
+    with pytest.raises(ConfigError, match="simulation.lateral_resolution_m must be a non-negative number"):
+        config_from_dict({"simulation": {"lateral_resolution_m": -0.8}})
+    back = config_from_dict({"simulation": {"lateral_resolution_m": 0.8}, "traffic": {"warmup_max_s": 900}})
+    assert (back.simulation.lateral_resolution_m, back.traffic.warmup_max_s) == (0.8, 900.0)

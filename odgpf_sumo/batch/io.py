@@ -27,9 +27,9 @@ METRIC_COLUMNS = tuple(c for c in SUMMARY_COLUMNS if c != "function")
 """summary.csv's metrics, in summary.csv's order."""
 
 RUN_COLUMNS = ("run_id", "seed", "function", "traffic", "mean_vehicles", "status", "error",
-               *METRIC_COLUMNS, "removed_at_start")
-"""runs.csv: the run, its measured traffic, how it ended, every summary metric, and the
-traffic vehicles removed from the ego's start zone."""
+               *METRIC_COLUMNS, "removed_at_start", "warmup_s")
+"""runs.csv: the run, its measured traffic, how it ended, every summary metric, the traffic
+vehicles removed at the ego's start, and how long its seed's traffic warmed up [s]."""
 
 JOURNAL_DIR = "journal"
 MANIFEST = "batch.json"

@@ -13,11 +13,12 @@ from task to task (``load``, not a new start), behind a lock.
 
 from __future__ import annotations
 
+import math
 import os
 import tempfile
 import threading
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -88,11 +89,12 @@ class BatchSpec:
 
 @dataclass(frozen=True)
 class WarmUp:
-    """A seed's warm-up: SUMO's saved state, or why it failed."""
+    """A seed's warm-up: SUMO's saved state and how long it ran [s], or why it failed."""
 
     seed: int
     state: bytes = b""
     error: str = ""
+    warmup_s: float = math.nan
 
 
 class _ProcessSimulation:
@@ -139,6 +141,7 @@ def ok_row(spec: BatchSpec, seed: int, run: FunctionRun) -> dict[str, object]:
     }
     row.update({column: _plain(summary[column]) for column in METRIC_COLUMNS})
     row["removed_at_start"] = run.removed_at_start
+    row["warmup_s"] = None if math.isnan(run.warmup_s) else float(run.warmup_s)
     return row
 
 
@@ -149,6 +152,7 @@ def failed_row(spec: BatchSpec, seed: int, function: str, error: str) -> dict[st
     }
     row.update({column: None for column in METRIC_COLUMNS})
     row["removed_at_start"] = None
+    row["warmup_s"] = None
     return row
 
 
@@ -157,8 +161,8 @@ def warm_up_task(spec: BatchSpec, seed: int) -> WarmUp:
     with _PROCESS.lock:
         path = _PROCESS.state_file(f"warmup-{seed}.xml")
         try:
-            warm_up_seed(_PROCESS.sim, spec.setup, seed, path)
-            return WarmUp(seed, state=path.read_bytes())
+            warmup_s = warm_up_seed(_PROCESS.sim, spec.setup, seed, path)
+            return WarmUp(seed, state=path.read_bytes(), warmup_s=warmup_s)
         except Exception as exc:  # noqa: BLE001 - recorded as the seed's failure
             _PROCESS.sim.close()  # start afresh: the simulation may be broken
             return WarmUp(seed, error=f"warm-up failed: {describe_error(exc)}")
@@ -187,7 +191,7 @@ def run_task(spec: BatchSpec, seed: int, function: str, warm: WarmUp) -> dict[st
             path.write_bytes(warm.state)
             _inject(spec.fault, seed, function)
             run = run_from_state(_PROCESS.sim, spec.setup, seed, spec.function(function), path)
-            return ok_row(spec, seed, run)
+            return ok_row(spec, seed, replace(run, warmup_s=warm.warmup_s))
         except Exception as exc:  # noqa: BLE001 - a failing run is recorded, the batch goes on
             _PROCESS.sim.close()
             return failed_row(spec, seed, function, describe_error(exc))

@@ -2,12 +2,18 @@
 
 A warm-up loads the network with the seed's demand, parks the obstacle at the
 begin and lets traffic run ``warmup_s`` around it, at SUMO's default step of
-1 s (``warmup_step_s``: twenty times fewer steps than the runs' 0.05 s); SUMO
-then saves its state (random number generators included) and the runs load it
-into a simulation with the fine step. Each run reloads that state into the
-process's simulation, removes the traffic vehicles in the ego's start zone,
-inserts the ego and drives. A reload from a state file gives the same run
-whatever the process ran before, so runs can go to any worker in any order.
+1 s (``warmup_step_s``: twenty times fewer steps than the runs' 0.05 s). With
+``warmup_until_traffic`` (``--warmup auto``) it then goes on step by step until
+a traffic vehicle is on the ego's stretch (its edge, from its start to its goal)
+or within lidar range of its start (``traffic_near``), at most until
+``warmup_max_s``; the vehicles around the obstacle are read from one context
+subscription, ended before the state is saved. SUMO then saves its state
+(random number generators included) and the runs load it into a simulation
+with the fine step. Each run reloads that state into the process's simulation,
+removes the traffic vehicles in the ego's start zone and those within
+``START_CLEARANCE_M`` of its box, inserts the ego and drives. A reload from a
+state file gives the same run whatever the process ran before, so runs can go
+to any worker in any order.
 
 SUMO's clock runs from its begin in whole steps, and a vehicle added "now" at a
 time off the grid of its step never enters (SUMO could not insert the
@@ -24,7 +30,7 @@ from pathlib import Path
 from odgpf_sumo.config import Config
 from odgpf_sumo.core.geometry import Boxes
 from odgpf_sumo.sim.scenario import Placement
-from odgpf_sumo.sumo.simulation import OBSTACLE_ID, Simulation
+from odgpf_sumo.sumo.simulation import OBSTACLE_ID, Nearby, Simulation
 from odgpf_sumo.sumo.traffic import Demand, file_demand, random_demand
 
 DEMAND_MARGIN_S = 30.0
@@ -36,6 +42,14 @@ CACHE_DIR = "cache"
 
 MS = 1000
 """SUMO's clock counts milliseconds."""
+
+START_CLEARANCE_M = 2.0
+"""A traffic vehicle whose outline is this close to the ego's at its start is removed then [m], so that
+the gaps measure the drive, not the placement."""
+
+NEARBY_MARGIN_M = 20.0
+"""The warm-up's subscription around the obstacle reaches this much beyond the ego's start and goal [m]:
+SUMO measures it between front bumpers."""
 
 
 def warmup_begin_s(begin_s: float, warmup_step_s: float) -> float:
@@ -51,7 +65,8 @@ def build_demand(net_file: Path, config: Config, cache_dir: Path) -> Demand:
     if tr.route_file:
         return file_demand(net_file, [Path(p.strip()) for p in tr.route_file.split(",") if p.strip()], tr.begin_s)
     begin = max(0.0, tr.begin_s)
-    end = begin + tr.warmup_s + config.scenario.max_time_s + DEMAND_MARGIN_S
+    longest = tr.warmup_max_s if tr.warmup_until_traffic else tr.warmup_s
+    end = begin + longest + config.scenario.max_time_s + DEMAND_MARGIN_S
     return random_demand(net_file, tr.vehicles, begin, end, cache_dir)
 
 
@@ -63,15 +78,62 @@ def start_zone(placement: Placement, config: Config) -> Boxes:
                     path.heading_rad, veh.length_m + tr.clear_ahead_m + tr.clear_behind_m, veh.width_m)
 
 
-def warm_up(sim: Simulation, args: list[str], placement: Placement, config: Config, end_s: float,
-            state_file: Path) -> None:
-    """Start SUMO with ``args``, park the obstacle, run until ``end_s`` and save SUMO's state to ``state_file``."""
+def start_box(placement: Placement, config: Config) -> Boxes:
+    """The ego's box at its start."""
+    path, veh = placement.path, config.vehicle
+    return Boxes.of(path.x0_m, path.y0_m, path.heading_rad, veh.length_m, veh.width_m)
+
+
+def clear_start(sim: Simulation, placement: Placement, config: Config) -> tuple[str, ...]:
+    """Remove the traffic vehicles whose box overlaps the ego's start zone, then those whose outline is within
+    START_CLEARANCE_M of its start box (each in sorted id order); their ids."""
+    removed = sim.remove_overlapping(start_zone(placement, config), (OBSTACLE_ID,))
+    return removed + sim.remove_near(start_box(placement, config), START_CLEARANCE_M, (OBSTACLE_ID, *removed))
+
+
+def nearby_radius_m(placement: Placement, config: Config) -> float:
+    """The warm-up's subscription radius around the obstacle: it holds the ego's stretch and lidar range
+    around its start [m]."""
+    path = placement.path
+    to_start = math.hypot(placement.obstacle_xy_m[0] - path.x0_m, placement.obstacle_xy_m[1] - path.y0_m)
+    return to_start + max(config.lidar.range_m, path.length_m) + NEARBY_MARGIN_M
+
+
+def traffic_near(placement: Placement, config: Config, vehicles: tuple[Nearby, ...]) -> bool:
+    """Whether a traffic vehicle (not the obstacle) is on the ego's stretch, its front on the ego's edge
+    between the rear of the ego's start box and the goal, or within lidar range of the ego's start
+    (SUMO's position, the front bumper)."""
+    path, start = placement.path, placement.ego_start_lane_pos_m
+    first, last = start - 0.5 * config.vehicle.length_m, start + path.length_m
+    range_m = config.lidar.range_m
+    return any(not v.vehicle_id.startswith(OBSTACLE_ID) and (
+        (v.edge_id == placement.edge_id and first <= v.lane_pos_m <= last)
+        or math.hypot(v.x_m - path.x0_m, v.y_m - path.y0_m) <= range_m) for v in vehicles)
+
+
+def warm_up(sim: Simulation, args: list[str], placement: Placement, config: Config, begin_s: float,
+            state_file: Path) -> float:
+    """Start SUMO with ``args`` (beginning at ``begin_s``), park the obstacle, run the warm-up and save SUMO's
+    state to ``state_file``; the warm-up's length [s].
+
+    Traffic runs ``warmup_s``; with ``warmup_until_traffic`` it then goes on one step at a time while no
+    traffic is near the ego (``traffic_near``), until ``warmup_max_s``. A warm-up whose traffic is near at
+    ``warmup_s`` saves the same state as one of a fixed ``warmup_s``.
+    """
     from odgpf_sumo.sim.episode import obstacle_spot
 
+    tr = config.traffic
     sim.reset(args)
     sim.add_parked(OBSTACLE_ID, obstacle_spot(placement), config.vehicle)
     sim.step()
     sim.check_inserted((OBSTACLE_ID,))
-    if sim.time_s < end_s:
-        sim.step(end_s)
+    if sim.time_s < begin_s + tr.warmup_s:
+        sim.step(begin_s + tr.warmup_s)
+    if tr.warmup_until_traffic:
+        radius, last_s = nearby_radius_m(placement, config), begin_s + tr.warmup_max_s
+        sim.subscribe_nearby(OBSTACLE_ID, radius)
+        while sim.time_s < last_s - 0.5 / MS and not traffic_near(placement, config, sim.nearby(OBSTACLE_ID)):
+            sim.step()
+        sim.unsubscribe_nearby(OBSTACLE_ID, radius)
     sim.save_state(state_file)
+    return round(sim.time_s - begin_s, 3)

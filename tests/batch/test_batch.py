@@ -46,6 +46,7 @@ def test_batch_writes_runs_comparison_and_config(reference_batch):
                                            "s2-linear", "s2-parabola"]
     assert {r["status"] for r in rows} == {"ok"} and {r["traffic"] for r in rows} == {"100"}
     assert all(50 < float(r["mean_vehicles"]) < 150 for r in rows)
+    assert {r["warmup_s"] for r in rows} == {"300.0"}  # traffic near the ego at 300 s: no longer warm-up
     comparison = _rows(reference_batch / "comparison.csv")
     assert [c["function"] for c in comparison] == ["linear", "parabola"]
     assert [c["runs"] for c in comparison] == ["3", "3"] and comparison[1]["min_gap_m_pairs_vs_linear"] == "3"

@@ -10,7 +10,9 @@ from odgpf_sumo.config import AttractiveKind, load_config
 from odgpf_sumo.sim.driver import SCENARIO_VEHICLES, RunSetup, run_from_state, run_functions, warm_up_seed
 from odgpf_sumo.sim.episode import obstacle_spot, place_ego, place_vehicles
 from odgpf_sumo.sim.scenario import place_scenario
-from odgpf_sumo.sim.traffic import build_demand, start_zone
+from odgpf_sumo.core.geometry import Boxes, min_outline_gap
+from odgpf_sumo.sim.traffic import START_CLEARANCE_M, build_demand, clear_start, start_box, start_zone
+from odgpf_sumo.sumo import frames
 from odgpf_sumo.sumo.launch import sumo_args
 from odgpf_sumo.sumo.network import read_road_network
 from odgpf_sumo.sumo.simulation import EGO_ID, OBSTACLE_ID, Simulation
@@ -109,6 +111,37 @@ def test_vehicles_in_the_start_zone_are_removed(setup, session, network_dir):
     assert set(conn.vehicle.getIDList()) == {"beside", OBSTACLE_ID}
     place_ego(session, placement, config)
     assert set(conn.vehicle.getIDList()) == {"beside", OBSTACLE_ID, EGO_ID}
+
+
+def test_vehicles_within_the_start_clearance_are_removed_too(setup, session, network_dir):
+    """Beside the ego at its start, in the next lane: 0.5 m from its outline goes, 3 m stays; the start zone's
+    vehicle and the near one both count."""
+    config, placement = setup.config, setup.placement
+    path, half_width = placement.path, 0.5 * config.vehicle.width_m
+    conn = session.reset(sumo_args(network_dir / "square_crossroad.net.xml", 0.05, 0)).raw
+    session.add_parked(OBSTACLE_ID, obstacle_spot(placement), config.vehicle)
+    conn.route.add("r", [placement.edge_id])
+    lanes = {"inside": placement.lane_index, "near": placement.lane_index - 1, "far": placement.lane_index - 2}
+    for vid, lane in lanes.items():
+        conn.vehicle.add(vid, "r", depart="now", departLane=str(lane), departSpeed="0",
+                         departPos=repr(placement.ego_start_lane_pos_m - (8.0 if vid == "inside" else 0.0)))
+        conn.vehicle.setLaneChangeMode(vid, 0)  # they stay where they are put
+        conn.vehicle.setSpeed(vid, 0.0)
+    conn.simulationStep()
+    for vid, gap in (("near", 0.5), ("far", 3.0)):  # right of the ego, side by side, `gap` between the outlines
+        x, y = path.point_at(0.0, -(half_width + gap + 0.5 * conn.vehicle.getWidth(vid)))
+        session.move(vid, x, y, path.heading_rad, conn.vehicle.getLength(vid))
+    conn.simulationStep()
+    ego = start_box(placement, config)
+    for vid, gap in (("near", 0.5), ("far", 3.0)):
+        x, y = conn.vehicle.getPosition(vid)
+        cx, cy, yaw = frames.sumo_to_pose(x, y, conn.vehicle.getAngle(vid), conn.vehicle.getLength(vid))
+        other = Boxes.of(float(cx), float(cy), float(yaw), conn.vehicle.getLength(vid), conn.vehicle.getWidth(vid))
+        assert min_outline_gap(float(ego.x_m[0]), float(ego.y_m[0]), float(ego.yaw_rad[0]), config.vehicle.length_m,
+                               config.vehicle.width_m, other) == pytest.approx(gap, abs=1e-6)
+    assert START_CLEARANCE_M == 2.0
+    assert clear_start(session, placement, config) == ("inside", "near")
+    assert set(conn.vehicle.getIDList()) == {"far", OBSTACLE_ID}
 
 
 def test_the_functions_of_a_seed_start_in_identical_traffic(setup, session):
