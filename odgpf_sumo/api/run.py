@@ -41,13 +41,27 @@ def scenario_header(command: str, prepared: Prepared, repeat: str) -> str:
             f"Repeat with: {repeat}")
 
 
-def run_prepared(prepared: Prepared, out: Path | None, header: str) -> Results:
-    """Run every function of ``prepared`` in its seed's conditions (nothing is written but the trips cache)."""
+def run_prepared(prepared: Prepared, out: Path | None, header: str, *, sumo: str = "libsumo", gui=None,
+                 fcd: bool = False) -> Results:
+    """Run every function of ``prepared`` in its seed's conditions (nothing is written but the trips cache,
+    and with ``fcd`` SUMO's fcd-<function>.xml.gz in ``out``). ``sumo``: ``libsumo``, ``traci`` (the
+    ``sumo`` binary over TraCI, same results) or ``gui`` (sumo-gui, shown as ``gui``, a GuiOptions, says)."""
+    from odgpf_sumo.api.watch import open_simulation
     from odgpf_sumo.sim.driver import run_functions
 
-    with _cache_folder(out) as cache:
-        setup = prepared.run_setup(cache)
-        runs = run_functions(setup, prepared.functions)
+    if fcd and out is None:
+        raise UserError("fcd needs out: the folder SUMO writes fcd-<function>.xml.gz into")
+    sim = open_simulation(sumo, gui)  # None for libsumo; a display is checked before anything is written
+    try:
+        with _cache_folder(out) as cache:
+            setup = prepared.run_setup(cache)
+            if fcd:
+                out.mkdir(parents=True, exist_ok=True)
+                setup = replace(setup, fcd_dir=out.resolve())
+            runs = run_functions(setup, prepared.functions, sim=sim)
+    finally:
+        if sim is not None:
+            sim.close()
     return Results(tuple(runs), prepared.config, prepared.functions, prepared.placement, prepared.network.net_file,
                    header, in_traffic=setup.demand is not None)
 
@@ -55,7 +69,8 @@ def run_prepared(prepared: Prepared, out: Path | None, header: str) -> Results:
 def run_scenario(network: str | Path, *, functions: Any = None, traffic: int | None = None,
                  traffic_file: str | Path | Iterable[str | Path] | None = None, seed: int | None = None,
                  config: Config | str | Path | None = None, out: str | Path | None = None,
-                 overrides: Overrides | None = None, figures: bool = True) -> Results:
+                 overrides: Overrides | None = None, figures: bool = True, sumo: str = "libsumo", gui=None,
+                 fcd: bool = False) -> Results:
     """Run the paper's scenario on ``network`` for each attractive function, in one seed's conditions.
 
     ``network``: a folder holding a .net.xml, a .net.xml(.gz) or .sumocfg file, or a bundled network's
@@ -64,6 +79,9 @@ def run_scenario(network: str | Path, *, functions: Any = None, traffic: int | N
     An argument left at None keeps the configuration's value: the network folder's scenario.toml,
     or ``config`` (a Config or a TOML file), with ``overrides`` ({section: {key: value}}) on top.
     With ``out``, the results are saved there as the command line saves them (``Results.save``).
+    ``sumo``: ``libsumo`` (default), ``traci`` (the ``sumo`` binary over TraCI: the same results) or
+    ``gui`` (sumo-gui over TraCI, needs a display; ``gui``: ``odgpf_sumo.sumo.gui.GuiOptions``).
+    ``fcd``: SUMO's --fcd-output of each function's run into ``out`` as fcd-<function>.xml.gz.
     Raises UserError (one line) for bad input, before anything is written.
     """
     prepared = prepare(network, functions=functions, traffic=traffic, traffic_file=traffic_file, seed=seed,
@@ -73,7 +91,7 @@ def run_scenario(network: str | Path, *, functions: Any = None, traffic: int | N
         check_out_dir(out_dir)
     header = scenario_header(f"odgpf_sumo.run_scenario({str(network)!r})", prepared,
                              f"odgpf-sumo {network} --config <this file>")
-    results = run_prepared(prepared, out_dir, header)
+    results = run_prepared(prepared, out_dir, header, sumo=sumo, gui=gui, fcd=fcd)
     if out_dir is not None:
         results.save(out_dir, figures=figures)
     return results

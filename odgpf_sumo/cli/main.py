@@ -18,6 +18,7 @@ from odgpf_sumo.api.inputs import (
     Prepared, apply_additional, apply_overrides, apply_traffic, base_config, choose_functions, place,
 )
 from odgpf_sumo.cli.parser import SCENARIO_FLAGS, build_parser, invocation, program_name
+from odgpf_sumo.cli.watch import animate_after, check_watch_options, run_options
 from odgpf_sumo.config import MAX_SEED, Config
 from odgpf_sumo.errors import ConfigError, UserError
 from odgpf_sumo.sumo.network import bundled_networks, resolve_network
@@ -100,6 +101,11 @@ def list_networks() -> int:
 def run(argv: Sequence[str] | None = None) -> int:
     """Parse, check, run, write. Raises UserError for bad input."""
     prog = program_name()
+    argv = sys.argv[1:] if argv is None else list(argv)
+    if argv[:1] == ["animate"]:  # the sub-command: odgpf-sumo animate RESULTS_DIR
+        from odgpf_sumo.cli.animate import run_animate
+
+        return run_animate(argv[1:], prog)
     args = build_parser(prog).parse_args(argv)
     if args.list_networks:
         return list_networks()
@@ -112,6 +118,7 @@ def run(argv: Sequence[str] | None = None) -> int:
     config, _ = effective_config(args, network)
     config, functions = choose_functions(config, args.functions, for_workers=args.batch is not None)
     check_batch_options(args, config)
+    check_watch_options(args)
     prepared = place(network, config, functions)
     placement = prepared.placement
     if placement.auto_chosen:
@@ -134,7 +141,7 @@ def _run_single(args: argparse.Namespace, prog: str, prepared: Prepared, out_dir
 
     cmd = invocation(prog)
     header = scenario_header(f"{prog} {args.network}", prepared, f"{cmd} {args.network} --config <this file>")
-    results = run_prepared(prepared, out_dir, header)
+    results = run_prepared(prepared, out_dir, header, **run_options(args))
     results.save(out_dir, figures=not args.no_figures)
     for r in results.runs:
         s = r.result.summary
@@ -146,6 +153,9 @@ def _run_single(args: argparse.Namespace, prog: str, prepared: Prepared, out_dir
     for line in results.warnings:
         print(f"warning: {line}", file=sys.stderr)
     print(f"results: {out_dir}")
+    animation = animate_after(args, out_dir)
+    if animation is not None:
+        print(f"animation: {animation}")
     return 0
 
 

@@ -152,4 +152,7 @@ def build_parser(prog: str | None = None) -> argparse.ArgumentParser:
     t.add_argument("--task-timeout", type=_positive_float, metavar="S",
                    help=f"end a warm-up or run that takes more than S seconds of wall time and record it as failed "
                         f"(default: {DEFAULT_TASK_TIMEOUT_S:g})")
+    from odgpf_sumo.cli.watch import add_watch_arguments
+
+    add_watch_arguments(p)
     return p

@@ -89,6 +89,9 @@ def run_episode(sim: Simulation, placement: Placement, kind: AttractiveKind, con
     gap_obstacle = gap_traffic = math.inf
     contact = None
     on_road = RoadCheck(0.0, False, False)
+    view = sim.view  # sumo-gui's view (sumo.gui.GuiView), None with libsumo and headless TraCI
+    if view is not None:
+        view.begin(perception.name)
     for k in range(max_steps):
         t = round(k * dt, 9)  # no 3.5500000000000003 in the CSV
         vehicle_count += sim.vehicle_count()
@@ -99,6 +102,9 @@ def run_episode(sim: Simulation, placement: Placement, kind: AttractiveKind, con
             _, initial_obstacles, initial_field = perception.detailed(state.x_m, state.y_m, state.yaw_rad, others,
                                                                       target)
             initial_boxes = others
+        if view is not None:
+            view.show(perception.lidar.origin(state.x_m, state.y_m, state.yaw_rad),
+                      state.yaw_rad + math.radians(chosen))
         roles = np.fromiter((ROLE_OBSTACLE if i.startswith(OBSTACLE_ID) else ROLE_TRAFFIC for i in ids),
                             dtype=np.int64, count=len(ids))
         near = encounters(state.x_m, state.y_m, state.yaw_rad, veh.length_m, veh.width_m, others, roles,
@@ -131,6 +137,8 @@ def run_episode(sim: Simulation, placement: Placement, kind: AttractiveKind, con
         state = step(state, command, veh, dt)
         sim.move(EGO_ID, state.x_m, state.y_m, state.yaw_rad, veh.length_m)
         sim.step()
+    if view is not None:
+        view.end()
     # the run ends at the goal line, but it reached the goal only near the path (within one lane width)
     reached = at_goal and abs(rec.column("path_offset_m")[-1]) <= placement.lane_width_m
     outcome = RunOutcome(reached, collided, sumo_collided, time_to_goal if reached else math.nan,

@@ -46,7 +46,6 @@ def sumo_args(
     additional_files: Sequence[Path] = (),
     begin_s: float = 0.0,
     state_file: Path | None = None,
-    lateral_resolution_m: float = 0.0,
 ) -> list[str]:
     """SUMO's options for one run, without the binary.
 
@@ -56,8 +55,6 @@ def sumo_args(
     dropped instead of ending the simulation, and a saved state carries the
     random number generators and values to 1e-6 (SUMO's default: 0.01), so
     that every run loaded from it is the same and starts where the warm-up ended.
-    A ``lateral_resolution_m`` above 0 switches on SUMO's sublane model
-    (``--lateral-resolution``); at 0 the option is left out (the lane-based model).
     """
     args = [
         "-n", str(net_file),
@@ -79,6 +76,9 @@ def sumo_args(
         args += ["-a", ",".join(str(p) for p in additional_files)]
     if state_file is not None:
         args += ["--load-state", str(state_file)]
-    if lateral_resolution_m > 0:
-        args += ["--lateral-resolution", repr(float(lateral_resolution_m))]
     return args
+
+
+def fcd_args(path: Path) -> list[str]:
+    """SUMO's floating car data of every vehicle at every step into ``path`` (gzipped if it ends in .gz)."""
+    return ["--fcd-output", str(path)]

@@ -20,7 +20,8 @@ from odgpf_sumo.config import VehicleConfig
 from odgpf_sumo.core.geometry import Boxes, boxes_overlap
 from odgpf_sumo.errors import ScenarioError
 from odgpf_sumo.sumo import frames
-from odgpf_sumo.sumo.launch import KEEP_ROUTE_ANY_POSITION, STOP_ON_LANE, sumo_binary
+from odgpf_sumo.sumo.connection import Backend, start
+from odgpf_sumo.sumo.launch import KEEP_ROUTE_ANY_POSITION, STOP_ON_LANE
 
 EGO_ID = "ego"
 OBSTACLE_ID = "obstacle"
@@ -56,30 +57,32 @@ class Surroundings(NamedTuple):
     """The ego's (x_m, y_m, yaw_rad) as SUMO sees it, or None."""
 
 
-class Nearby(NamedTuple):
-    """A vehicle near another one, as SUMO places it: its front bumper and where it is on the road."""
-
-    vehicle_id: str
-    x_m: float
-    y_m: float
-    edge_id: str
-    lane_pos_m: float
-
-
 class Simulation:
     """One libsumo simulation per process, started once and reloaded for every run.
 
     ``conn`` may be given (a stand-in in tests); otherwise the first ``reset``
-    starts libsumo.
+    starts SUMO through ``backend`` (``connection.Backend``: libsumo by default,
+    or the ``sumo`` / ``sumo-gui`` binary over TraCI) and every method uses the
+    connection it got. With the GUI backend, ``view`` is the ``gui.GuiView`` the
+    episode draws on (None otherwise) and ``gui`` (``gui.GuiOptions``) is added
+    to every start and load.
     """
 
-    def __init__(self, conn=None) -> None:
+    def __init__(self, conn=None, backend: Backend = Backend.LIBSUMO, gui=None) -> None:
         self._conn = conn
+        self.backend = Backend(backend)
+        self._gui = gui
+        if self.backend is Backend.GUI and gui is None:
+            from odgpf_sumo.sumo.gui import GuiOptions
+
+            self._gui = GuiOptions()
+        self.view = None
+        """The GUI's ``GuiView`` once sumo-gui runs, else None."""
 
     # --- lifecycle ---------------------------------------------------------------------------
     @property
     def raw(self):
-        """The underlying connection (the libsumo module), for tests and benchmarks that inspect SUMO."""
+        """The underlying connection (the libsumo module or a TraCI connection), for tests and benchmarks."""
         return self._conn
 
     @property
@@ -88,11 +91,14 @@ class Simulation:
 
     def reset(self, args: list[str]) -> "Simulation":
         """A fresh simulation with ``args``: start the first time, ``load`` afterwards."""
+        if self._gui is not None and self.backend is Backend.GUI:
+            args = [*args, *self._gui.args()]
         if self._conn is None:
-            import libsumo
+            self._conn = start(self.backend, args)
+            if self.backend is Backend.GUI:
+                from odgpf_sumo.sumo.gui import GuiView
 
-            libsumo.start([sumo_binary(), *args])
-            self._conn = libsumo
+                self.view = GuiView(self._conn, self._gui, EGO_ID)
         else:
             self._conn.load(args)
         return self
@@ -105,6 +111,7 @@ class Simulation:
         except Exception:  # noqa: BLE001 - closing a dead simulation is not an error
             print("warning: SUMO did not close cleanly", file=sys.stderr)
         self._conn = None
+        self.view = None
 
     def step(self, until_s: float | None = None) -> None:
         """One step, or steps until simulation time ``until_s`` [s]."""
@@ -249,26 +256,6 @@ class Simulation:
         boxes = Boxes(data[0, :n], data[1, :n], data[2, :n], data[3, :n], data[4, :n])
         ego_pose = (float(data[0, n]), float(data[1, n]), float(data[2, n])) if ego else None
         return Surroundings(boxes, tuple(ids), ego_pose)
-
-    # --- vehicles near a parked one (the warm-up's check) --------------------------------------
-    def subscribe_nearby(self, vehicle_id: str, radius_m: float) -> None:
-        """Subscribe to the position, edge and lane position of every vehicle within ``radius_m`` of
-        ``vehicle_id`` (SUMO measures between front bumpers); read with ``nearby`` after each step."""
-        tc = self._conn.constants
-        self._conn.vehicle.subscribeContext(vehicle_id, tc.CMD_GET_VEHICLE_VARIABLE, float(radius_m),
-                                            [tc.VAR_POSITION, tc.VAR_ROAD_ID, tc.VAR_LANEPOSITION])
-
-    def nearby(self, vehicle_id: str) -> tuple[Nearby, ...]:
-        """The vehicles of ``vehicle_id``'s ``subscribe_nearby`` subscription, itself left out, sorted by id."""
-        tc = self._conn.constants
-        found = self._conn.vehicle.getContextSubscriptionResults(vehicle_id)
-        return tuple(Nearby(i, *map(float, found[i][tc.VAR_POSITION]), found[i][tc.VAR_ROAD_ID],
-                            float(found[i][tc.VAR_LANEPOSITION])) for i in sorted(found) if i != vehicle_id)
-
-    def unsubscribe_nearby(self, vehicle_id: str, radius_m: float) -> None:
-        """End ``subscribe_nearby``'s subscription."""
-        self._conn.vehicle.unsubscribeContext(vehicle_id, self._conn.constants.CMD_GET_VEHICLE_VARIABLE,
-                                              float(radius_m))
 
     def in_collision(self, vehicle_id: str) -> bool:
         """Whether SUMO reported a collision involving ``vehicle_id`` in the last step."""

@@ -1,0 +1,103 @@
+"""Which SUMO a ``Simulation`` talks to: libsumo in this process, or a ``sumo`` / ``sumo-gui`` process over TraCI.
+
+libsumo and a TraCI connection have the same surface (``conn.vehicle``,
+``conn.simulation``, ``conn.simulationStep``, ``conn.load``, ``conn.close``), so
+``Simulation`` holds one connection object and never branches on which one it
+got. ``start`` returns that object. The TraCI connection carries the constants
+module as ``conn.constants``, as the libsumo module does.
+
+TraCI's own connection messages ("Retrying in 1 seconds") are not shown; SUMO's
+standard output goes nowhere and its error output is kept for the error message
+if the process ends before it accepts the connection.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import io
+import os
+import subprocess
+import tempfile
+from enum import Enum
+from typing import Sequence
+
+from odgpf_sumo.errors import UserError
+from odgpf_sumo.sumo.launch import sumo_binary
+
+CONNECT_RETRIES = 200
+CONNECT_WAIT_S = 0.05
+"""TraCI retries every 50 ms for up to 10 s while SUMO loads the network."""
+
+
+class Backend(str, Enum):
+    """How a run talks to SUMO."""
+
+    LIBSUMO = "libsumo"
+    """SUMO inside this process (the default, fastest)."""
+    TRACI = "traci"
+    """The headless ``sumo`` binary over TraCI (same results as libsumo)."""
+    GUI = "gui"
+    """``sumo-gui`` over TraCI: the run in a window."""
+
+    @property
+    def binary(self) -> str:
+        return "sumo-gui" if self is Backend.GUI else "sumo"
+
+
+class SumoStartError(UserError):
+    """SUMO (or sumo-gui) could not be started or connected to."""
+
+
+def has_display() -> bool:
+    """Whether a graphical display is configured (X11 or Wayland)."""
+    return bool(os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"))
+
+
+def check_backend(backend: Backend) -> None:
+    """Raise SumoStartError (one line) if ``backend`` cannot run here, before anything runs."""
+    if backend is Backend.GUI and not has_display():
+        raise SumoStartError("--gui needs a display: none is set (DISPLAY); run under xvfb-run or use --traci")
+
+
+def start(backend: Backend, args: Sequence[str]):
+    """Start SUMO with ``args`` and return the connection object (the libsumo module, or a TraCI connection)."""
+    if backend is Backend.LIBSUMO:
+        import libsumo
+
+        libsumo.start([sumo_binary(), *args])
+        return libsumo
+    check_backend(backend)
+    return _start_traci(sumo_binary(backend.binary), list(args))
+
+
+def _start_traci(binary: str, args: list[str]):
+    import traci
+    import traci.constants
+    from sumolib.miscutils import getFreeSocketPort
+
+    errors = tempfile.TemporaryFile(mode="w+b")
+    port = getFreeSocketPort()
+    try:
+        process = subprocess.Popen([binary, *args, "--remote-port", str(port)], stdout=subprocess.DEVNULL,
+                                   stderr=errors)
+    except OSError as exc:
+        errors.close()
+        raise SumoStartError(f"cannot start {binary}: {exc}") from None
+    try:
+        with contextlib.redirect_stdout(io.StringIO()):
+            conn = traci.connect(port, numRetries=CONNECT_RETRIES, proc=process, waitBetweenRetries=CONNECT_WAIT_S)
+    except Exception:  # noqa: BLE001 - traci raises TraCIException or FatalTraCIError
+        if process.poll() is None:
+            process.kill()
+        process.wait()
+        errors.seek(0)
+        lines = [ln.strip() for ln in errors.read().decode(errors="replace").splitlines() if ln.strip()]
+        errors.close()
+        reason = lines[-1] if lines else f"exit status {process.returncode}"
+        raise SumoStartError(f"{os.path.basename(binary)} did not start: {reason}") from None
+    errors.close()
+    conn.constants = traci.constants
+    return conn
+
+
+__all__ = ["Backend", "SumoStartError", "check_backend", "has_display", "start"]
