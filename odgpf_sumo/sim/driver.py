@@ -7,8 +7,9 @@ function's run starts from that state (``sim.traffic``).
 
 from __future__ import annotations
 
+import math
 import tempfile
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Sequence
 
@@ -16,7 +17,7 @@ from odgpf_sumo.config import AttractiveKind, Config
 from odgpf_sumo.core.functions import as_function
 from odgpf_sumo.sim.episode import EpisodeResult, place_ego, place_vehicles, run_episode
 from odgpf_sumo.sim.scenario import Placement
-from odgpf_sumo.sim.traffic import start_zone, warm_up, warmup_begin_s
+from odgpf_sumo.sim.traffic import clear_start, warm_up, warmup_begin_s
 from odgpf_sumo.sumo.launch import fcd_args, sumo_args
 from odgpf_sumo.sumo.simulation import OBSTACLE_ID, Simulation
 from odgpf_sumo.sumo.traffic import Demand
@@ -49,10 +50,13 @@ class RunSetup:
 
 
     def sumo_args(self, seed: int, step_length_s: float, state_file: Path | None = None) -> list[str]:
+        lateral = self.config.simulation.lateral_resolution_m
         if self.demand is None:
-            return sumo_args(self.net_file, step_length_s, seed, additional_files=self.additional_files)
+            return sumo_args(self.net_file, step_length_s, seed, additional_files=self.additional_files,
+                             lateral_resolution_m=lateral)
         return sumo_args(self.net_file, step_length_s, seed, route_files=self.demand.files_of_seed(seed),
-                         additional_files=self.additional_files, begin_s=self.begin_s, state_file=state_file)
+                         additional_files=self.additional_files, begin_s=self.begin_s, state_file=state_file,
+                         lateral_resolution_m=lateral)
 
     @property
     def begin_s(self) -> float:
@@ -61,6 +65,7 @@ class RunSetup:
 
     @property
     def warmup_end_s(self) -> float:
+        """The end of the warm-up's fixed part (``traffic.warmup_s``); waiting for traffic may add to it."""
         return self.begin_s + self.config.traffic.warmup_s
 
 
@@ -70,7 +75,10 @@ class FunctionRun:
 
     result: EpisodeResult
     removed_at_start: int = 0
-    """Traffic vehicles removed from the ego's start zone when it appeared [-]."""
+    """Traffic vehicles removed from the ego's start zone, or within START_CLEARANCE_M of its box, when it
+    appeared [-]."""
+    warmup_s: float = math.nan
+    """How long its seed's traffic warmed up [s] (NaN: no traffic, or not known here)."""
 
     @property
     def mean_vehicles(self) -> float:
@@ -82,16 +90,17 @@ class FunctionRun:
         return self.result.function
 
 
-def warm_up_seed(sim: Simulation, setup: RunSetup, seed: int, state_file: Path) -> None:
-    """``seed``'s traffic warm-up, saved to ``state_file``."""
-    warm_up(sim, setup.sumo_args(seed, setup.config.traffic.warmup_step_s), setup.placement, setup.config,
-            setup.warmup_end_s, state_file)
+def warm_up_seed(sim: Simulation, setup: RunSetup, seed: int, state_file: Path) -> float:
+    """``seed``'s traffic warm-up, saved to ``state_file``; how long it ran [s]."""
+    return warm_up(sim, setup.sumo_args(seed, setup.config.traffic.warmup_step_s), setup.placement, setup.config,
+                   setup.begin_s, state_file)
 
 
 def run_from_state(sim: Simulation, setup: RunSetup, seed: int, kind: AttractiveKind, state_file: Path) -> FunctionRun:
-    """One run of ``kind`` from the warm-up saved in ``state_file``."""
+    """One run of ``kind`` from the warm-up saved in ``state_file``: the traffic vehicles in the ego's start
+    zone, then those within START_CLEARANCE_M of its box, are removed before it appears."""
     sim.reset(setup.run_args(seed, as_function(kind).name, state_file))
-    removed = sim.remove_overlapping(start_zone(setup.placement, setup.config), (OBSTACLE_ID,))
+    removed = clear_start(sim, setup.placement, setup.config)
     state = place_ego(sim, setup.placement, setup.config)
     return FunctionRun(run_episode(sim, setup.placement, kind, setup.config, state), len(removed))
 
@@ -114,8 +123,8 @@ def run_functions(setup: RunSetup, kinds: Sequence[AttractiveKind], seed: int | 
             return [run_on_empty_road(sim, setup, seed, kind) for kind in kinds]
         with tempfile.TemporaryDirectory(prefix="odgpf-state-") as tmp:
             state_file = Path(tmp) / "warmup.xml"
-            warm_up_seed(sim, setup, seed, state_file)
-            return [run_from_state(sim, setup, seed, kind, state_file) for kind in kinds]
+            warmup_s = warm_up_seed(sim, setup, seed, state_file)
+            return [replace(run_from_state(sim, setup, seed, kind, state_file), warmup_s=warmup_s) for kind in kinds]
     finally:
         if own:
             sim.close()

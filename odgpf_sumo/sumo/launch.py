@@ -46,6 +46,7 @@ def sumo_args(
     additional_files: Sequence[Path] = (),
     begin_s: float = 0.0,
     state_file: Path | None = None,
+    lateral_resolution_m: float = 0.0,
 ) -> list[str]:
     """SUMO's options for one run, without the binary.
 
@@ -55,6 +56,8 @@ def sumo_args(
     dropped instead of ending the simulation, and a saved state carries the
     random number generators and values to 1e-6 (SUMO's default: 0.01), so
     that every run loaded from it is the same and starts where the warm-up ended.
+    A ``lateral_resolution_m`` above 0 switches on SUMO's sublane model
+    (``--lateral-resolution``); at 0 the option is left out (the lane-based model).
     """
     args = [
         "-n", str(net_file),
@@ -76,6 +79,8 @@ def sumo_args(
         args += ["-a", ",".join(str(p) for p in additional_files)]
     if state_file is not None:
         args += ["--load-state", str(state_file)]
+    if lateral_resolution_m > 0:
+        args += ["--lateral-resolution", repr(float(lateral_resolution_m))]
     return args
 
 

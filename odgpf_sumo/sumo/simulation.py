@@ -57,6 +57,16 @@ class Surroundings(NamedTuple):
     """The ego's (x_m, y_m, yaw_rad) as SUMO sees it, or None."""
 
 
+class Nearby(NamedTuple):
+    """A vehicle near another one, as SUMO places it: its front bumper and where it is on the road."""
+
+    vehicle_id: str
+    x_m: float
+    y_m: float
+    edge_id: str
+    lane_pos_m: float
+
+
 class Simulation:
     """One libsumo simulation per process, started once and reloaded for every run.
 
@@ -256,6 +266,26 @@ class Simulation:
         boxes = Boxes(data[0, :n], data[1, :n], data[2, :n], data[3, :n], data[4, :n])
         ego_pose = (float(data[0, n]), float(data[1, n]), float(data[2, n])) if ego else None
         return Surroundings(boxes, tuple(ids), ego_pose)
+
+    # --- vehicles near a parked one (the warm-up's check) --------------------------------------
+    def subscribe_nearby(self, vehicle_id: str, radius_m: float) -> None:
+        """Subscribe to the position, edge and lane position of every vehicle within ``radius_m`` of
+        ``vehicle_id`` (SUMO measures between front bumpers); read with ``nearby`` after each step."""
+        tc = self._conn.constants
+        self._conn.vehicle.subscribeContext(vehicle_id, tc.CMD_GET_VEHICLE_VARIABLE, float(radius_m),
+                                            [tc.VAR_POSITION, tc.VAR_ROAD_ID, tc.VAR_LANEPOSITION])
+
+    def nearby(self, vehicle_id: str) -> tuple[Nearby, ...]:
+        """The vehicles of ``vehicle_id``'s ``subscribe_nearby`` subscription, itself left out, sorted by id."""
+        tc = self._conn.constants
+        found = self._conn.vehicle.getContextSubscriptionResults(vehicle_id)
+        return tuple(Nearby(i, *map(float, found[i][tc.VAR_POSITION]), found[i][tc.VAR_ROAD_ID],
+                            float(found[i][tc.VAR_LANEPOSITION])) for i in sorted(found) if i != vehicle_id)
+
+    def unsubscribe_nearby(self, vehicle_id: str, radius_m: float) -> None:
+        """End ``subscribe_nearby``'s subscription."""
+        self._conn.vehicle.unsubscribeContext(vehicle_id, self._conn.constants.CMD_GET_VEHICLE_VARIABLE,
+                                              float(radius_m))
 
     def in_collision(self, vehicle_id: str) -> bool:
         """Whether SUMO reported a collision involving ``vehicle_id`` in the last step."""
