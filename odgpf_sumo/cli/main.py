@@ -17,7 +17,7 @@ from typing import Sequence
 from odgpf_sumo.api.inputs import (
     Prepared, apply_additional, apply_overrides, apply_traffic, base_config, choose_functions, place,
 )
-from odgpf_sumo.cli.parser import SCENARIO_FLAGS, build_parser, invocation, program_name
+from odgpf_sumo.cli.parser import SCENARIO_FLAGS, WARMUP_AUTO, build_parser, invocation, program_name
 from odgpf_sumo.cli.watch import animate_after, check_watch_options, run_options
 from odgpf_sumo.config import MAX_SEED, Config
 from odgpf_sumo.errors import ConfigError, UserError
@@ -38,8 +38,12 @@ def flag_overrides(args: argparse.Namespace) -> dict[str, dict[str, object]]:
         overrides["simulation"] = {"seed": args.seed}
     if args.minimum_rule is not None:
         overrides["field"] = {"minimum_rule": args.minimum_rule}
-    if args.warmup is not None:
-        overrides["traffic"] = {"warmup_s": args.warmup}
+    if args.warmup == WARMUP_AUTO:
+        overrides["traffic"] = {"warmup_until_traffic": True}
+    elif args.warmup is not None:  # a fixed warm-up of that many seconds
+        overrides["traffic"] = {"warmup_s": args.warmup, "warmup_until_traffic": False}
+    if args.lateral_resolution is not None:
+        overrides.setdefault("simulation", {})["lateral_resolution_m"] = args.lateral_resolution
     return overrides
 
 
@@ -146,7 +150,8 @@ def _run_single(args: argparse.Namespace, prog: str, prepared: Prepared, out_dir
     for r in results.runs:
         s = r.result.summary
         traffic = "" if not results.in_traffic else (f"  traffic {r.mean_vehicles:.1f} vehicles, "
-                                                     f"{r.removed_at_start} removed at the start")
+                                                     f"{r.removed_at_start} removed at the start, "
+                                                     f"warm-up {r.warmup_s:g} s")
         print(f"{r.function:>12}: reached_goal={s['reached_goal']} collided={s['collided']} "
               f"min_gap={s['min_gap_m']:.2f} m  peak |a_c|={s['max_abs_lat_acc_mps2']:.2f} m/s^2  "
               f"initial minimum {s['initial_min_angle_deg']:+.2f} deg{traffic}")

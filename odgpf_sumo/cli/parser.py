@@ -76,6 +76,20 @@ def _positive_float(text: str) -> float:
     return value
 
 
+WARMUP_AUTO = "auto"
+"""--warmup auto: wait for traffic near the ego (traffic.warmup_until_traffic)."""
+
+
+def _warmup(text: str) -> str | float:
+    """--warmup: 'auto', or a fixed warm-up of S seconds."""
+    if text.strip().lower() == WARMUP_AUTO:
+        return WARMUP_AUTO
+    try:
+        return _non_negative_float(text)
+    except argparse.ArgumentTypeError:
+        raise argparse.ArgumentTypeError(f"must be auto or a non-negative number of seconds: {text}") from None
+
+
 def _examples(prog: str) -> str:
     cmd = invocation(prog)
     return (
@@ -139,9 +153,14 @@ def build_parser(prog: str | None = None) -> argparse.ArgumentParser:
                         "(default: the configuration's, none built in)")
     t.add_argument("--traffic-file", metavar="ROUTES[,ROUTES]",
                    help="a given SUMO demand (routes or trips) instead (default: a .sumocfg's route files, if any)")
-    t.add_argument("--warmup", type=_non_negative_float, metavar="S",
-                   help="traffic runs S seconds around the parked obstacle before the ego starts "
-                        + conf(d.traffic.warmup_s))
+    t.add_argument("--warmup", type=_warmup, metavar="auto|S",
+                   help=f"auto: traffic runs at least traffic.warmup_s ({d.traffic.warmup_s:g} s built in) around the "
+                        f"parked obstacle, then until a traffic vehicle is on the ego's stretch or within lidar range "
+                        f"of its start, at most traffic.warmup_max_s ({d.traffic.warmup_max_s:g} s); S: exactly S "
+                        f"seconds (default: the configuration's, auto built in)")
+    t.add_argument("--lateral-resolution", type=_non_negative_float, metavar="M",
+                   help="SUMO's sublane model, lanes cut into stripes M m wide, so that traffic sees the ego's "
+                        "lateral position; 0: off, the lane-based model " + conf(d.simulation.lateral_resolution_m))
     t.add_argument("--batch", type=_positive_int, metavar="K", help="run K traffic seeds, --seed S to S+K-1, "
                    "each with every function (writes runs.csv and comparison.csv; default: one run)")
     t.add_argument("--workers", type=_positive_int, metavar="W",
