@@ -17,6 +17,7 @@ from pathlib import Path
 from typing import Any
 
 from odgpf_sumo.errors import ConfigError
+from odgpf_sumo.obstacles import ObstacleConfig, check_scenario_obstacles, merge_obstacles, obstacles_after_scenario
 from odgpf_sumo.tomlio import dict_to_toml, enum_member, section_from_dict
 
 
@@ -213,10 +214,10 @@ class ScenarioConfig:
     """SUMO lane id that holds the obstacle; '' picks one automatically."""
     ego_start_m: float = -1.0
     """Ego centre's position along the lane [m]; negative picks one automatically."""
-    obstacle_distance_m: float = 20.0
-    """Obstacle centre ahead of the ego centre [m]."""
-    obstacle_offset_m: float = 0.5
-    """Obstacle centre left of the ego's path [m] (negative: right)."""
+    obstacles: tuple[ObstacleConfig, ...] = ()
+    """The obstacles; none given: the paper's parked car. The shorthand below gives one parked obstacle."""
+    obstacle_distance_m: float | None = None  # its centre ahead of the ego centre [m]
+    obstacle_offset_m: float | None = None  # its centre left of the ego's path [m]
     goal_distance_m: float = 70.0
     """Goal straight ahead of the ego's start [m]."""
     speed_mps: float = 5.0
@@ -235,14 +236,11 @@ class ScenarioConfig:
         if not isinstance(self.require_fit, bool):
             raise ConfigError("scenario.require_fit must be true or false")
         _finite("scenario.ego_start_m", self.ego_start_m)
-        _positive("scenario.obstacle_distance_m", self.obstacle_distance_m)
-        _finite("scenario.obstacle_offset_m", self.obstacle_offset_m)
         _positive("scenario.goal_distance_m", self.goal_distance_m)
         _positive("scenario.speed_mps", self.speed_mps)
         _non_negative("scenario.goal_tolerance_m", self.goal_tolerance_m)
         _positive("scenario.max_time_s", self.max_time_s)
-        if self.goal_distance_m <= self.obstacle_distance_m:
-            raise ConfigError("scenario.goal_distance_m must be beyond scenario.obstacle_distance_m")
+        check_scenario_obstacles(self)  # sets obstacles, clears the shorthand
 
 
 MAX_SEED = 2**31 - 1
@@ -357,13 +355,14 @@ class Config:
 def config_from_dict(data: dict[str, Any], base: Config | None = None) -> Config:
     """Build a Config from nested dicts, on top of ``base`` (defaults when None)."""
     base = base or Config()
+    data = merge_obstacles(data, base.scenario.obstacles)
     sections = {f.name: f for f in fields(Config)}
     unknown = sorted(set(data) - set(sections))
     if unknown:
         raise ConfigError(f"unknown section [{unknown[0]}] (known: {', '.join(sorted(sections))})")
     updates = {}
     for name, value in data.items():
-        current = dataclasses.asdict(getattr(base, name))
+        current = {f.name: getattr(getattr(base, name), f.name) for f in fields(getattr(base, name))}
         if not isinstance(value, dict):
             raise ConfigError(f"[{name}] must be a table")
         current.update(value)
@@ -387,12 +386,13 @@ def load_config(path: Path, base: Config | None = None) -> Config:
 
 
 def config_to_dict(config: Config) -> dict[str, dict[str, Any]]:
-    """The configuration as nested plain dicts; an enum field as its value (as in TOML)."""
-    return {f.name: dataclasses.asdict(getattr(config, f.name), dict_factory=_plain_dict) for f in fields(Config)}
+    """The configuration as nested plain dicts; an enum field as its value (as in TOML), an absent one left out."""
+    return obstacles_after_scenario({f.name: dataclasses.asdict(getattr(config, f.name), dict_factory=_plain_dict)
+                                     for f in fields(Config)})
 
 
 def _plain_dict(items: list[tuple[str, Any]]) -> dict[str, Any]:
-    return {k: v.value if isinstance(v, enum.Enum) else v for k, v in items}
+    return {k: v.value if isinstance(v, enum.Enum) else v for k, v in items if v is not None}
 
 
 def config_to_toml(config: Config, header: str = "") -> str:

@@ -8,8 +8,9 @@ writes one level of tables of scalars back. The project's schema is in config.py
 from __future__ import annotations
 
 import enum
-from dataclasses import fields
-from typing import Any, get_args, get_origin, get_type_hints
+from dataclasses import fields, is_dataclass
+from types import UnionType
+from typing import Any, Union, get_args, get_origin, get_type_hints
 
 from odgpf_sumo.errors import ConfigError
 
@@ -45,11 +46,29 @@ def _coerce(name: str, annotation: Any, value: Any) -> Any:
         if not isinstance(value, bool):
             raise ConfigError(f"{name} must be true or false, got {value!r}")
         return value
+    if get_origin(annotation) in (Union, UnionType) and type(None) in get_args(annotation):  # optional: absent
+        inner = [a for a in get_args(annotation) if a is not type(None)]
+        return None if value is None else _coerce(name, inner[0], value)
+    args = get_args(annotation)
+    if get_origin(annotation) is tuple and len(args) == 2 and args[1] is Ellipsis and is_dataclass(args[0]):
+        if not isinstance(value, (list, tuple)):  # a TOML array of tables
+            raise ConfigError(f"{name} must be a list of tables, got {value!r}")
+        return tuple(v if isinstance(v, args[0]) else _table_item(f"{name}[{i}]", args[0], v)
+                     for i, v in enumerate(value))
     if get_origin(annotation) is tuple and get_args(annotation) == (str, ...):  # a TOML list of strings
         if not isinstance(value, (list, tuple)) or not all(isinstance(v, str) for v in value):
             raise ConfigError(f"{name} must be a list of strings, got {value!r}")
         return tuple(value)
     raise ConfigError(f"{name}: unsupported type")  # pragma: no cover - schema bug
+
+
+def _table_item(name: str, cls: type, value: Any) -> Any:
+    """One table of an array of tables, its errors prefixed with where it is."""
+    try:
+        return section_from_dict(cls, value, name)
+    except ConfigError as exc:
+        text = str(exc)
+        raise ConfigError(text if name in text else f"{name}: {text}") from None
 
 
 def section_from_dict(cls: type, data: dict[str, Any], prefix: str) -> Any:
@@ -82,11 +101,12 @@ def _toml_value(value: Any) -> str:
 
 
 def dict_to_toml(data: dict[str, dict[str, Any]], header: str = "") -> str:
-    """Write one level of tables of scalars (and lists of them) as TOML text."""
+    """Write one level of tables of scalars (and lists of them) as TOML text; a list of tables as ``[[name]]``."""
     lines = [f"# {line}" for line in header.splitlines()]
     for section, values in data.items():
-        if lines:
-            lines.append("")
-        lines.append(f"[{section}]")
-        lines.extend(f"{key} = {_toml_value(value)}" for key, value in values.items())
+        for table in values if isinstance(values, list) else [values]:  # a list: an array of tables
+            if lines:
+                lines.append("")
+            lines.append(f"[[{section}]]" if isinstance(values, list) else f"[{section}]")
+            lines.extend(f"{key} = {_toml_value(value)}" for key, value in table.items())
     return "\n".join(lines) + "\n"

@@ -46,8 +46,7 @@ def test_enum_fields_take_members_or_their_values():
 
 def test_committed_scenario_loads(network_dir: Path):
     cfg = load_config(network_dir / "scenario.toml")
-    assert cfg.scenario.obstacle_distance_m == 20.0
-    assert cfg.scenario.obstacle_offset_m == 0.5
+    assert [(ob.distance_m, ob.offset_m, ob.speed_mps) for ob in cfg.scenario.obstacles] == [(20.0, 0.5, 0.0)]
     assert cfg.scenario.goal_distance_m == 70.0
 
 

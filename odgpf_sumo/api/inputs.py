@@ -40,20 +40,26 @@ class Prepared:
                         tuple(Path(p) for p in self.config.simulation.additional_files))
 
 
-def base_config(network: NetworkInput, config: Config | str | Path | None) -> tuple[Config, Path]:
+def base_config(network: NetworkInput, config: Config | str | Path | None,
+                scenario: str | None = None) -> tuple[Config, Path]:
     """(the configuration, the folder its relative file names are relative to).
 
-    ``config``: None for the network folder's scenario.toml (or the defaults), a ``Config``, or a TOML file."""
+    ``config``: None for the network folder's scenario.toml (or the defaults), a ``Config``, or a TOML file.
+    ``scenario``: a catalogue scenario's name (sim.catalogue), read on top of scenario.toml, under ``config``."""
+    from odgpf_sumo.sim.catalogue import scenario_file
+
+    named = scenario_file(scenario) if scenario is not None else None
     if config is None:
         folder = network.folder
         if folder is not None and (folder / SCENARIO_FILE).is_file():
-            return load_config(folder / SCENARIO_FILE), folder
-        return Config(), folder or network.net_file.parent
+            base = load_config(folder / SCENARIO_FILE)
+            return (load_config(named, base) if named else base), folder
+        return (load_config(named) if named else Config()), folder or network.net_file.parent
     if isinstance(config, Config):
         return config, Path.cwd()
     if not isinstance(config, (str, Path)):
         raise ConfigError(f"config must be a Config or the path of a TOML file, got {type(config).__name__}")
-    return load_config(Path(config)), Path(config).parent
+    return load_config(Path(config), load_config(named) if named else None), Path(config).parent
 
 
 def apply_overrides(config: Config, overrides: Mapping[str, Mapping[str, Any]] | None) -> Config:
@@ -136,7 +142,8 @@ def choose_functions(config: Config, functions: Any = None, *,
     return replace(config, run=RunConfig(tuple(f.entry for f in chosen))), chosen
 
 
-def place(network: NetworkInput, config: Config, functions: tuple[AttractiveFunction, ...]) -> Prepared:
+def place(network: NetworkInput, config: Config, functions: tuple[AttractiveFunction, ...], *,
+          fallback: bool = False) -> Prepared:
     """Read the network, let SUMO load it once, place the scenario where ``functions``' manoeuvre fits
     (preferring the demand's edges); the configuration records the lane and start that were used."""
     from odgpf_sumo.sim.scenario import place_for
@@ -145,7 +152,8 @@ def place(network: NetworkInput, config: Config, functions: tuple[AttractiveFunc
     road = read_road_network(network.net_file)
     check_sumo_loads(network.net_file, tuple(Path(p) for p in config.simulation.additional_files))
     demand = [Path(p) for p in config.traffic.route_file.split(",") if p.strip()]
-    placement = place_for(road, config, functions, list(dict.fromkeys([*demand, *network.route_files])))
+    placement = place_for(road, config, functions, list(dict.fromkeys([*demand, *network.route_files])),
+                          fallback=fallback)
     config = replace(config, scenario=replace(config.scenario, lane=placement.lane_id,
                                               ego_start_m=placement.ego_start_lane_pos_m))
     return Prepared(network, config, functions, placement)

@@ -49,7 +49,7 @@ def flag_overrides(args: argparse.Namespace) -> dict[str, dict[str, object]]:
 
 def effective_config(args: argparse.Namespace, network) -> tuple[Config, Path]:
     """Defaults <- the folder's scenario.toml (or --config) <- the flags, checked; (config, its folder)."""
-    config, config_dir = base_config(network, args.config)
+    config, config_dir = base_config(network, args.config, scenario=args.scenario)
     try:
         config = apply_overrides(config, flag_overrides(args))
     except ConfigError as exc:
@@ -113,6 +113,12 @@ def run(argv: Sequence[str] | None = None) -> int:
     args = build_parser(prog).parse_args(argv)
     if args.list_networks:
         return list_networks()
+    if args.list_scenarios:
+        from odgpf_sumo.sim.catalogue import describe, scenario_names
+
+        for name in scenario_names():
+            print(f"{name:<12} {describe(name)}")
+        return 0
     if args.network is None:
         raise UserError("give a network: a folder, a .net.xml or .sumocfg file, or a bundled network's name "
                         "(--list-networks names them)")
@@ -123,7 +129,7 @@ def run(argv: Sequence[str] | None = None) -> int:
     config, functions = choose_functions(config, args.functions, for_workers=args.batch is not None)
     check_batch_options(args, config)
     check_watch_options(args)
-    prepared = place(network, config, functions)
+    prepared = place(network, config, functions, fallback=args.scenario is not None)
     placement = prepared.placement
     if placement.auto_chosen:
         print(f"no lane given: the scenario goes on the best straight stretch, {placement.describe()}")

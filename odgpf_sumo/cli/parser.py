@@ -126,14 +126,22 @@ def build_parser(prog: str | None = None) -> argparse.ArgumentParser:
                    help="comma list of " + ", ".join(BUILTIN_FUNCTIONS) + ", all, or your own as module:attr "
                         "(default: the configuration's [run] functions, all built in)")
     p.add_argument("--obstacle-distance", type=float, metavar="M",
-                   help="obstacle centre ahead of the ego [m] " + conf(d.scenario.obstacle_distance_m))
+                   help="one parked obstacle, its centre ahead of the ego [m]; replaces the configuration's "
+                        "obstacles " + conf(d.scenario.obstacles[0].distance_m))
     p.add_argument("--obstacle-offset", type=float, metavar="M",
-                   help="obstacle left of the ego's path [m], signed " + conf(d.scenario.obstacle_offset_m))
+                   help="one parked obstacle, its centre left of the ego's path [m], signed "
+                        + conf(d.scenario.obstacles[0].offset_m))
     p.add_argument("--goal-distance", type=float, metavar="M",
                    help="goal straight ahead of the start [m] " + conf(d.scenario.goal_distance_m))
     p.add_argument("--speed", type=float, metavar="MPS", help="ego speed [m/s] " + conf(d.scenario.speed_mps))
     p.add_argument("--seed", type=_non_negative_int, metavar="N",
                    help="SUMO and traffic seed " + conf(d.simulation.seed))
+    p.add_argument("--scenario", metavar="NAME",
+                   help="a catalogue scenario (--list-scenarios) on top of the network folder's scenario.toml; "
+                        "--config and the obstacle flags go on top of it (default: none)")
+    p.add_argument("--list-scenarios", action="store_true", help="name the catalogue's scenarios and exit")
+    p.add_argument("--keep-trajectories", action="store_true",
+                   help="a batch keeps every run's trajectories.csv (default: only a single run writes it)")
     p.add_argument("--minimum-rule", choices=[r.value for r in MinimumRule],
                    help="how the field's minimum is picked " + conf(d.field.minimum_rule.value))
     p.add_argument("--require-fit", action="store_true", default=None,

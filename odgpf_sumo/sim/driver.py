@@ -16,6 +16,7 @@ from typing import Sequence
 from odgpf_sumo.config import AttractiveKind, Config
 from odgpf_sumo.core.functions import as_function
 from odgpf_sumo.sim.episode import EpisodeResult, place_ego, place_vehicles, run_episode
+from odgpf_sumo.sim.obstacles import start_moving
 from odgpf_sumo.sim.scenario import Placement
 from odgpf_sumo.sim.traffic import clear_start, warm_up, warmup_begin_s
 from odgpf_sumo.sumo.launch import fcd_args, sumo_args
@@ -47,7 +48,6 @@ class RunSetup:
         if self.fcd_dir is not None:
             args += fcd_args(Path(self.fcd_dir) / f"fcd-{function}.xml.gz")
         return args
-
 
     def sumo_args(self, seed: int, step_length_s: float, state_file: Path | None = None) -> list[str]:
         lateral = self.config.simulation.lateral_resolution_m
@@ -101,6 +101,7 @@ def run_from_state(sim: Simulation, setup: RunSetup, seed: int, kind: Attractive
     zone, then those within START_CLEARANCE_M of its box, are removed before it appears."""
     sim.reset(setup.run_args(seed, as_function(kind).name, state_file))
     removed = clear_start(sim, setup.placement, setup.config)
+    start_moving(sim, setup.placement.obstacles, setup.config.vehicle)
     state = place_ego(sim, setup.placement, setup.config)
     return FunctionRun(run_episode(sim, setup.placement, kind, setup.config, state), len(removed))
 

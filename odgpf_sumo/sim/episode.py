@@ -14,7 +14,9 @@ from odgpf_sumo.core.geometry import Boxes
 from odgpf_sumo.core.lidar import Obstacles
 from odgpf_sumo.core.encounters import ROLE_OBSTACLE, ROLE_TRAFFIC, Role, contact_side, encounters
 from odgpf_sumo.core.road_area import RoadCheck
-from odgpf_sumo.sim.metrics import Contact, Recorder, RunOutcome, summarize
+from odgpf_sumo.sim.metrics import TIMESERIES_COLUMNS, Contact, Recorder, RunOutcome, summarize
+from odgpf_sumo.sim.obstacles import CutIns, add_obstacles, set_laterals
+from odgpf_sumo.sim.trajectories import TrajectoryLog, Trajectories
 from odgpf_sumo.core.perception import Perception
 from odgpf_sumo.core.potential import Field
 from odgpf_sumo.sim.scenario import Placement
@@ -39,6 +41,8 @@ class EpisodeResult:
     """Every other vehicle's box at t = 0."""
     mean_vehicles_in_network: float = math.nan
     """Vehicles in SUMO's network, ego and obstacle included, averaged over the run's steps [-]."""
+    trajectories: Trajectories | None = None
+    """Every vehicle's trajectory (trajectories.csv), or None when not asked for."""
 
 
 def obstacle_spot(placement: Placement) -> LaneSpot:
@@ -46,8 +50,11 @@ def obstacle_spot(placement: Placement) -> LaneSpot:
 
 
 def place_vehicles(sim: Simulation, placement: Placement, config: Config) -> BicycleState:
-    """Add the obstacle and the ego, put the ego on its start pose; return that pose."""
-    sim.add_parked(OBSTACLE_ID, obstacle_spot(placement), config.vehicle)
+    """Add the obstacles and the ego, put the ego on its start pose; return that pose."""
+    if placement.obstacles:
+        add_obstacles(sim, placement.obstacles, config.vehicle)
+    else:
+        sim.add_parked(OBSTACLE_ID, obstacle_spot(placement), config.vehicle)
     return place_ego(sim, placement, config)
 
 
@@ -64,7 +71,8 @@ def place_ego(sim: Simulation, placement: Placement, config: Config) -> BicycleS
                                               placement.ego_start_lane_pos_m), veh)
     sim.move(EGO_ID, state.x_m, state.y_m, state.yaw_rad, veh.length_m)
     sim.step()
-    sim.check_inserted((OBSTACLE_ID, EGO_ID))
+    sim.check_inserted((*placement.obstacle_ids, EGO_ID))
+    set_laterals(sim, placement.obstacles, placement.obstacle_ids)
     sim.subscribe_surroundings(EGO_ID, config.lidar.range_m + CONTEXT_MARGIN_M)
     sim.move(EGO_ID, state.x_m, state.y_m, state.yaw_rad, veh.length_m)
     sim.step()
@@ -72,10 +80,11 @@ def place_ego(sim: Simulation, placement: Placement, config: Config) -> BicycleS
 
 
 def run_episode(sim: Simulation, placement: Placement, kind: AttractiveKind, config: Config,
-                state: BicycleState) -> EpisodeResult:
+                state: BicycleState, trajectories: bool = True) -> EpisodeResult:
     """Drive the ego from ``state`` until it reaches the goal, collides or runs out of time.
 
     ``sim`` holds a simulation in which ``place_vehicles`` (or ``place_ego``) has just run.
+    ``trajectories``: also build every vehicle's trajectory (sim.trajectories).
     """
     veh, scen, dt = config.vehicle, config.scenario, config.simulation.step_length_s
     perception = Perception.of(kind, config)
@@ -89,6 +98,8 @@ def run_episode(sim: Simulation, placement: Placement, kind: AttractiveKind, con
     gap_obstacle = gap_traffic = math.inf
     contact = None
     on_road = RoadCheck(0.0, False, False)
+    log, cut_ins = TrajectoryLog(placement), CutIns(placement.obstacles)
+    moving = log.moving_ids
     view = sim.view  # sumo-gui's view (sumo.gui.GuiView), None with libsumo and headless TraCI
     if view is not None:
         view.begin(perception.name)
@@ -96,6 +107,7 @@ def run_episode(sim: Simulation, placement: Placement, kind: AttractiveKind, con
         t = round(k * dt, 9)  # no 3.5500000000000003 in the CSV
         vehicle_count += sim.vehicle_count()
         others, ids, ego_pose = sim.surroundings(EGO_ID)
+        log.add(others, ids, sim.poses(moving) if moving else None)
         target = target_bearing_deg(state, path, config.controller.lookahead_m)
         min_gap, n_obstacles, chosen = perception.step(state.x_m, state.y_m, state.yaw_rad, others, target)
         if k == 0:
@@ -135,6 +147,8 @@ def run_episode(sim: Simulation, placement: Placement, kind: AttractiveKind, con
             break
         command = command_for(chosen, state, scen.speed_mps, config.controller, veh)
         state = step(state, command, veh, dt)
+        if cut_ins:
+            cut_ins.step(sim, round((k + 1) * dt, 9))
         sim.move(EGO_ID, state.x_m, state.y_m, state.yaw_rad, veh.length_m)
         sim.step()
     if view is not None:
@@ -144,8 +158,10 @@ def run_episode(sim: Simulation, placement: Placement, kind: AttractiveKind, con
     outcome = RunOutcome(reached, collided, sumo_collided, time_to_goal if reached else math.nan,
                          initial_field.global_min_deg, dt, gap_obstacle, gap_traffic, in_range_steps, contact)
     summary = summarize(perception.name, rec, outcome, veh.max_lat_acc_mps2)
-    return EpisodeResult(perception.name, summary, rec.array().copy(), initial_field, initial_obstacles, initial_boxes,
-                         vehicle_count / len(rec))
+    series = rec.array().copy()
+    paths = log.build(series, TIMESERIES_COLUMNS, path, veh, config.lidar) if trajectories else None
+    return EpisodeResult(perception.name, summary, series, initial_field, initial_obstacles, initial_boxes,
+                         vehicle_count / len(rec), paths)
 
 
 def _contact(state: BicycleState, veh, others: Boxes, ids, roles, nearest: int) -> Contact | None:

@@ -1,12 +1,13 @@
 """How wide the manoeuvre is: a dry run of the selected functions in the pure core, without SUMO.
 
 The scenario is laid out on an empty plane: the ego's straight path from the
-origin along +x, the obstacle (the ego's body size) ``obstacle_distance_m`` ahead
-and ``obstacle_offset_m`` to the left. Each function drives it with the same
+origin along +x, every obstacle ``distance_m`` ahead and ``offset_m`` to the left
+(an oncoming one ONCOMING_LANE_M further left, a cut-in one starting a lane over), the
+moving ones moving at their speed. Each function drives it with the same
 perception, controller and bicycle model as a run in SUMO (which moves nothing
 else here, so the ego's path is the same as on an empty road). The outline's
-farthest reach to either side, measured from the obstacle's lane centre, is what
-the placement needs of room on the carriageway.
+farthest reach to either side, measured from the reference obstacle's lane centre
+(the first of the ego's direction), is what the placement needs of room on the carriageway.
 """
 
 from __future__ import annotations
@@ -23,6 +24,10 @@ from odgpf_sumo.core.controller import command_for, target_bearing_deg
 from odgpf_sumo.core.geometry import Boxes, box_corners
 from odgpf_sumo.core.path import StraightPath
 from odgpf_sumo.core.perception import Perception
+from odgpf_sumo.obstacles import Direction, Side
+
+ONCOMING_LANE_M = 3.5
+"""The dry run puts an oncoming lane's centre, and a cut-in's start lane, this far beside the path's [m]."""
 
 MARGIN_M = 0.1
 """Added to the dry run's reach on each side: the placement's room is measured to ROOM_STEP_M [m]."""
@@ -46,11 +51,29 @@ def dry_run_reach(function, config: Config) -> tuple[float, float]:
     """(left, right) reach of the ego's outline from the obstacle's lane centre [m] for one function."""
     scen, veh, dt = config.scenario, config.vehicle, config.simulation.step_length_s
     path = StraightPath(0.0, 0.0, 0.0, scen.goal_distance_m)
-    obstacle = Boxes.of(scen.obstacle_distance_m, scen.obstacle_offset_m, 0.0, veh.length_m, veh.width_m)
+    obs = scen.obstacles
+    ref = next((ob.offset_m for ob in obs if ob.direction is Direction.SAME), 0.0)
+    sizes = np.array([ob.size(veh) for ob in obs], dtype=float)
+    x0 = np.array([ob.distance_m for ob in obs], dtype=float)
+    y1 = np.array([ob.offset_m + (ONCOMING_LANE_M if ob.direction is Direction.ONCOMING else 0.0) for ob in obs])
+    v = np.array([ob.speed_mps * (-1.0 if ob.direction is Direction.ONCOMING else 1.0) for ob in obs])
+    yaw = np.where(v < 0, math.pi, 0.0)
+    cut = [(i, ob) for i, ob in enumerate(obs) if ob.cut_in_at_s is not None]
+    side = {i: (1.0 if ob.cut_in_from is Side.LEFT else -1.0) * ONCOMING_LANE_M for i, ob in cut}
+    moving = bool(np.any(v != 0.0)) or bool(cut)
+    if len(obs) == 1 and not moving:  # the paper's case, as it always was
+        obstacle = Boxes.of(x0[0], y1[0], 0.0, sizes[0, 0], sizes[0, 1])
     perception = Perception.of(function, config)
     state = BicycleState(0.0, 0.0, 0.0, scen.speed_mps)
     low = high = 0.0
-    for _ in range(int(math.ceil(scen.max_time_s / dt)) + 1):
+    for k in range(int(math.ceil(scen.max_time_s / dt)) + 1):
+        if len(obs) > 1 or moving:
+            t = k * dt
+            y = y1.copy()
+            for i, ob in cut:
+                f = min(1.0, max(0.0, (t - ob.cut_in_at_s) / ob.cut_in_duration_s))
+                y[i] += side[i] * (1.0 - 0.5 * (1.0 - math.cos(math.pi * f)))
+            obstacle = Boxes(x0 + v * t, y, yaw, sizes[:, 0], sizes[:, 1])
         corners = box_corners(Boxes.of(state.x_m, state.y_m, state.yaw_rad, veh.length_m, veh.width_m))[0]
         low, high = min(low, float(corners[:, 1].min())), max(high, float(corners[:, 1].max()))
         target = target_bearing_deg(state, path, config.controller.lookahead_m)
@@ -58,7 +81,7 @@ def dry_run_reach(function, config: Config) -> tuple[float, float]:
         if gap <= 0.0 or state.x_m >= path.length_m - scen.goal_tolerance_m:
             break
         state = step(state, command_for(chosen, state, scen.speed_mps, config.controller, veh), veh, dt)
-    return high - scen.obstacle_offset_m, scen.obstacle_offset_m - low
+    return high - ref, ref - low
 
 
 def manoeuvre(functions: Iterable, config: Config) -> Manoeuvre:

@@ -16,7 +16,10 @@ from odgpf_sumo.core.path import StraightPath
 from odgpf_sumo.core.road import Lane, RoadNetwork
 from odgpf_sumo.core.road_area import RoadArea, lateral_room
 from odgpf_sumo.errors import ScenarioError
+from odgpf_sumo.core.geometry import Boxes
+from odgpf_sumo.obstacles import Direction, ObstacleConfig
 from odgpf_sumo.sim.manoeuvre import Manoeuvre, manoeuvre
+from odgpf_sumo.sim.obstacles import check_clear_of, place_obstacles
 
 STRAIGHT_TOLERANCE_M = 0.05
 """A stretch of lane counts as straight while its shape stays within this of its chord [m]."""
@@ -56,13 +59,23 @@ class Placement:
     """The lanes and junctions around the path, for the per-step road checks (None: not checked)."""
     fit: "Fit | None" = None
     """How the stretch holds the manoeuvre (None: not judged)."""
+    obstacles: tuple = ()
+    """Every obstacle of the scenario on the road (sim.obstacles.PlacedObstacle); the first is the one
+    ``obstacle_lane_pos_m`` and ``obstacle_xy_m`` describe."""
+    note: str = ""
+    """Why the placement is not the configured one ('' when it is, or none was configured)."""
+
+    @property
+    def obstacle_ids(self) -> tuple[str, ...]:
+        """SUMO ids of the scenario's obstacles (each starts with sumo.simulation.OBSTACLE_ID)."""
+        return tuple(ob.vehicle_id for ob in self.obstacles) or ("obstacle",)
 
     @property
     def fit_warning(self) -> str:
         """One line saying why the stretch cannot hold the manoeuvre ('' when it can or was not judged)."""
         if self.fit is None or self.fit.fits:
-            return ""
-        return (f"lane {self.lane_id} cannot hold the manoeuvre ({self.fit.describe()}); the run will likely "
+            return self.note
+        return (f"{self.note}; " if self.note else "") + (f"lane {self.lane_id} cannot hold the manoeuvre ({self.fit.describe()}); the run will likely "
                 f"leave the road (see left_road)")
 
     @property
@@ -145,7 +158,8 @@ def _within_chord(points) -> bool:
 def _required_span(scenario: ScenarioConfig, vehicle: VehicleConfig) -> tuple[float, float]:
     """How far the scenario reaches behind and ahead of the ego's start centre [m]."""
     behind = 0.5 * vehicle.length_m + END_MARGIN_M
-    ahead = max(scenario.goal_distance_m, scenario.obstacle_distance_m) + 0.5 * vehicle.length_m + END_MARGIN_M
+    farthest = max(ob.distance_m for ob in scenario.obstacles)
+    ahead = max(scenario.goal_distance_m, farthest) + 0.5 * vehicle.length_m + END_MARGIN_M
     return behind, ahead
 
 
@@ -196,9 +210,10 @@ def stretch_fit(area: RoadArea, stretch: Stretch, ego_start_m: float, behind_m: 
 
 def _placement(stretch: Stretch, ego_start: float, scenario: ScenarioConfig, auto: bool,
                fit: Fit | None = None) -> Placement:
-    path_x0, path_y0 = stretch.xy_at(ego_start, -scenario.obstacle_offset_m)
+    ref = reference_obstacle(scenario)
+    path_x0, path_y0 = stretch.xy_at(ego_start, -ref.offset_m)
     path = StraightPath(path_x0, path_y0, stretch.heading_rad, scenario.goal_distance_m)
-    obstacle_pos = ego_start + scenario.obstacle_distance_m
+    obstacle_pos = ego_start + ref.distance_m
     return Placement(
         lane_id=stretch.lane_id,
         edge_id=stretch.edge_id,
@@ -210,6 +225,13 @@ def _placement(stretch: Stretch, ego_start: float, scenario: ScenarioConfig, aut
         auto_chosen=auto,
         fit=fit,
     )
+
+
+def reference_obstacle(scenario: ScenarioConfig) -> ObstacleConfig:
+    """The obstacle on the placement lane's centre: the first of the ego's direction (its ``offset_m`` sets
+    the path's offset from that centre; without one, the path runs on it)."""
+    same = [ob for ob in scenario.obstacles if ob.direction is Direction.SAME]
+    return same[0] if same else ObstacleConfig(distance_m=scenario.obstacles[0].distance_m)
 
 
 def place_scenario(road: RoadNetwork, scenario: ScenarioConfig, vehicle: VehicleConfig,
@@ -236,7 +258,7 @@ def place_scenario(road: RoadNetwork, scenario: ScenarioConfig, vehicle: Vehicle
                         fit = stretch_fit(area, st, scenario.ego_start_m, behind, ahead, need)
                         _refuse_unfit(require_fit, [(st, fit)])
                         return _with_route(road, _placement(st, scenario.ego_start_m, scenario, auto=False, fit=fit),
-                                           scenario)
+                                           scenario, vehicle, st)
                     raise ScenarioError(
                         f"the scenario does not fit lane {scenario.lane}: it needs {behind:.1f} m behind and "
                         f"{ahead:.1f} m ahead of {scenario.ego_start_m:.1f} m on one straight stretch, which runs "
@@ -264,16 +286,37 @@ def place_scenario(road: RoadNetwork, scenario: ScenarioConfig, vehicle: Vehicle
     rated.sort(key=lambda sf: (not sf[1].fits, round(sf[1].shortfall_m, 2), sf[0].edge_id not in preferred_edges,
                                -round(sf[0].length_m, 3), sf[0].lane_id, sf[0].start_m))
     _refuse_unfit(require_fit, rated)
-    best, fit = rated[0]
-    return _with_route(road, _placement(best, ego_start(best), scenario, auto=not scenario.lane, fit=fit), scenario)
+    first_error = None
+    for best, fit in rated:  # the best stretch on which every obstacle fits
+        try:
+            return _with_route(road, _placement(best, ego_start(best), scenario, auto=not scenario.lane, fit=fit),
+                               scenario, vehicle, best)
+        except ScenarioError as exc:
+            first_error = first_error or exc
+            if scenario.lane:
+                break
+    raise ScenarioError(f"the obstacles do not fit on any straight stretch; on the best: {first_error}")
 
 
-def place_for(road: RoadNetwork, config: Config, functions: Sequence, route_files: Sequence[Path] = ()) -> Placement:
+def place_for(road: RoadNetwork, config: Config, functions: Sequence, route_files: Sequence[Path] = (),
+              *, fallback: bool = False) -> Placement:
     """``place_scenario`` with the room that ``functions``' manoeuvre needs (a dry run in the pure core),
-    ``scenario.require_fit``, and a preference for the edges that the demand in ``route_files`` uses."""
+    ``scenario.require_fit``, and a preference for the edges that the demand in ``route_files`` uses.
+    With ``fallback``, a configured lane and start that cannot hold the scenario give way to automatic
+    placement, and the placement's ``note`` says so (a catalogue scenario on a network's scenario.toml)."""
     need = manoeuvre(functions, config)
-    return place_scenario(road, config.scenario, config.vehicle, need, require_fit=config.scenario.require_fit,
-                          preferred_edges=demand_edges(route_files))
+    edges = demand_edges(route_files)
+    try:
+        return place_scenario(road, config.scenario, config.vehicle, need, require_fit=config.scenario.require_fit,
+                              preferred_edges=edges)
+    except ScenarioError as exc:
+        if not (fallback and config.scenario.lane):
+            raise
+        auto = replace(config.scenario, lane="", ego_start_m=-1.0)
+        placed = place_scenario(road, auto, config.vehicle, need, require_fit=config.scenario.require_fit,
+                                preferred_edges=edges)
+        return replace(placed, note=f"the scenario does not fit lane {config.scenario.lane} ({exc}); "
+                                    f"placed automatically on {placed.lane_id}")
 
 
 def demand_edges(route_files: Sequence[Path]) -> frozenset[str]:
@@ -302,11 +345,18 @@ def _refuse_unfit(require_fit: bool, rated: list[tuple[Stretch, Fit]]) -> None:
         raise ScenarioError(f"no straight stretch has room for the manoeuvre (--require-fit); best: {best}")
 
 
-def _with_route(road: RoadNetwork, placement: Placement, scenario: ScenarioConfig) -> Placement:
-    """The placement with its SUMO route, its lane's width and the road model around its path."""
+def _with_route(road: RoadNetwork, placement: Placement, scenario: ScenarioConfig, vehicle: VehicleConfig,
+                stretch: Stretch) -> Placement:
+    """The placement with its SUMO route, its lane's width, the road model around its path and its obstacles
+    (ScenarioError when one does not fit)."""
     need = placement.ego_start_lane_pos_m + scenario.goal_distance_m + ROUTE_BEYOND_GOAL_M
     path = placement.path
     mid_x, mid_y = path.point_at(0.5 * path.length_m)
     area = RoadArea.of(road).near(mid_x, mid_y, 0.5 * path.length_m + ROAD_AREA_MARGIN_M)
+    placed = place_obstacles(road, stretch, placement.ego_start_lane_pos_m, path, scenario.obstacles, vehicle,
+                             scenario.max_time_s, area)
+    check_clear_of(placed, Boxes.of(path.x0_m, path.y0_m, path.heading_rad, vehicle.length_m, vehicle.width_m))
+    first = placed[0]
     return replace(placement, route_edges=road.straight_route(placement.edge_id, need),
-                   lane_width_m=road.lane(placement.lane_id).width_m, road_area=area)
+                   lane_width_m=road.lane(placement.lane_id).width_m, road_area=area, obstacles=placed,
+                   obstacle_lane_pos_m=first.lane_pos_m, obstacle_xy_m=(first.x_m, first.y_m))

@@ -87,8 +87,9 @@ def start_box(placement: Placement, config: Config) -> Boxes:
 def clear_start(sim: Simulation, placement: Placement, config: Config) -> tuple[str, ...]:
     """Remove the traffic vehicles whose box overlaps the ego's start zone, then those whose outline is within
     START_CLEARANCE_M of its start box (each in sorted id order); their ids."""
-    removed = sim.remove_overlapping(start_zone(placement, config), (OBSTACLE_ID,))
-    return removed + sim.remove_near(start_box(placement, config), START_CLEARANCE_M, (OBSTACLE_ID, *removed))
+    keep = placement.obstacle_ids
+    removed = sim.remove_overlapping(start_zone(placement, config), keep)
+    return removed + sim.remove_near(start_box(placement, config), START_CLEARANCE_M, (*keep, *removed))
 
 
 def nearby_radius_m(placement: Placement, config: Config) -> float:
@@ -121,12 +122,16 @@ def warm_up(sim: Simulation, args: list[str], placement: Placement, config: Conf
     ``warmup_s`` saves the same state as one of a fixed ``warmup_s``.
     """
     from odgpf_sumo.sim.episode import obstacle_spot
+    from odgpf_sumo.sim.obstacles import add_obstacles
 
     tr = config.traffic
     sim.reset(args)
-    sim.add_parked(OBSTACLE_ID, obstacle_spot(placement), config.vehicle)
+    if placement.obstacles:  # every obstacle parked where it starts (a moving one starts with the run)
+        add_obstacles(sim, placement.obstacles, config.vehicle, parked=True)
+    else:
+        sim.add_parked(OBSTACLE_ID, obstacle_spot(placement), config.vehicle)
     sim.step()
-    sim.check_inserted((OBSTACLE_ID,))
+    sim.check_inserted(placement.obstacle_ids)
     if sim.time_s < begin_s + tr.warmup_s:
         sim.step(begin_s + tr.warmup_s)
     if tr.warmup_until_traffic:

@@ -178,6 +178,50 @@ class Simulation:
         self._conn.vehicle.setSpeedMode(EGO_ID, SPEED_MODE_IGNORE_ALL)
         self._conn.vehicle.setLaneChangeMode(EGO_ID, LANE_CHANGE_MODE_NONE)
 
+    def add_moving(self, vehicle_id: str, route_edges: list[str], spot: LaneSpot, body, speed_mps: float,
+                   lane_change: bool = False, type_id: str = OBSTACLE_TYPE,
+                   color: tuple[int, int, int, int] = OBSTACLE_COLOR) -> None:
+        """Insert a vehicle (``body``: length_m, width_m) at ``spot`` driving ``speed_mps`` along ``route_edges``;
+        SUMO keeps that speed (setSpeed; its safe-speed and right-of-way rules stay on) and, unless
+        ``lane_change``, its lane."""
+        if type_id not in self._conn.vehicletype.getIDList():  # a warm-up's stand-in made it already
+            self._add_type(type_id, body, color)
+        route_id = f"{vehicle_id}_route"
+        self._conn.route.add(route_id, list(route_edges))
+        front = spot.centre_pos_m + 0.5 * body.length_m
+        self._conn.vehicle.add(vehicle_id, route_id, type_id, depart="now", departLane=str(spot.lane_index),
+                               departPos=repr(front), departSpeed=repr(float(speed_mps)))
+        self._conn.vehicle.setSpeed(vehicle_id, float(speed_mps))
+        if not lane_change:
+            self._conn.vehicle.setLaneChangeMode(vehicle_id, LANE_CHANGE_MODE_NONE)
+
+    def set_lateral(self, vehicle_id: str, lateral_m: float, lane_index: int | None = None) -> None:
+        """Put an inserted vehicle ``lateral_m`` left of its lane's centre (SUMO's lane-based model keeps it,
+        driving or parked); with ``lane_index``, on that lane of its edge from the next step on."""
+        if lane_index is not None:
+            self._conn.vehicle.changeLane(vehicle_id, int(lane_index), 1.0e7)
+        self._conn.vehicle.setLateralLanePosition(vehicle_id, float(lateral_m))
+
+    def remove(self, vehicle_id: str) -> None:
+        """Take a vehicle out of the network at once."""
+        self._conn.vehicle.remove(vehicle_id, self._conn.constants.REMOVE_VAPORIZED)
+
+    def lane_index(self, vehicle_id: str) -> int:
+        return self._conn.vehicle.getLaneIndex(vehicle_id)
+
+    def poses(self, vehicle_ids) -> list[tuple[float, float, float, float] | None]:
+        """(centre x, centre y, yaw [rad], speed [m/s]) of each of ``vehicle_ids``, None for one not in the
+        network (plain getters: for the few moving obstacles of a scenario)."""
+        v, present = self._conn.vehicle, set(self._conn.vehicle.getIDList())
+        out = []
+        for i in vehicle_ids:
+            if i not in present:
+                out.append(None)
+                continue
+            x, y, yaw = frames.sumo_to_pose(*v.getPosition(i), v.getAngle(i), v.getLength(i))
+            out.append((float(x), float(y), float(yaw), float(v.getSpeed(i))))
+        return out
+
     def move(self, vehicle_id: str, x_m: float, y_m: float, yaw_rad: float, length_m: float) -> None:
         """Place a vehicle's centre at (x, y) heading ``yaw_rad`` exactly; SUMO shows it there after the next step."""
         x, y, angle = frames.pose_to_sumo_scalar(x_m, y_m, yaw_rad, length_m)

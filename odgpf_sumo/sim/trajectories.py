@@ -1,0 +1,126 @@
+"""Every vehicle's trajectory in a run (trajectories.csv): the ego, every scenario obstacle and every
+traffic vehicle within lidar range, one row per step and vehicle.
+
+The loop keeps, per step, only references to what it read anyway (the surroundings' boxes and ids)
+and, with moving obstacles, their poses; ``build`` makes the table once the run is over. Positions are
+box centres in SUMO's x/y frame; headings are degrees relative to the reference path, counter-clockwise
+positive (as in timeseries.csv). Parked obstacles stand where they were placed, at speed 0; a moving
+obstacle's speed is SUMO's; a traffic vehicle's is its centre's displacement over the step before
+(the step after, where it first appears; NaN where it appears for one step only).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from odgpf_sumo.sumo.simulation import OBSTACLE_ID
+
+COLUMNS = ("function", "t_s", "vehicle_id", "role", "x_m", "y_m", "heading_deg", "speed_mps", "length_m", "width_m")
+"""trajectories.csv's columns."""
+
+
+@dataclass(frozen=True)
+class Trajectories:
+    """One run's rows of trajectories.csv but ``function``: equal-length columns."""
+
+    t_s: np.ndarray
+    vehicle_id: tuple[str, ...]
+    role: tuple[str, ...]
+    x_m: np.ndarray
+    y_m: np.ndarray
+    heading_deg: np.ndarray
+    speed_mps: np.ndarray
+    length_m: np.ndarray
+    width_m: np.ndarray
+
+    def __len__(self) -> int:
+        return len(self.t_s)
+
+    def columns(self) -> dict[str, object]:
+        return {"t_s": self.t_s, "vehicle_id": self.vehicle_id, "role": self.role, "x_m": self.x_m, "y_m": self.y_m,
+                "heading_deg": self.heading_deg, "speed_mps": self.speed_mps, "length_m": self.length_m,
+                "width_m": self.width_m}
+
+
+def _wrap_deg(a: np.ndarray) -> np.ndarray:
+    return (np.asarray(a) + 180.0) % 360.0 - 180.0
+
+
+class TrajectoryLog:
+    """What the loop keeps per step: ``add(boxes, ids, poses)`` (poses of the moving obstacles or None)."""
+
+    def __init__(self, placement) -> None:
+        self.placed = placement.obstacles
+        self.moving_ids = tuple(ob.vehicle_id for ob in self.placed if ob.moving)
+        self.frames: list = []
+
+    def add(self, boxes, ids, poses=None) -> None:
+        self.frames.append((boxes, ids, poses))
+
+    def build(self, timeseries: np.ndarray, columns: tuple[str, ...], path, body, lidar) -> Trajectories:
+        """The table, from the run's timeseries (its rows of ``columns``) and the frames kept."""
+        col = {c: i for i, c in enumerate(columns)}
+        rows: list[tuple] = []
+        last: dict[str, tuple[float, float, float]] = {}
+        path_deg = math.degrees(path.heading_rad)
+        steps = timeseries[:, col["t_s"]]
+        pending: list[int] = []  # rows of traffic seen first, whose speed the next step gives
+        for k, (boxes, ids, poses) in enumerate(self.frames[:len(steps)]):
+            t, ts = float(steps[k]), timeseries[k]
+            x, y, yaw = ts[col["x_m"]], ts[col["y_m"]], math.radians(ts[col["heading_deg"]] + path_deg)
+            rows.append((t, "ego", "ego", x, y, ts[col["heading_deg"]], ts[col["speed_mps"]], body.length_m,
+                         body.width_m))
+            moving = dict(zip(self.moving_ids, poses or ()))
+            for ob in self.placed:
+                pose = moving.get(ob.vehicle_id) if ob.moving else (ob.x_m, ob.y_m, ob.yaw_rad, 0.0)
+                if pose is not None:
+                    rows.append((t, ob.vehicle_id, "obstacle", pose[0], pose[1],
+                                 float(_wrap_deg(math.degrees(pose[2]) - path_deg)), pose[3], ob.length_m, ob.width_m))
+            if not len(ids):
+                continue
+            ox = x + math.cos(yaw) * lidar.mount_x_m - math.sin(yaw) * lidar.mount_y_m
+            oy = y + math.sin(yaw) * lidar.mount_x_m + math.cos(yaw) * lidar.mount_y_m
+            dx, dy = ox - boxes.x_m, oy - boxes.y_m
+            c, s = np.cos(boxes.yaw_rad), np.sin(boxes.yaw_rad)
+            lx, ly = np.abs(c * dx + s * dy) - 0.5 * boxes.length_m, np.abs(-s * dx + c * dy) - 0.5 * boxes.width_m
+            reach = np.hypot(np.maximum(lx, 0.0), np.maximum(ly, 0.0))
+            order = sorted(range(len(ids)), key=lambda i: ids[i])
+            for i in order:
+                vid = ids[i]
+                if vid.startswith(OBSTACLE_ID) or reach[i] > lidar.range_m:
+                    continue
+                bx, by = float(boxes.x_m[i]), float(boxes.y_m[i])
+                prev = last.get(vid)
+                speed = math.hypot(bx - prev[0], by - prev[1]) / (t - prev[2]) if prev and t > prev[2] else math.nan
+                if prev is None:
+                    pending.append(len(rows))
+                rows.append((t, vid, "traffic", bx, by, float(_wrap_deg(math.degrees(boxes.yaw_rad[i]) - path_deg)),
+                             speed, float(boxes.length_m[i]), float(boxes.width_m[i])))
+            for vid, (bx, by, bt) in [(ids[i], (float(boxes.x_m[i]), float(boxes.y_m[i]), t)) for i in order]:
+                last[vid] = (bx, by, bt)
+        self._first_speeds(rows, pending)
+        if not rows:
+            empty = np.zeros(0)
+            return Trajectories(empty, (), (), empty, empty, empty, empty, empty, empty)
+        cols = list(zip(*rows))
+        f = lambda i: np.asarray(cols[i], dtype=float)  # noqa: E731
+        return Trajectories(f(0), tuple(cols[1]), tuple(cols[2]), f(3), f(4), f(5), f(6), f(7), f(8))
+
+    @staticmethod
+    def _first_speeds(rows: list[tuple], pending: list[int]) -> None:
+        """A traffic vehicle's first row takes the speed of its second."""
+        by_id: dict[str, list[int]] = {}
+        for j in pending:
+            by_id.setdefault(rows[j][1], []).append(j)
+        later = {}
+        for j, r in enumerate(rows):
+            if r[1] in by_id and r[2] == "traffic" and not math.isnan(r[6]):
+                later.setdefault(r[1], []).append((j, r[6]))
+        for vid, firsts in by_id.items():
+            for j in firsts:
+                nxt = next((v for jj, v in later.get(vid, []) if jj > j), math.nan)
+                r = rows[j]
+                rows[j] = (*r[:6], nxt, *r[7:])
