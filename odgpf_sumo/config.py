@@ -193,11 +193,14 @@ class ControllerConfig:
     """The attractive field points at the reference path this far ahead [m]."""
     speed_gain_per_s: float = 1.0
     """Acceleration per unit speed error [1/s]."""
+    road_boundaries: bool = False
+    """Beyond the paper: the edges of the ego's carriageway repel (docs/method.md, "Road boundaries")."""
+    boundary_time_s: float = 0.6
+    """t_b: a heading whose outline would reach the edge within D_b = t_b x the scenario speed is repelled [s]."""
 
     def __post_init__(self) -> None:
-        _positive("controller.heading_time_constant_s", self.heading_time_constant_s)
-        _positive("controller.lookahead_m", self.lookahead_m)
-        _positive("controller.speed_gain_per_s", self.speed_gain_per_s)
+        for name in ("heading_time_constant_s", "lookahead_m", "speed_gain_per_s", "boundary_time_s"):
+            _positive(f"controller.{name}", getattr(self, name))
 
 
 @dataclass(frozen=True)

@@ -38,6 +38,8 @@ def flag_overrides(args: argparse.Namespace) -> dict[str, dict[str, object]]:
         overrides["simulation"] = {"seed": args.seed}
     if args.minimum_rule is not None:
         overrides["field"] = {"minimum_rule": args.minimum_rule}
+    if args.road_boundaries:
+        overrides["controller"] = {"road_boundaries": True}
     if args.warmup == WARMUP_AUTO:
         overrides["traffic"] = {"warmup_until_traffic": True}
     elif args.warmup is not None:  # a fixed warm-up of that many seconds

@@ -144,6 +144,9 @@ def build_parser(prog: str | None = None) -> argparse.ArgumentParser:
                    help="a batch keeps every run's trajectories.csv (default: only a single run writes it)")
     p.add_argument("--minimum-rule", choices=[r.value for r in MinimumRule],
                    help="how the field's minimum is picked " + conf(d.field.minimum_rule.value))
+    p.add_argument("--road-boundaries", action="store_true", default=None,
+                   help="beyond the paper: the edges of the ego's carriageway repel in the field "
+                        "([controller] road_boundaries) " + conf("off"))
     p.add_argument("--require-fit", action="store_true", default=None,
                    help="refuse a placement without room for the manoeuvre on same-direction lanes "
                         "(default: the configuration's, off built in)")

@@ -12,6 +12,10 @@ test holds the two to the same numbers.
 A user's attractive function (``core.functions``) runs in numpy between two
 compiled calls: ``_sense`` (gap, scan, obstacles), then the function on
 |theta - target|, then ``potential.field_with_attractive_kernel``.
+
+With the road boundaries (``controller.road_boundaries``, ``core.boundaries``) a
+built-in function's step is ``_sense_and_plan_bounded``, the same call with the
+boundary term added to the repulsive field; without them nothing of it runs.
 """
 
 from __future__ import annotations
@@ -23,14 +27,15 @@ from typing import NamedTuple
 import numpy as np
 
 from odgpf_sumo.config import AttractiveKind, Config, MinimumRule
-from odgpf_sumo.core import geometry, lidar, potential
+from odgpf_sumo.core import boundaries, geometry, lidar, potential
+from odgpf_sumo.core.boundaries import BoundaryTerm, CarriagewayEdges, boundary_repulsion_into, reach_m
 from odgpf_sumo.core.geometry import Boxes, min_gap_kernel, min_outline_gap
 from odgpf_sumo.core.jit import composite
 from odgpf_sumo.core.lidar import Lidar, Obstacles, cast_kernel, cluster_kernel
 from odgpf_sumo.core.functions import AttractiveFunction, as_function
 from odgpf_sumo.core.potential import (
     Field, attractive_args, candidate_headings_deg, evaluate_field, field_from_attractive, field_kernel,
-    field_with_attractive_kernel, uniform_step, width_margin_m,
+    field_plus_kernel, field_with_attractive_kernel, field_with_attractive_plus_kernel, uniform_step, width_margin_m,
 )
 
 
@@ -116,6 +121,30 @@ def _sense_and_plan(x, y, yaw, bx, by, byaw, blen, bwid, ox, oy, target_deg,
     return min_gap, distance.shape[0], chosen
 
 
+@composite(geometry, lidar, potential, boundaries)
+def _sense_and_plan_bounded(x, y, yaw, bx, by, byaw, blen, bwid, ox, oy, target_deg, s0, e0, alpha0,
+                            ahx, ahy,
+                            angles_deg, angles_rad, two_turns_rad, range_m, resolution_deg, gap_m, full_circle,
+                            code, theta, step, g_lin, g_par, ln_exp, g_mod, ln_mod, margin_m, nearest_local,
+                            cos_theta, sin_theta, b_half_length, b_half_width, left, right, reach, height):
+    """``_sense_and_plan`` with the road boundaries' term (``boundaries.boundary_repulsion_into``) added to the
+    repulsive field: the ego's pose in the path's frame (s0, e0, alpha0) after the target, the edges, D_b and
+    the term's fixed arguments (``BoundaryTerm``: the grid's cosines and sines, ...) after ``KernelArgs.flat()``."""
+    min_gap = math.inf
+    ranges = np.empty(angles_rad.shape[0])
+    ranges[:] = range_m
+    if bx.shape[0] > 0:
+        min_gap = min_gap_kernel(x, y, yaw, ahx, ahy, bx, by, byaw, blen, bwid)
+        cast_kernel(ox, oy, yaw, angles_rad, two_turns_rad, bx, by, byaw, blen, bwid, range_m, ranges)
+    distance, sweep, centre = cluster_kernel(angles_deg, ranges, range_m, resolution_deg, gap_m, full_circle)
+    extra = np.zeros(theta.shape[0])
+    boundary_repulsion_into(cos_theta, sin_theta, s0, e0, alpha0, b_half_length, b_half_width, left, right, reach,
+                            height, extra)
+    chosen = field_plus_kernel(code, theta, step, target_deg, g_lin, g_par, ln_exp, g_mod, ln_mod,
+                               distance, sweep, centre, range_m, margin_m, nearest_local, extra)[3]
+    return min_gap, distance.shape[0], chosen
+
+
 @composite(geometry, lidar)
 def _sense(x, y, yaw, bx, by, byaw, blen, bwid, ox, oy, ahx, ahy,
            angles_deg, angles_rad, two_turns_rad, range_m, resolution_deg, gap_m, full_circle):
@@ -145,11 +174,17 @@ class Perception:
     """``_sense_and_plan``'s arguments that stay the same for the run."""
     function: AttractiveFunction | None = None
     """The attractive function; None means the built-in ``kind``."""
+    boundary: BoundaryTerm | None = None
+    """The road boundaries' term (``core.boundaries``); None: the paper's field."""
     _flat_args: tuple = dc_field(init=False, repr=False, compare=False)
-    """``kernel_args.flat()``, derived at construction."""
+    """``kernel_args.flat()``, derived at construction (with the boundary term's fixed arguments after it)."""
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "_flat_args", self.kernel_args.flat())
+        flat = self.kernel_args.flat()
+        if self.boundary is not None:
+            b = self.boundary
+            flat += (b.cos_theta, b.sin_theta) + b.fixed_args()
+        object.__setattr__(self, "_flat_args", flat)
 
     @property
     def name(self) -> str:
@@ -157,7 +192,9 @@ class Perception:
         return self.function.name if self.function is not None else self.kind.value
 
     @staticmethod
-    def of(function: AttractiveKind | AttractiveFunction, config: Config) -> "Perception":
+    def of(function: AttractiveKind | AttractiveFunction, config: Config,
+           edges: CarriagewayEdges | None = None) -> "Perception":
+        """The perception of ``function``; with ``edges``, the carriageway's edges repel (``core.boundaries``)."""
         function = as_function(function)
         kind = function.builtin
         lidar = Lidar.from_config(config.lidar)
@@ -172,7 +209,9 @@ class Perception:
         field = FieldArgs(att.code, theta, uniform_step(theta), att.g_lin, att.g_par, att.ln_exp, att.g_mod,
                           att.ln_mod, width_margin_m(veh.track_width_m, config.field.width_margin),
                           config.field.minimum_rule is not MinimumRule.GLOBAL)
-        return Perception(lidar, kind, config, theta, KernelArgs(ego, sensor, field), function)
+        boundary = None if edges is None else BoundaryTerm.of(edges, veh.length_m, veh.width_m,
+                                                               reach_m(config), lidar.range_m, theta)
+        return Perception(lidar, kind, config, theta, KernelArgs(ego, sensor, field), function, boundary)
 
     def step(self, x_m: float, y_m: float, yaw_rad: float, others: Boxes, target_deg: float) -> tuple[float, int, float]:
         """(smallest outline gap [m], number of obstacles, chosen heading [deg, relative]) for the ego at (x, y, yaw).
@@ -182,6 +221,12 @@ class Perception:
         ox, oy = self.lidar.origin(x_m, y_m, yaw_rad)
         if self.kind is None:
             return self._user_step(x_m, y_m, yaw_rad, others, ox, oy, target_deg)
+        if self.boundary is not None:
+            s0, e0, alpha0 = self.boundary.edges.pose_in_path_frame(x_m, y_m, yaw_rad)
+            gap, n, chosen = _sense_and_plan_bounded(
+                x_m, y_m, yaw_rad, others.x_m, others.y_m, others.yaw_rad, others.length_m, others.width_m, ox, oy,
+                target_deg, s0, e0, alpha0, *self._flat_args)
+            return float(gap), int(n), float(chosen)
         gap, n, chosen = _sense_and_plan(x_m, y_m, yaw_rad, others.x_m, others.y_m, others.yaw_rad, others.length_m,
                                          others.width_m, ox, oy, target_deg, *self._flat_args)
         return float(gap), int(n), float(chosen)
@@ -192,6 +237,11 @@ class Perception:
         gap, distance, sweep, centre = _sense(x_m, y_m, yaw_rad, others.x_m, others.y_m, others.yaw_rad,
                                               others.length_m, others.width_m, ox, oy, *ego, *sensor)
         att = self.function.evaluate(np.abs(field.theta - target_deg))
+        if self.boundary is not None:
+            chosen = field_with_attractive_plus_kernel(att, field.theta, field.step, distance, sweep, centre,
+                                                       sensor.range_m, field.margin_m, field.nearest_local,
+                                                       self.boundary.repulsion(x_m, y_m, yaw_rad))[2]
+            return float(gap), int(distance.shape[0]), float(chosen)
         chosen = field_with_attractive_kernel(att, field.theta, field.step, distance, sweep, centre, sensor.range_m,
                                               field.margin_m, field.nearest_local)[2]
         return float(gap), int(distance.shape[0]), float(chosen)
@@ -202,11 +252,12 @@ class Perception:
         veh = self.config.vehicle
         gap = min_outline_gap(x_m, y_m, yaw_rad, veh.length_m, veh.width_m, others)
         obstacles = self.lidar.scan(x_m, y_m, yaw_rad, others)
+        extra = None if self.boundary is None else self.boundary.repulsion(x_m, y_m, yaw_rad)
         if self.kind is None:
             att = self.function.evaluate(np.abs(self.theta_deg - target_deg))
             field = field_from_attractive(att, obstacles, self.config.field, self.lidar.range_m, veh.track_width_m,
-                                          self.theta_deg)
+                                          self.theta_deg, extra)
         else:
             field = evaluate_field(self.kind, obstacles, target_deg, self.config.field, self.lidar.range_m,
-                                   veh.track_width_m, self.theta_deg)
+                                   veh.track_width_m, self.theta_deg, extra)
         return gap, obstacles, field

@@ -262,6 +262,33 @@ def field_with_attractive_kernel(att, theta, step, distance_m, sweep_deg, centre
 
 
 @kernel
+def field_plus_kernel(code, theta, step, target_deg, g_lin, g_par, ln_exp, g_mod, ln_mod,
+                      distance_m, sweep_deg, centre_deg, range_m, margin_m, nearest_local, extra):
+    """``field_kernel`` with ``extra`` (one value per heading, e.g. ``core.boundaries``' term) added to the
+    repulsive field before the choice."""
+    n = theta.shape[0]
+    att, rep = np.empty(n), np.empty(n)
+    _attractive_into(code, theta, target_deg, g_lin, g_par, ln_exp, g_mod, ln_mod, step, att)
+    _repulsive_into(theta, distance_m, sweep_deg, centre_deg, range_m, margin_m, step, rep)
+    for i in range(n):
+        rep[i] += extra[i]
+    total, chosen, global_min = _total_and_choice(theta, att, rep, nearest_local)
+    return att, rep, total, chosen, global_min
+
+
+@kernel
+def field_with_attractive_plus_kernel(att, theta, step, distance_m, sweep_deg, centre_deg, range_m, margin_m,
+                                      nearest_local, extra):
+    """``field_with_attractive_kernel`` with ``extra`` added to the repulsive field before the choice."""
+    rep = np.empty(theta.shape[0])
+    _repulsive_into(theta, distance_m, sweep_deg, centre_deg, range_m, margin_m, step, rep)
+    for i in range(theta.shape[0]):
+        rep[i] += extra[i]
+    total, chosen, global_min = _total_and_choice(theta, att, rep, nearest_local)
+    return rep, total, chosen, global_min
+
+
+@kernel
 def _total_and_choice(theta, att, rep, nearest_local):
     """The total field att + rep, the heading the rule picks and the global minimum."""
     n = theta.shape[0]
@@ -290,18 +317,23 @@ def evaluate_field(
     range_m: float,
     track_width_m: float,
     theta_deg: np.ndarray | None = None,
+    extra: np.ndarray | None = None,
 ) -> Field:
     """Total field (attractive + repulsive) and the heading the selection rule picks.
 
     ``target_deg`` is the direction the attractive field pulls towards, relative
-    to the current heading [deg]. One compiled call (``field_kernel``).
+    to the current heading [deg]. One compiled call (``field_kernel``; with ``extra``,
+    one repulsive value more per heading, ``field_plus_kernel``).
     """
     theta = candidate_headings_deg(cfg) if theta_deg is None else np.ascontiguousarray(theta_deg, dtype=float)
     code, g_lin, g_par, ln_exp, g_mod, ln_mod = attractive_args(kind, cfg)
-    att, rep, total, chosen, global_min = field_kernel(
-        code, theta, uniform_step(theta), float(target_deg), g_lin, g_par, ln_exp, g_mod, ln_mod, obstacles.distance_m,
-        obstacles.sweep_deg, obstacles.centre_deg, float(range_m), width_margin_m(track_width_m, cfg.width_margin),
-        cfg.minimum_rule is not MinimumRule.GLOBAL)
+    args = (code, theta, uniform_step(theta), float(target_deg), g_lin, g_par, ln_exp, g_mod, ln_mod,
+            obstacles.distance_m, obstacles.sweep_deg, obstacles.centre_deg, float(range_m),
+            width_margin_m(track_width_m, cfg.width_margin), cfg.minimum_rule is not MinimumRule.GLOBAL)
+    if extra is None:
+        att, rep, total, chosen, global_min = field_kernel(*args)
+    else:
+        att, rep, total, chosen, global_min = field_plus_kernel(*args, np.ascontiguousarray(extra, dtype=float))
     return Field(theta, att, rep, total, float(chosen), float(global_min))
 
 
@@ -312,11 +344,15 @@ def field_from_attractive(
     range_m: float,
     track_width_m: float,
     theta_deg: np.ndarray,
+    extra: np.ndarray | None = None,
 ) -> Field:
     """``evaluate_field`` with the attractive field given at each of ``theta_deg`` (a user function's)."""
     theta = np.ascontiguousarray(theta_deg, dtype=float)
     att = np.ascontiguousarray(attractive_values, dtype=float)
-    rep, total, chosen, global_min = field_with_attractive_kernel(
-        att, theta, uniform_step(theta), obstacles.distance_m, obstacles.sweep_deg, obstacles.centre_deg,
-        float(range_m), width_margin_m(track_width_m, cfg.width_margin), cfg.minimum_rule is not MinimumRule.GLOBAL)
+    args = (att, theta, uniform_step(theta), obstacles.distance_m, obstacles.sweep_deg, obstacles.centre_deg,
+            float(range_m), width_margin_m(track_width_m, cfg.width_margin), cfg.minimum_rule is not MinimumRule.GLOBAL)
+    if extra is None:
+        rep, total, chosen, global_min = field_with_attractive_kernel(*args)
+    else:
+        rep, total, chosen, global_min = field_with_attractive_plus_kernel(*args, np.ascontiguousarray(extra, dtype=float))
     return Field(theta, att, rep, total, float(chosen), float(global_min))

@@ -8,6 +8,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from odgpf_sumo.core.bicycle import BicycleState, lateral_acceleration_mps2, step
+from odgpf_sumo.core.boundaries import CarriagewayEdges
 from odgpf_sumo.config import AttractiveKind, Config
 from odgpf_sumo.core.controller import command_for, target_bearing_deg, wrap_deg
 from odgpf_sumo.core.geometry import Boxes
@@ -87,7 +88,7 @@ def run_episode(sim: Simulation, placement: Placement, kind: AttractiveKind, con
     ``trajectories``: also build every vehicle's trajectory (sim.trajectories).
     """
     veh, scen, dt = config.vehicle, config.scenario, config.simulation.step_length_s
-    perception = Perception.of(kind, config)
+    perception = Perception.of(kind, config, CarriagewayEdges.for_run(placement.road_area, placement.path, config))
     path, area = placement.path, placement.road_area
     max_steps = int(math.ceil(scen.max_time_s / dt)) + 1
     rec = Recorder(max_steps)
