@@ -37,6 +37,8 @@ class GuiOptions:
     """sumo-gui's delay between steps [ms] (``--delay``): 50 ms is real time for 0.05 s steps."""
     zoom: float = 2500.0
     """The view's zoom [%] while it tracks the ego."""
+    scheme: str = "real world"
+    """sumo-gui's view scheme: "real world" draws the vehicles' shapes on grey roads (SUMO's default: "standard")."""
     screenshots_dir: Path | None = None
     """Where screenshots go (``<function>-<step>.png``); None: none."""
     screenshot_every: int = 20
@@ -73,6 +75,7 @@ class GuiView:
         """A run of ``function`` starts (its ego is in the network): track it, add the heading line."""
         gui = self._conn.gui
         self._function, self._step, self._pending = function, 0, False
+        gui.setSchema(VIEW_ID, self.options.scheme)
         gui.setZoom(VIEW_ID, self.options.zoom)
         gui.trackVehicle(VIEW_ID, self._ego_id)
         gui.setZoom(VIEW_ID, self.options.zoom)

@@ -119,3 +119,14 @@ def test_animate_after_a_run(tmp_path):
         pytest.skip("this version's runs write no trajectories.csv yet")
     assert done.returncode == 0, done.stderr
     assert len(gif_frames(tmp_path / "after.gif")) == pd.read_csv(out / "timeseries.csv").shape[0]
+
+
+def test_animate_mp4(short_run, tmp_path):
+    ffmpeg = pytest.importorskip("imageio_ffmpeg", reason="MP4 needs the [video] extra (imageio-ffmpeg)")
+    out = tmp_path / "a.mp4"
+    done = run_cli("animate", short_run, "--fps", "10", "--out", out)
+    assert done.returncode == 0, done.stderr
+    reader = ffmpeg.read_frames(str(out))
+    meta = next(reader)
+    t_end = pd.read_csv(short_run / "timeseries.csv")["t_s"].max()
+    assert meta["fps"] == 10 and sum(1 for _ in reader) == math.floor(t_end * 10 + 1e-9) + 1
