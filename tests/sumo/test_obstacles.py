@@ -1,0 +1,89 @@
+"""Issue 11: obstacles as a list, moving obstacles, the catalogue, trajectories.csv."""
+
+from __future__ import annotations
+
+import pandas as pd
+import pytest
+
+from odgpf_sumo.cli.main import main
+from odgpf_sumo.config import config_from_dict
+from odgpf_sumo.errors import ConfigError
+from odgpf_sumo.sim.catalogue import scenario_names
+
+pytestmark = pytest.mark.sumo
+
+
+def _run(tmp_path, name, *args):
+    out = tmp_path / name
+    assert main(["networks/square_crossroad", "--out", str(out), "--no-figures", *args]) == 0
+    return out
+
+
+def test_shorthand_and_list_give_identical_results(tmp_path):
+    short = tmp_path / "short.toml"
+    short.write_text('[scenario]\nlane = "n1_2_to_n2_2_3"\nego_start_m = 50.0\nobstacle_distance_m = 20.0\n'
+                     'obstacle_offset_m = 0.5\n')
+    listed = tmp_path / "list.toml"
+    listed.write_text('[scenario]\nlane = "n1_2_to_n2_2_3"\nego_start_m = 50.0\n\n[[obstacles]]\n'
+                      'distance_m = 20.0\noffset_m = 0.5\n')
+    a = _run(tmp_path, "a", "--config", str(short), "--functions", "linear,modified")
+    b = _run(tmp_path, "b", "--config", str(listed), "--functions", "linear,modified")
+    for f in ("summary.csv", "timeseries.csv", "trajectories.csv"):
+        assert (a / f).read_bytes() == (b / f).read_bytes()
+    assert "[[obstacles]]" in (a / "config.toml").read_text()
+    assert "obstacle_distance_m" not in (a / "config.toml").read_text()
+
+
+def test_both_forms_in_one_file_is_an_error():
+    with pytest.raises(ConfigError, match="not both"):
+        config_from_dict({"scenario": {"obstacle_offset_m": 0.5}, "obstacles": [{"distance_m": 20.0}]})
+
+
+@pytest.mark.parametrize("entry", ["length_m = -1.0", "colour = 3", "distance_m = 200.0"])
+def test_bad_obstacles_get_one_error_line(tmp_path, capsys, entry):
+    cfg = tmp_path / "bad.toml"
+    cfg.write_text(f"[[obstacles]]\n{entry}\n")
+    out = tmp_path / "out"
+    assert main(["networks/square_crossroad", "--config", str(cfg), "--out", str(out)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("error:")
+    assert not out.exists()
+
+
+def test_overlapping_obstacles_are_refused(tmp_path, capsys):
+    cfg = tmp_path / "overlap.toml"
+    cfg.write_text("[[obstacles]]\ndistance_m = 20.0\n\n[[obstacles]]\ndistance_m = 22.0\n")
+    assert main(["networks/square_crossroad", "--config", str(cfg), "--out", str(tmp_path / "o")]) == 2
+    assert "overlap" in capsys.readouterr().err
+
+
+def test_a_moving_obstacle_keeps_its_speed_and_all_obstacles_are_seen(tmp_path):
+    out = _run(tmp_path, "lead", "--scenario", "slow_lead", "--functions", "modified")
+    tr = pd.read_csv(out / "trajectories.csv")
+    lead = tr[tr.role == "obstacle"]
+    assert (lead.speed_mps.sub(2.0).abs() <= 0.02).all()
+    out = _run(tmp_path, "slalom", "--scenario", "slalom", "--functions", "linear")
+    tr = pd.read_csv(out / "trajectories.csv")
+    assert sorted(tr[tr.role == "obstacle"].vehicle_id.unique()) == ["obstacle", "obstacle1", "obstacle2"]
+    ts = pd.read_csv(out / "timeseries.csv")
+    assert ts.n_obstacles.max() >= 3  # lidar clusters: the three cars (a car may give two)
+
+
+def test_slalom_mirrored_is_mirrored(tmp_path):
+    mirrored = tmp_path / "mirror.toml"
+    mirrored.write_text("[scenario]\ngoal_distance_m = 100.0\n" + "".join(
+        f"\n[[obstacles]]\ndistance_m = {d}\noffset_m = {o}\n" for d, o in ((20.0, -0.5), (45.0, 0.5), (70.0, -0.5))))
+    a = pd.read_csv(_run(tmp_path, "a", "--scenario", "slalom", "--functions", "linear") / "timeseries.csv")
+    b = pd.read_csv(_run(tmp_path, "b", "--scenario", "slalom", "--config", str(mirrored), "--functions",
+                         "linear") / "timeseries.csv")
+    n = min(len(a), len(b))
+    assert a.path_offset_m[:n].to_numpy() == pytest.approx(-b.path_offset_m[:n].to_numpy(), abs=1e-6)
+
+
+@pytest.mark.parametrize("name", scenario_names())
+def test_every_catalogue_scenario_runs(tmp_path, name):
+    net = "networks/two_lane_road" if name == "oncoming" else "networks/square_crossroad"
+    out = tmp_path / name
+    assert main([net, "--scenario", name, "--out", str(out), "--no-figures"]) == 0
+    summary = pd.read_csv(out / "summary.csv")
+    assert list(summary.function) == ["linear", "parabola", "exponential", "modified"]
