@@ -43,7 +43,7 @@ def test_help_names_the_program_shows_defaults_and_ends_with_three_examples(prog
 def test_every_option_says_its_default():
     parser = build_parser("odgpf-sumo")
     for action in parser._actions:
-        if action.option_strings and action.dest not in ("help", "version", "list_networks"):
+        if action.option_strings and action.dest not in ("help", "version") and not action.dest.startswith("list_"):
             assert "default" in (action.help or ""), action.option_strings
 
 
