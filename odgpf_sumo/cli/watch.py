@@ -1,4 +1,4 @@
-"""The command line's options for watching a run: --gui, --traci, --fcd, --animate (docs/watch.md)."""
+"""The command line's options for watching a run: --gui, --traci, --fcd, --animate (README: Watching a run)."""
 
 from __future__ import annotations
 
@@ -52,7 +52,8 @@ def add_watch_arguments(parser: argparse.ArgumentParser) -> None:
                      help="run in sumo-gui over TraCI: the window tracks the ego, the chosen heading is drawn, "
                           "it closes when the run ends (needs a display; default: libsumo, no window)")
     how.add_argument("--traci", action="store_true",
-                     help="run the headless sumo binary over TraCI instead of libsumo (the same results; default: libsumo)")
+                     help="run the headless sumo binary over TraCI instead of libsumo (the same results; "
+                          "default: libsumo)")
     g.add_argument("--gui-delay", type=_delay, metavar="MS",
                    help=f"sumo-gui's delay per step [ms] (default: {d.delay_ms:g}, real time for 0.05 s steps)")
     g.add_argument("--gui-window", type=_window, metavar="WxH",
