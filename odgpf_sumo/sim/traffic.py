@@ -93,11 +93,11 @@ def clear_start(sim: Simulation, placement: Placement, config: Config) -> tuple[
 
 
 def nearby_radius_m(placement: Placement, config: Config) -> float:
-    """The warm-up's subscription radius around the obstacle: it holds the ego's stretch and lidar range
-    around its start [m]."""
+    """The warm-up's subscription radius around the obstacle OBSTACLE_ID (the scenario's first, where it
+    waits during the warm-up): it holds the ego's stretch and lidar range around its start [m]."""
     path = placement.path
-    to_start = math.hypot(placement.obstacle_xy_m[0] - path.x0_m, placement.obstacle_xy_m[1] - path.y0_m)
-    return to_start + max(config.lidar.range_m, path.length_m) + NEARBY_MARGIN_M
+    x, y = (placement.obstacles[0].x_m, placement.obstacles[0].y_m) if placement.obstacles else placement.obstacle_xy_m
+    return math.hypot(x - path.x0_m, y - path.y0_m) + max(config.lidar.range_m, path.length_m) + NEARBY_MARGIN_M
 
 
 def traffic_near(placement: Placement, config: Config, vehicles: tuple[Nearby, ...]) -> bool:
