@@ -83,12 +83,13 @@ def test_results_save_writes_what_the_cli_writes(user_module, tmp_path, monkeypa
                                       seed=3)
     api = tmp_path / "api"
     paths = results.save(api, figures=False)
-    assert [p.name for p in paths] == ["summary.csv", "timeseries.csv", "config.toml"]
+    assert {"summary.csv", "timeseries.csv", "config.toml"} <= {p.name for p in paths}
     cli = tmp_path / "cli"
     assert main(["square_crossroad", "--functions", f"linear,{user_module}:steep", "--goal-distance", "30",
                  "--seed", "3", "--no-figures", "--out", str(cli)]) == 0
-    for name in ("summary.csv", "timeseries.csv"):
-        assert (api / name).read_bytes() == (cli / name).read_bytes(), name
+    assert sorted(p.name for p in api.iterdir()) == sorted(p.name for p in cli.iterdir())
+    for path in api.glob("*.csv"):
+        assert path.read_bytes() == (cli / path.name).read_bytes(), path.name
     # either config.toml repeats the run, the functions included
     again = odgpf_sumo.run_scenario("square_crossroad", config=api / "config.toml")
     pd.testing.assert_frame_equal(again.summary, results.summary)

@@ -56,7 +56,10 @@ def test_an_installed_copy_resolves_the_bundled_networks_inside_its_site_package
     probe = subprocess.run([str(python), "-c", PROBE], cwd=work, env=installed_package.env, check=True,
                            capture_output=True, text=True, timeout=300)
     names, paths = probe.stdout.strip().splitlines()[-2:]
-    assert names == "['cologne8', 'square_crossroad']"
+    from odgpf_sumo.sumo.network import bundled_networks
+
+    assert names == str(sorted(bundled_networks()))  # the checkout's networks/, every one of them
+    assert "'cologne8'" in names and "'square_crossroad'" in names
     found = {k: Path(v) for k, v in json.loads(paths).items()}
     installed = purelib / "odgpf_sumo"
     assert found["package"] == installed / "__init__.py"

@@ -130,5 +130,5 @@ def test_a_network_without_scenario_toml_gets_an_automatic_placement(tmp_path, n
     shutil.copy(network_dir / "square_crossroad.net.xml", folder)
     proc = run_cli(folder, "--functions", "modified", "--no-figures", "--out", tmp_path / "o")
     assert proc.returncode == 0, proc.stderr
-    assert "longest straight stretch" in proc.stdout
+    assert "best straight stretch" in proc.stdout
     assert pd.read_csv(tmp_path / "o" / "summary.csv")["reached_goal"][0]
