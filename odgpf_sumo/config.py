@@ -16,6 +16,7 @@ from dataclasses import field as dc_field
 from pathlib import Path
 from typing import Any
 
+from odgpf_sumo.controller_config import ControllerConfig  # noqa: F401  (re-exported: its own module)
 from odgpf_sumo.errors import ConfigError
 from odgpf_sumo.obstacles import ObstacleConfig, check_scenario_obstacles, merge_obstacles, obstacles_after_scenario
 from odgpf_sumo.tomlio import dict_to_toml, enum_member, section_from_dict
@@ -181,26 +182,6 @@ class FieldConfig:
         _positive("field.resolution_deg", self.resolution_deg)
         if self.window_deg > 180:
             raise ConfigError("field.window_deg must be at most 180")
-
-
-@dataclass(frozen=True)
-class ControllerConfig:
-    """Turning the field's minimum into steering and throttle."""
-
-    heading_time_constant_s: float = 0.5
-    """The yaw rate asked for is the heading error divided by this [s]."""
-    lookahead_m: float = 20.0
-    """The attractive field points at the reference path this far ahead [m]."""
-    speed_gain_per_s: float = 1.0
-    """Acceleration per unit speed error [1/s]."""
-    road_boundaries: bool = False
-    """Beyond the paper: the edges of the ego's carriageway repel (docs/method.md, "Road boundaries")."""
-    boundary_time_s: float = 0.6
-    """t_b: a heading whose outline would reach the edge within D_b = t_b x the scenario speed is repelled [s]."""
-
-    def __post_init__(self) -> None:
-        for name in ("heading_time_constant_s", "lookahead_m", "speed_gain_per_s", "boundary_time_s"):
-            _positive(f"controller.{name}", getattr(self, name))
 
 
 @dataclass(frozen=True)

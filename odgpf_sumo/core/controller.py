@@ -38,3 +38,46 @@ def command_for(
     steer = steer_for_yaw_rate(max(state.speed_mps, 0.1), yaw_rate, vehicle)
     accel = ctrl.speed_gain_per_s * (target_speed_mps - state.speed_mps)
     return Command(steer_rad=steer, accel_mps2=accel)
+
+
+class TimedController:
+    """The controller with the open timing parameters (ControllerConfig.plain is False): one per run.
+
+    ``hold`` turns the field's choice into the heading to steer to: the field picks every
+    ``field_period_steps`` steps and that direction in the plane is held in between. ``command``
+    is ``command_for`` with a PID heading law (P = 1/tau, plus the I and D terms) and a first-order
+    lag on the steering request. ``of`` gives None for the plain controller: the episode then calls
+    ``command_for`` as always, at no extra cost.
+    """
+
+    def __init__(self, ctrl: ControllerConfig, vehicle: VehicleConfig, dt_s: float) -> None:
+        self.ctrl, self.vehicle, self.dt_s = ctrl, vehicle, dt_s
+        self._held_rad = 0.0
+        self._integral = 0.0
+        self._previous: float | None = None
+        self._steer = 0.0
+        self._alpha = 1.0 - math.exp(-dt_s / ctrl.steer_lag_s) if ctrl.steer_lag_s > 0 else 1.0
+
+    @staticmethod
+    def of(ctrl: ControllerConfig, vehicle: VehicleConfig, dt_s: float) -> "TimedController | None":
+        return None if ctrl.plain else TimedController(ctrl, vehicle, dt_s)
+
+    def hold(self, k: int, chosen_deg: float, yaw_rad: float) -> float:
+        """The heading to steer to at step ``k`` [deg, relative], from the field's ``chosen_deg`` when it refreshes."""
+        if k % self.ctrl.field_period_steps == 0:
+            self._held_rad = yaw_rad + math.radians(chosen_deg)
+            return chosen_deg
+        return wrap_deg(math.degrees(self._held_rad - yaw_rad))
+
+    def command(self, chosen_deg: float, state: BicycleState, target_speed_mps: float) -> Command:
+        ctrl, dt = self.ctrl, self.dt_s
+        error = math.radians(chosen_deg)
+        self._integral += error * dt
+        rate = 0.0 if self._previous is None else (error - self._previous) / dt
+        self._previous = error
+        yaw_rate = (error / ctrl.heading_time_constant_s + ctrl.heading_integral_per_s2 * self._integral
+                    + ctrl.heading_derivative * rate)
+        steer = steer_for_yaw_rate(max(state.speed_mps, 0.1), yaw_rate, self.vehicle)
+        self._steer = steer if self._alpha == 1.0 else self._steer + self._alpha * (steer - self._steer)
+        accel = ctrl.speed_gain_per_s * (target_speed_mps - state.speed_mps)
+        return Command(steer_rad=self._steer, accel_mps2=accel)

@@ -10,7 +10,7 @@ import numpy as np
 from odgpf_sumo.core.bicycle import BicycleState, lateral_acceleration_mps2, step
 from odgpf_sumo.core.boundaries import CarriagewayEdges
 from odgpf_sumo.config import AttractiveKind, Config
-from odgpf_sumo.core.controller import command_for, target_bearing_deg, wrap_deg
+from odgpf_sumo.core.controller import TimedController, command_for, target_bearing_deg, wrap_deg
 from odgpf_sumo.core.geometry import Boxes
 from odgpf_sumo.core.lidar import Obstacles
 from odgpf_sumo.core.encounters import ROLE_OBSTACLE, ROLE_TRAFFIC, Role, contact_side, encounters
@@ -101,6 +101,7 @@ def run_episode(sim: Simulation, placement: Placement, kind: AttractiveKind, con
     on_road = RoadCheck(0.0, False, False)
     log, cut_ins = TrajectoryLog(placement), CutIns(placement.obstacles)
     moving = log.moving_ids
+    timed = TimedController.of(config.controller, veh, dt)  # None: the plain controller (docs/method.md, step 5)
     view = sim.view  # sumo-gui's view (sumo.gui.GuiView), None with libsumo and headless TraCI
     if view is not None:
         view.begin(perception.name)
@@ -111,6 +112,8 @@ def run_episode(sim: Simulation, placement: Placement, kind: AttractiveKind, con
         log.add(others, ids, sim.poses(moving) if moving else None)
         target = target_bearing_deg(state, path, config.controller.lookahead_m)
         min_gap, n_obstacles, chosen = perception.step(state.x_m, state.y_m, state.yaw_rad, others, target)
+        if timed is not None:
+            chosen = timed.hold(k, chosen, state.yaw_rad)
         if k == 0:
             _, initial_obstacles, initial_field = perception.detailed(state.x_m, state.y_m, state.yaw_rad, others,
                                                                       target)
@@ -146,7 +149,8 @@ def run_episode(sim: Simulation, placement: Placement, kind: AttractiveKind, con
             break
         if k == max_steps - 1:
             break
-        command = command_for(chosen, state, scen.speed_mps, config.controller, veh)
+        command = (command_for(chosen, state, scen.speed_mps, config.controller, veh) if timed is None
+                   else timed.command(chosen, state, scen.speed_mps))
         state = step(state, command, veh, dt)
         if cut_ins:
             cut_ins.step(sim, round((k + 1) * dt, 9))

@@ -20,7 +20,7 @@ import numpy as np
 
 from odgpf_sumo.config import AttractiveKind, Config
 from odgpf_sumo.core.bicycle import BicycleState, step
-from odgpf_sumo.core.controller import command_for, target_bearing_deg
+from odgpf_sumo.core.controller import TimedController, command_for, target_bearing_deg
 from odgpf_sumo.core.geometry import Boxes, box_corners
 from odgpf_sumo.core.path import StraightPath
 from odgpf_sumo.core.perception import Perception
@@ -66,6 +66,7 @@ def dry_run_reach(function, config: Config) -> tuple[float, float]:
     perception = Perception.of(function, config)
     state = BicycleState(0.0, 0.0, 0.0, scen.speed_mps)
     low = high = 0.0
+    timed = TimedController.of(config.controller, veh, dt)
     for k in range(int(math.ceil(scen.max_time_s / dt)) + 1):
         if len(obs) > 1 or moving:
             t = k * dt
@@ -78,9 +79,13 @@ def dry_run_reach(function, config: Config) -> tuple[float, float]:
         low, high = min(low, float(corners[:, 1].min())), max(high, float(corners[:, 1].max()))
         target = target_bearing_deg(state, path, config.controller.lookahead_m)
         gap, _, chosen = perception.step(state.x_m, state.y_m, state.yaw_rad, obstacle, target)
+        if timed is not None:
+            chosen = timed.hold(k, chosen, state.yaw_rad)
         if gap <= 0.0 or state.x_m >= path.length_m - scen.goal_tolerance_m:
             break
-        state = step(state, command_for(chosen, state, scen.speed_mps, config.controller, veh), veh, dt)
+        command = (command_for(chosen, state, scen.speed_mps, config.controller, veh) if timed is None
+                   else timed.command(chosen, state, scen.speed_mps))
+        state = step(state, command, veh, dt)
     return high - ref, ref - low
 
 

@@ -1,0 +1,92 @@
+"""A run of the placed scenario in the pure core, without SUMO: the calibration's simulator.
+
+The episode's loop (sim/episode.py) with SUMO's part taken out: the parked obstacles are
+boxes at their placed poses (SUMO moves nothing else on an empty road), and every step
+senses, plans, integrates and records exactly as the episode does: the same Perception,
+controller (TimedController included), bicycle model, Recorder and road check
+(``placement.road_area``, so ``left_road`` is the episode's). Its timeseries' heading and
+lateral acceleration equal a SUMO run's to about 1e-9 (tests/sim/test_core_run.py); it takes
+about a fifth of the time, and needs no SUMO process, so the calibration's workers are cheap.
+Only scenarios whose obstacles all stand still qualify (moving ones need SUMO's lanes).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from odgpf_sumo.config import AttractiveKind, Config
+from odgpf_sumo.core.bicycle import BicycleState, lateral_acceleration_mps2, step
+from odgpf_sumo.core.boundaries import CarriagewayEdges
+from odgpf_sumo.core.controller import TimedController, command_for, target_bearing_deg, wrap_deg
+from odgpf_sumo.core.geometry import Boxes
+from odgpf_sumo.core.perception import Perception
+from odgpf_sumo.core.road_area import RoadCheck
+from odgpf_sumo.sim.metrics import Recorder, RunOutcome, summarize
+from odgpf_sumo.sim.scenario import Placement
+
+
+def obstacle_boxes(placement: Placement, config: Config) -> Boxes:
+    """The scenario's obstacles as boxes at their placed poses; ValueError for a moving one."""
+    obs = placement.obstacles
+    if any(ob.moving for ob in obs):
+        raise ValueError("the pure-core run holds parked obstacles only; this scenario has moving ones")
+    if not obs:  # the paper's parked car on its lane centre, along the path
+        x, y = placement.obstacle_xy_m
+        veh = config.vehicle
+        return Boxes.of(float(x), float(y), placement.path.heading_rad, veh.length_m, veh.width_m)
+    return Boxes(*(np.array([getattr(ob, a) for ob in obs], dtype=float)
+                   for a in ("x_m", "y_m", "yaw_rad", "length_m", "width_m")))
+
+
+def core_run(placement: Placement, function, config: Config) -> tuple[np.ndarray, dict[str, object]]:
+    """(timeseries rows of metrics.TIMESERIES_COLUMNS, summary row) of ``function`` on ``placement``.
+
+    ``sumo_position_error_m`` is NaN (there is no SUMO); the traffic columns are empty.
+    """
+    veh, scen, dt = config.vehicle, config.scenario, config.simulation.step_length_s
+    path, area = placement.path, placement.road_area
+    perception = Perception.of(function, config, CarriagewayEdges.for_run(area, path, config))
+    others = obstacle_boxes(placement, config)
+    timed = TimedController.of(config.controller, veh, dt)
+    state = BicycleState(path.x0_m, path.y0_m, path.heading_rad, scen.speed_mps)
+    max_steps = int(math.ceil(scen.max_time_s / dt)) + 1
+    rec = Recorder(max_steps)
+    at_goal = collided = False
+    time_to_goal, initial_min, gap_obstacle = math.nan, math.nan, math.inf
+    on_road = RoadCheck(0.0, False, False)
+    for k in range(max_steps):
+        t = round(k * dt, 9)
+        target = target_bearing_deg(state, path, config.controller.lookahead_m)
+        min_gap, n_obstacles, chosen = perception.step(state.x_m, state.y_m, state.yaw_rad, others, target)
+        if timed is not None:
+            chosen = timed.hold(k, chosen, state.yaw_rad)
+        if k == 0:
+            initial_min = perception.detailed(state.x_m, state.y_m, state.yaw_rad, others, target)[2].global_min_deg
+        gap_obstacle = min(gap_obstacle, min_gap)
+        road = area.check(state.x_m, state.y_m, state.yaw_rad, veh.length_m, veh.width_m) if area else on_road
+        collided |= min_gap <= 0.0
+        s, offset = path.to_path_frame(state.x_m, state.y_m)
+        heading = wrap_deg(math.degrees(state.yaw_rad - path.heading_rad))
+        rec.append((
+            t, state.x_m, state.y_m, heading, math.degrees(state.yaw_rate_radps), math.degrees(state.steer_rad),
+            state.speed_mps, lateral_acceleration_mps2(state.speed_mps, state.yaw_rate_radps),
+            heading + chosen, min_gap, n_obstacles, s, offset, math.nan,
+            road.off_road_m, road.on_forbidden_lane, road.wrong_way,
+        ))
+        if collided:
+            break
+        if s >= path.length_m - scen.goal_tolerance_m:
+            at_goal, time_to_goal = True, t
+            break
+        if k == max_steps - 1:
+            break
+        command = (command_for(chosen, state, scen.speed_mps, config.controller, veh) if timed is None
+                   else timed.command(chosen, state, scen.speed_mps))
+        state = step(state, command, veh, dt)
+    reached = at_goal and abs(rec.column("path_offset_m")[-1]) <= placement.lane_width_m
+    outcome = RunOutcome(reached, collided, False, time_to_goal if reached else math.nan, initial_min, dt,
+                         gap_obstacle, math.inf, 0, None)
+    name = function.value if isinstance(function, AttractiveKind) else perception.name
+    return rec.array().copy(), summarize(name, rec, outcome, veh.max_lat_acc_mps2)
