@@ -17,6 +17,7 @@ from pathlib import Path
 from typing import Any
 
 from odgpf_sumo.controller_config import ControllerConfig  # noqa: F401  (re-exported: its own module)
+from odgpf_sumo.bounds import check_bounds, check_steps
 from odgpf_sumo.errors import ConfigError
 from odgpf_sumo.obstacles import ObstacleConfig, check_scenario_obstacles, merge_obstacles, obstacles_after_scenario
 from odgpf_sumo.tomlio import dict_to_toml, enum_member, section_from_dict
@@ -104,6 +105,7 @@ class VehicleConfig:
             raise ConfigError("vehicle.cog_to_rear_axle_m must be smaller than vehicle.wheelbase_m")
         if self.max_steer_deg >= 90:
             raise ConfigError("vehicle.max_steer_deg must be below 90")
+        check_bounds("vehicle", self)
 
     @property
     def max_lat_acc_mps2(self) -> float:
@@ -143,6 +145,7 @@ class LidarConfig:
             raise ConfigError("lidar.fov_deg must be at most 360")
         if self.resolution_deg > self.fov_deg:
             raise ConfigError("lidar.resolution_deg must not exceed lidar.fov_deg")
+        check_bounds("lidar", self)
 
 
 @dataclass(frozen=True)
@@ -182,6 +185,7 @@ class FieldConfig:
         _positive("field.resolution_deg", self.resolution_deg)
         if self.window_deg > 180:
             raise ConfigError("field.window_deg must be at most 180")
+        check_bounds("field", self)
 
 
 @dataclass(frozen=True)
@@ -224,6 +228,7 @@ class ScenarioConfig:
         _positive("scenario.speed_mps", self.speed_mps)
         _non_negative("scenario.goal_tolerance_m", self.goal_tolerance_m)
         _positive("scenario.max_time_s", self.max_time_s)
+        check_bounds("scenario", self)
         check_scenario_obstacles(self)  # sets obstacles, clears the shorthand
 
 
@@ -247,6 +252,7 @@ class SimulationConfig:
     def __post_init__(self) -> None:
         _positive("simulation.step_length_s", self.step_length_s)
         _non_negative("simulation.lateral_resolution_m", self.lateral_resolution_m)
+        check_bounds("simulation", self)
         if not isinstance(self.seed, int) or isinstance(self.seed, bool) or not 0 <= self.seed <= MAX_SEED:
             raise ConfigError(f"simulation.seed must be an integer from 0 to {MAX_SEED}, got {self.seed!r}")
         object.__setattr__(self, "additional_files", _strings("simulation.additional_files", self.additional_files))
@@ -289,6 +295,7 @@ class TrafficConfig:
         _positive("traffic.warmup_step_s", self.warmup_step_s)
         _non_negative("traffic.clear_behind_m", self.clear_behind_m)
         _non_negative("traffic.clear_ahead_m", self.clear_ahead_m)
+        check_bounds("traffic", self)
 
     @property
     def enabled(self) -> bool:
@@ -335,6 +342,9 @@ class Config:
     traffic: TrafficConfig = dc_field(default_factory=TrafficConfig)
     run: RunConfig = dc_field(default_factory=RunConfig)
 
+    def __post_init__(self) -> None:
+        check_steps(self.scenario.max_time_s, self.simulation.step_length_s)
+
 
 def config_from_dict(data: dict[str, Any], base: Config | None = None) -> Config:
     """Build a Config from nested dicts, on top of ``base`` (defaults when None)."""
@@ -361,8 +371,14 @@ def load_config(path: Path, base: Config | None = None) -> Config:
             data = tomllib.load(f)
     except FileNotFoundError:
         raise ConfigError(f"no such configuration file: {path}") from None
+    except IsADirectoryError:
+        raise ConfigError(f"{path} is a folder, not a configuration file") from None
+    except UnicodeDecodeError as exc:
+        raise ConfigError(f"{path} is not valid TOML: not UTF-8 text (byte {exc.start})") from None
     except tomllib.TOMLDecodeError as exc:
         raise ConfigError(f"{path} is not valid TOML: {exc}") from None
+    except OSError as exc:
+        raise ConfigError(f"cannot read {path}: {exc.strerror or exc}") from None
     try:
         return config_from_dict(data, base)
     except ConfigError as exc:

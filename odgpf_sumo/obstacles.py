@@ -28,11 +28,17 @@ class Side(enum.Enum):
     RIGHT = "right"
 
 
+MAX_ABS = 100_000.0
+"""Every obstacle number (m, m/s, s) is at most this in size (the sane bounds of config.py)."""
+
+
 def _check(name: str, value: Any, low: float, strict: bool) -> None:
     ok = isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
     if not ok or value < low or (strict and value == low):
         what = "a finite number" if low == -math.inf else ("a positive number" if strict else "a non-negative number")
         raise ConfigError(f"{name} must be {what}, got {value!r}")
+    if abs(value) > MAX_ABS:
+        raise ConfigError(f"{name} must be at most {MAX_ABS:g} in size, got {value!r}")
 
 
 @dataclass(frozen=True)

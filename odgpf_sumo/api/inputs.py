@@ -150,8 +150,9 @@ def place(network: NetworkInput, config: Config, functions: tuple[AttractiveFunc
     from odgpf_sumo.sumo.network import check_sumo_loads, read_road_network
 
     road = read_road_network(network.net_file)
-    check_sumo_loads(network.net_file, tuple(Path(p) for p in config.simulation.additional_files))
     demand = [Path(p) for p in config.traffic.route_file.split(",") if p.strip()]
+    check_sumo_loads(network.net_file, tuple(Path(p) for p in config.simulation.additional_files), tuple(demand),
+                     config.simulation.step_length_s)
     placement = place_for(road, config, functions, list(dict.fromkeys([*demand, *network.route_files])),
                           fallback=fallback)
     config = replace(config, scenario=replace(config.scenario, lane=placement.lane_id,

@@ -9,6 +9,7 @@ from pathlib import Path
 import pandas as pd
 
 from odgpf_sumo.config import Config
+from odgpf_sumo.errors import UserError
 from odgpf_sumo.core.functions import AttractiveFunction
 from odgpf_sumo.sim.driver import FunctionRun
 from odgpf_sumo.sim.scenario import Placement
@@ -99,4 +100,48 @@ class BatchResults:
         return pd.read_csv(path) if self.complete and path.is_file() else None
 
 
-__all__ = ["BatchResults", "Results"]
+RUN_FILES = ("summary.csv", "timeseries.csv", "trajectories.csv", "config.toml", "fig*.png", "fcd-*.xml.gz",
+             "animation.gif", "animation.mp4")
+"""What a single run writes into its folder (glob patterns); ``--overwrite`` removes these."""
+RUN_MARKERS = ("summary.csv", "timeseries.csv")
+BATCH_MARKERS = ("runs.csv", "comparison.csv", "journal")
+
+
+def results_in(folder: Path) -> str | None:
+    """``"batch"``, ``"run"`` or None: whose results ``folder`` holds."""
+    folder = Path(folder)
+    if any((folder / name).exists() for name in BATCH_MARKERS):
+        return "batch"
+    if any((folder / name).exists() for name in RUN_MARKERS):
+        return "run"
+    return None
+
+
+def claim_folder(folder: str | Path, *, batch: bool, overwrite: bool = False) -> list[Path]:
+    """Check that ``folder`` may take a single run's (or a batch's) results, before anything runs; the
+    previous run's files that ``overwrite`` lets go (remove them with ``clear``). A batch resumes in
+    its own folder; runs and batches never share one; a run replaces another only with ``overwrite``."""
+    folder = Path(folder)
+    found = results_in(folder) if folder.is_dir() else None
+    if batch:
+        if overwrite:
+            raise UserError("--overwrite is for single runs: a batch resumes in its folder (remove the folder to "
+                            "start it again)")
+        if found == "run":
+            raise UserError(f"--out {folder} holds a single run's results; a batch needs a folder of its own")
+        return []
+    if found == "batch":
+        raise UserError(f"--out {folder} holds a batch's results; a single run needs a folder of its own")
+    if found == "run" and not overwrite:
+        raise UserError(f"--out {folder} holds another run's results; give --overwrite to replace them, "
+                        f"or another folder")
+    return sorted({p for pattern in RUN_FILES for p in folder.glob(pattern)}) if found else []
+
+
+def clear(paths: list[Path]) -> None:
+    """Remove a previous run's files (``claim_folder``'s list)."""
+    for path in paths:
+        path.unlink(missing_ok=True)
+
+
+__all__ = ["BatchResults", "Results", "claim_folder", "clear", "results_in"]

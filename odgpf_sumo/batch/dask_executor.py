@@ -74,6 +74,44 @@ def _import_distributed():
     return distributed
 
 
+def _security(address: str, distributed):
+    """Dask's security for ``address``: for tls://, its ``distributed.comm.tls.*`` configuration (mutual TLS:
+    the client's certificate and key, the CA); UserError, before any connection, where that is missing."""
+    scheme = address.split("://", 1)[0].lower() if "://" in address else "tcp"
+    if scheme in ("tcp", "inproc", "ws"):
+        return None
+    if scheme == "ucx":
+        raise UserError(f"--scheduler {address}: ucx:// is not supported here; use tcp:// or tls://")
+    if scheme not in ("tls", "wss"):
+        raise UserError(f"--scheduler {address}: unknown protocol {scheme}:// (tcp:// or tls://)")
+    security = distributed.Security()
+    if not (security.tls_ca_file and security.tls_client_cert):
+        raise UserError(f"--scheduler {address} needs Dask's TLS configuration: distributed.comm.tls.ca-file and "
+                        f"distributed.comm.tls.client.cert (and .key) in Dask's config (docs/batch.md)")
+    return security
+
+
+def _reachable(address: str) -> None:
+    """A plain TCP connect to the scheduler's port first, so that an unreachable one fails at once and
+    leaves no half-made Client behind (whose clean-up would stall for 20 s)."""
+    import socket
+    from urllib.parse import urlsplit
+
+    try:
+        parts = urlsplit(address if "://" in address else f"tcp://{address}")
+        host, port = parts.hostname, parts.port or 8786
+    except ValueError as exc:
+        raise UserError(f"--scheduler {address}: not an address ({exc})") from None
+    if not host:
+        raise UserError(f"--scheduler {address}: not an address (PROTOCOL://HOST:PORT)")
+    try:
+        with socket.create_connection((host, port), timeout=CONNECT_TIMEOUT_S):
+            pass
+    except (OSError, UnicodeError) as exc:
+        reason = exc.strerror if isinstance(exc, OSError) and exc.strerror else str(exc) or type(exc).__name__
+        raise UserError(f"cannot reach the Dask scheduler at {address}: {reason}") from None
+
+
 class DaskExecutor:
     """A client of the scheduler at ``address``; connect with ``open`` before anything is written."""
 
@@ -83,9 +121,12 @@ class DaskExecutor:
 
     def open(self) -> "DaskExecutor":
         distributed = _import_distributed()
+        security = _security(self.address, distributed)
+        _reachable(self.address)
         try:
-            self.client = distributed.Client(self.address, timeout=CONNECT_TIMEOUT_S, set_as_default=False)
-        except (OSError, TimeoutError, ValueError) as exc:
+            self.client = distributed.Client(self.address, timeout=CONNECT_TIMEOUT_S, set_as_default=False,
+                                             security=security)
+        except (OSError, TimeoutError, ValueError, TypeError) as exc:
             raise UserError(f"cannot reach the Dask scheduler at {self.address}: {describe_error(exc)}") from None
         return self
 

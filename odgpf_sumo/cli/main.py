@@ -14,6 +14,8 @@ import sys
 from pathlib import Path
 from typing import Sequence
 
+from odgpf_sumo.api.results import claim_folder, clear
+from odgpf_sumo.atomic import check_writable_folder
 from odgpf_sumo.api.inputs import (
     Prepared, apply_additional, apply_overrides, apply_traffic, base_config, choose_functions, place,
 )
@@ -138,21 +140,23 @@ def run(argv: Sequence[str] | None = None) -> int:
     if placement.fit_warning:
         print(f"warning: {placement.fit_warning}", file=sys.stderr)
     out_dir = args.out if args.out is not None else default_out_dir(network.name, args, prepared.config)
-    if out_dir.exists() and not out_dir.is_dir():
-        raise UserError(f"--out {out_dir} exists and is not a folder")
+    check_writable_folder(out_dir)
+    stale = claim_folder(out_dir, batch=args.batch is not None, overwrite=args.overwrite)
     if args.batch is not None:
         from odgpf_sumo.cli.batch import run_batch_command
 
         return run_batch_command(args, prog, prepared, out_dir)
-    return _run_single(args, prog, prepared, out_dir)
+    return _run_single(args, prog, prepared, out_dir, stale)
 
 
-def _run_single(args: argparse.Namespace, prog: str, prepared: Prepared, out_dir: Path) -> int:
+def _run_single(args: argparse.Namespace, prog: str, prepared: Prepared, out_dir: Path,
+                stale: list[Path] = ()) -> int:
     """All functions in one seed's conditions: summary.csv, timeseries.csv, config.toml, figures."""
     from odgpf_sumo.api.run import run_prepared, scenario_header
 
     cmd = invocation(prog)
     header = scenario_header(f"{prog} {args.network}", prepared, f"{cmd} {args.network} --config <this file>")
+    clear(list(stale))  # --overwrite: the previous run's files go before this run writes any
     results = run_prepared(prepared, out_dir, header, **run_options(args))
     results.save(out_dir, figures=not args.no_figures)
     for r in results.runs:
@@ -172,15 +176,42 @@ def _run_single(args: argparse.Namespace, prog: str, prepared: Prepared, out_dir
     return 0
 
 
+def one_line(text: str) -> str:
+    """``text`` on one line: newlines, NUL and other control characters escaped as Python writes them."""
+    return "".join(c if c.isprintable() or c == " " else repr(c)[1:-1] for c in text)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     try:
         return run(argv)
     except UserError as exc:
-        print(f"error: {exc}", file=sys.stderr)
+        print(f"error: {one_line(str(exc))}", file=sys.stderr)
         return EXIT_USER_ERROR
     except KeyboardInterrupt:
         print("error: interrupted", file=sys.stderr)
         return 130
+    except OSError as exc:  # the system refused a file (disk full, a folder gone mid-run): not a bug
+        if exc.filename is None:
+            return _bug()
+        print(f"error: {one_line(f'{exc.strerror or exc}: {exc.filename}')}", file=sys.stderr)
+        return EXIT_USER_ERROR
+    except Exception:  # noqa: BLE001 - a bug in the package: say so, with its traceback
+        return _bug()
+
+
+EXIT_BUG = 1
+
+
+def _bug() -> int:
+    """A traceback and one line asking to report it."""
+    import traceback
+
+    from odgpf_sumo import __version__
+
+    traceback.print_exc()
+    print(f"error: this is a bug in odgpf-sumo {__version__}; please report it with the command line and the "
+          f"traceback above", file=sys.stderr)
+    return EXIT_BUG
 
 
 if __name__ == "__main__":  # pragma: no cover

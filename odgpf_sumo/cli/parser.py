@@ -76,6 +76,25 @@ def _positive_float(text: str) -> float:
     return value
 
 
+MAX_TASK_TIMEOUT_S = 7 * 86_400.0
+"""--task-timeout is at most a week [s] (a thread's wait takes no more than about 24.8 days)."""
+MAX_WORKERS = 1024
+
+
+def _task_timeout(text: str) -> float:
+    value = _positive_float(text)
+    if value > MAX_TASK_TIMEOUT_S:
+        raise argparse.ArgumentTypeError(f"must be at most {MAX_TASK_TIMEOUT_S:g} s (a week): {text}")
+    return value
+
+
+def _workers(text: str) -> int:
+    value = _positive_int(text)
+    if value > MAX_WORKERS:
+        raise argparse.ArgumentTypeError(f"must be at most {MAX_WORKERS}: {text}")
+    return value
+
+
 WARMUP_AUTO = "auto"
 """--warmup auto: wait for traffic near the ego (traffic.warmup_until_traffic)."""
 
@@ -155,6 +174,9 @@ def build_parser(prog: str | None = None) -> argparse.ArgumentParser:
                         "but the configuration's and a .sumocfg's)")
     p.add_argument("--no-figures", action="store_true",
                    help="write the CSV files and configuration only (default: figures too)")
+    p.add_argument("--overwrite", action="store_true",
+                   help="replace the previous single run's results in --out, its figures included (default: refuse "
+                        "a folder that holds results)")
     p.add_argument("--list-networks", action="store_true", help="name the bundled networks and exit")
     p.add_argument("--version", action="version", version=f"%(prog)s {__version__}",
                    help="print the version and exit")
@@ -174,12 +196,12 @@ def build_parser(prog: str | None = None) -> argparse.ArgumentParser:
                         "lateral position; 0: off, the lane-based model " + conf(d.simulation.lateral_resolution_m))
     t.add_argument("--batch", type=_positive_int, metavar="K", help="run K traffic seeds, --seed S to S+K-1, "
                    "each with every function (writes runs.csv and comparison.csv; default: one run)")
-    t.add_argument("--workers", type=_positive_int, metavar="W",
+    t.add_argument("--workers", type=_workers, metavar="W",
                    help="worker processes (default: one per core)")
     t.add_argument("--scheduler", metavar="ADDRESS", help="run the batch on the Dask cluster at ADDRESS instead "
                    "(default: local workers)")
     t.add_argument("--retry-failed", action="store_true", help="run the batch's failed runs again (default: keep them)")
-    t.add_argument("--task-timeout", type=_positive_float, metavar="S",
+    t.add_argument("--task-timeout", type=_task_timeout, metavar="S",
                    help=f"end a warm-up or run that takes more than S seconds of wall time and record it as failed "
                         f"(default: {DEFAULT_TASK_TIMEOUT_S:g})")
     from odgpf_sumo.cli.watch import add_watch_arguments

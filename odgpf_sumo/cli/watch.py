@@ -18,6 +18,8 @@ def _window(text: str) -> tuple[int, int]:
         raise argparse.ArgumentTypeError(f"not WIDTHxHEIGHT: {text!r}") from None
     if w < 800 or h < 600:
         raise argparse.ArgumentTypeError(f"must be at least 800x600: {text}")
+    if w > 16384 or h > 16384:
+        raise argparse.ArgumentTypeError(f"must be at most 16384x16384: {text}")
     return w, h
 
 
@@ -28,6 +30,8 @@ def _delay(text: str) -> float:
         raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
     if not value >= 0 or value == float("inf"):
         raise argparse.ArgumentTypeError(f"must be a non-negative number: {text}")
+    if value > 60_000:
+        raise argparse.ArgumentTypeError(f"must be at most 60000 ms: {text}")
     return value
 
 

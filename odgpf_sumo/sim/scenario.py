@@ -250,6 +250,10 @@ def place_scenario(road: RoadNetwork, scenario: ScenarioConfig, vehicle: Vehicle
         lane = road.lane(scenario.lane)
         if lane is None:
             raise ScenarioError(f"the network has no lane {scenario.lane!r}")
+        if lane.internal or not lane.allows_passenger:
+            raise ScenarioError(f"lane {scenario.lane} " + ("is inside a junction" if lane.internal else
+                                "does not allow passenger cars (a sidewalk, bike, bus or rail lane)")
+                                + ": the obstacle and the ego need a drivable lane")
         stretches = lane_stretches(lane)
         if scenario.ego_start_m >= 0:
             for st in stretches:

@@ -64,10 +64,51 @@ def start(backend: Backend, args: Sequence[str]):
     if backend is Backend.LIBSUMO:
         import libsumo
 
-        libsumo.start([sumo_binary(), *args])
+        with libsumo_refusal("start"):
+            libsumo.start([sumo_binary(), *args])
         return libsumo
     check_backend(backend)
     return _start_traci(sumo_binary(backend.binary), list(args))
+
+
+@contextlib.contextmanager
+def libsumo_refusal(what: str):
+    """Around libsumo's start or load: SUMO's own stderr (its ``Error: ...`` lines, printed before libsumo
+    raises) is held in a file; a refusal becomes SumoStartError with SUMO's reason, and what SUMO said
+    otherwise (warnings) goes on to stderr. Once per start or load, never per step."""
+    import sys
+
+    try:
+        sys.stderr.flush()
+        saved = os.dup(2)
+    except (OSError, ValueError):  # no file descriptor 2: nothing to hold
+        yield
+        return
+    held = tempfile.TemporaryFile()
+    os.dup2(held.fileno(), 2)
+    failed = None
+    try:
+        yield
+    except Exception as exc:  # noqa: BLE001 - libsumo raises TraCIException (or FatalTraCIError)
+        failed = exc
+    finally:
+        os.dup2(saved, 2)
+        os.close(saved)
+        held.seek(0)
+        text = held.read().decode(errors="replace")
+        held.close()
+    if failed is None:
+        if text.strip():
+            sys.stderr.write(text)
+        return
+    lines = [ln.strip() for ln in text.splitlines() if ln.strip()]
+    start = next((i for i, ln in enumerate(lines) if ln.startswith("Error")), None)
+    if start is None:
+        reason = str(failed) or type(failed).__name__
+    else:
+        rest = [ln for ln in lines[start + 1:] if not ln.startswith(("Warning", "Error", "Quitting"))]
+        reason = " ".join([lines[start], *rest])
+    raise SumoStartError(f"SUMO refused to {what}: {reason}") from None
 
 
 def _start_traci(binary: str, args: list[str]):
@@ -100,4 +141,4 @@ def _start_traci(binary: str, args: list[str]):
     return conn
 
 
-__all__ = ["Backend", "SumoStartError", "check_backend", "has_display", "start"]
+__all__ = ["Backend", "SumoStartError", "check_backend", "has_display", "libsumo_refusal", "start"]

@@ -247,18 +247,32 @@ def road_network_of(net, lefthand: bool = False) -> RoadNetwork:
     return RoadNetwork(tuple(lanes), lengths, successors, lefthand=lefthand, junction_shapes=junctions)
 
 
-def check_sumo_loads(net_file: Path, additional_files: tuple[Path, ...] = ()) -> None:
-    """Let the ``sumo`` binary load the network (and ``additional_files``) once, so a network that sumolib
-    reads but SUMO rejects becomes a one-line NetworkError instead of a libsumo failure mid-run."""
+def check_sumo_loads(net_file: Path, additional_files: tuple[Path, ...] = (), route_files: tuple[Path, ...] = (),
+                     step_length_s: float | None = None) -> None:
+    """Let the ``sumo`` binary load the network (with ``additional_files``, every route of ``route_files``
+    and the step length) once, so that what sumolib reads but SUMO rejects (an unknown route, edge or
+    vType, a bad departure, an impossible step) becomes a one-line NetworkError naming the files and
+    SUMO's reason, instead of a libsumo failure at the start of every run."""
     import subprocess
 
     from odgpf_sumo.sumo.launch import sumo_binary
 
     extra = ["-a", ",".join(str(p) for p in additional_files)] if additional_files else []
+    if route_files:
+        extra += ["-r", ",".join(str(p) for p in route_files), "--route-steps", "0"]
+    if step_length_s is not None:
+        extra += ["--step-length", repr(float(step_length_s))]
     proc = subprocess.run([sumo_binary(), "-n", str(net_file), *extra, "--begin", "0", "--end", "0", "--no-step-log",
-                           "true", "--no-warnings", "true"], capture_output=True, text=True)
+                           "true", "--no-warnings", "true"], capture_output=True, text=True, errors="replace")
     if proc.returncode != 0:
         lines = [ln.strip() for ln in (proc.stderr + proc.stdout).splitlines() if ln.strip()]
-        reason = next((ln for ln in lines if ln.startswith("Error")), lines[0] if lines else f"exit {proc.returncode}")
-        what = net_file if not additional_files else f"{net_file} with {', '.join(p.name for p in additional_files)}"
+        start = next((i for i, ln in enumerate(lines) if ln.startswith("Error")), None)
+        if start is None:
+            reason = next((ln for ln in lines if not ln.startswith("Warning")), f"exit {proc.returncode}")
+        else:  # SUMO's error, with its continuation lines, up to "Quitting"
+            rest = [ln for ln in lines[start + 1:] if not ln.startswith(("Warning", "Error"))]
+            cut = next((i for i, ln in enumerate(rest) if ln.startswith("Quitting")), len(rest))
+            reason = " ".join([lines[start], *rest[:cut]])
+        others = [p.name for p in (*additional_files, *route_files)]
+        what = net_file if not others else f"{net_file} with {', '.join(others)}"
         raise NetworkError(f"SUMO cannot load {what}: {reason}")

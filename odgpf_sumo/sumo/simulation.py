@@ -20,7 +20,7 @@ from odgpf_sumo.config import VehicleConfig
 from odgpf_sumo.core.geometry import Boxes, boxes_overlap
 from odgpf_sumo.errors import ScenarioError
 from odgpf_sumo.sumo import frames
-from odgpf_sumo.sumo.connection import Backend, start
+from odgpf_sumo.sumo.connection import Backend, libsumo_refusal, start
 from odgpf_sumo.sumo.launch import KEEP_ROUTE_ANY_POSITION, STOP_ON_LANE
 
 EGO_ID = "ego"
@@ -109,6 +109,9 @@ class Simulation:
                 from odgpf_sumo.sumo.gui import GuiView
 
                 self.view = GuiView(self._conn, self._gui, EGO_ID)
+        elif self.backend is Backend.LIBSUMO:
+            with libsumo_refusal("load"):
+                self._conn.load(args)
         else:
             self._conn.load(args)
         return self
@@ -186,7 +189,8 @@ class Simulation:
         ``lane_change``, its lane."""
         if type_id not in self._conn.vehicletype.getIDList():  # a warm-up's stand-in made it already
             self._add_type(type_id, body, color)
-        route_id = f"{vehicle_id}_route"
+        # not add_parked's "<id>_route": a warm-up's parked stand-in left that one in the saved state
+        route_id = f"{vehicle_id}_drive_route"
         self._conn.route.add(route_id, list(route_edges))
         front = spot.centre_pos_m + 0.5 * body.length_m
         self._conn.vehicle.add(vehicle_id, route_id, type_id, depart="now", departLane=str(spot.lane_index),
