@@ -128,6 +128,8 @@ def run(argv: Sequence[str] | None = None) -> int:
                         "(--list-networks names them)")
     if args.functions is not None and not args.functions.strip(", "):
         raise UserError("--functions is empty")
+    if args.out is not None:  # before anything slow: a folder that cannot take the results
+        check_writable_folder(args.out)
     network = resolve_network(args.network)
     config, _ = effective_config(args, network)
     config, functions = choose_functions(config, args.functions, for_workers=args.batch is not None)
