@@ -71,14 +71,14 @@ SHORT = {"scenario.speed_mps": "v [m/s]", "controller.heading_time_constant_s": 
          "controller.heading_derivative": "Kd"}
 
 
-def chosen_rows(front: list[dict], rows: int = 8) -> list[tuple[str, dict]]:
-    """(why, record): the front's best in each group, then the best scores, each setting once."""
-    picked: list[tuple[str, dict]] = []
+def chosen_rows(front: list[dict], rows: int = 8, best: dict | None = None) -> list[tuple[str, dict]]:
+    """(why, record): the best score, the front's best in each group, then the front by score, each setting once."""
+    picked: list[tuple[str, dict]] = [("best score", best)] if best is not None else []
     for g in GROUPS:
         if front:
             picked.append((f"best {g}", min(front, key=lambda r: (group_misses(r)[g], r["score"]))))
     for r in front:
-        picked.append(("best score" if r is front[0] else "front", r))
+        picked.append(("front", r))
     out, seen = [], set()
     for why, r in picked:  # the group bests first, then the best scores
         if r["i"] not in seen and len(out) < rows:
@@ -94,7 +94,9 @@ def markdown(front: list[dict], records: list[dict], rows: int = 8) -> str:
     lines = ["| # | " + " | ".join(SHORT.get(n, n) for n in names) + " | " + " | ".join(GROUPS)
              + " | score | misses (value vs paper) |",
              "|---" * (len(names) + len(GROUPS) + 3) + "|"]
-    for k, (why, r) in enumerate(chosen_rows(front, rows), 1):
+    feasible = [r for r in records if r["feasible"]]
+    top = min(feasible, key=lambda r: (r["score"], r["i"])) if feasible else None
+    for k, (why, r) in enumerate(chosen_rows(front, rows, top), 1):
         g = group_misses(r)
         lines.append(f"| {k} ({why}) | " + " | ".join(f"{r['params'][n]:.3g}" for n in names) + " | "
                      + " | ".join(f"{g[x]:.2f}" for x in GROUPS) + f" | {r['score']:.1f} | {misses(r)} |")
@@ -111,6 +113,7 @@ def figure(front: list[dict], records: list[dict], path: Path) -> None:
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    from matplotlib.ticker import NullFormatter, ScalarFormatter
 
     feasible = [group_misses(r) for r in records if r["feasible"]]
     fr = [group_misses(r) for r in front]
@@ -123,6 +126,9 @@ def figure(front: list[dict], records: list[dict], path: Path) -> None:
         ax.axhline(1.0, c="tab:green", lw=0.8)
         ax.set_xscale("log")
         ax.set_yscale("log")
+        for axis in (ax.xaxis, ax.yaxis):
+            axis.set_major_formatter(ScalarFormatter())
+            axis.set_minor_formatter(NullFormatter())
         ax.set_xlabel(f"{a}: max |miss| / tolerance")
         ax.set_ylabel(f"{b}: max |miss| / tolerance")
     axes.flat[0].legend(fontsize=8, loc="upper right")
