@@ -119,7 +119,8 @@ def batch_seeds(seeds: int | Iterable[int], config: Config, name: str = "seeds")
 
 def batch_request(prepared: Prepared, seeds: range, out: Path, *, workers: int | None = None,
                   scheduler: str | None = None, retry_failed: bool = False, figures: bool = True,
-                  task_timeout_s: float | None = None, progress: bool = True, header: str = ""):
+                  task_timeout_s: float | None = None, progress: bool = True, header: str = "",
+                  keep_trajectories: bool = False):
     """The batch layer's request for ``prepared`` over ``seeds`` (whose first is the configuration's seed)."""
     from odgpf_sumo.batch import DEFAULT_TASK_TIMEOUT_S
     from odgpf_sumo.batch.orchestrate import BatchRequest
@@ -134,7 +135,8 @@ def batch_request(prepared: Prepared, seeds: range, out: Path, *, workers: int |
         raise UserError("scheduler is empty")
     fault = fault_from_env()
     setup = prepared.run_setup(out.resolve() / CACHE_DIR)
-    spec = BatchSpec(setup, fault, task_timeout_s or DEFAULT_TASK_TIMEOUT_S, functions=prepared.functions)
+    spec = BatchSpec(setup, fault, task_timeout_s or DEFAULT_TASK_TIMEOUT_S, functions=prepared.functions,
+                     keep_trajectories=keep_trajectories)
     return BatchRequest(spec=spec, functions=tuple(f.name for f in prepared.functions), first_seed=seeds[0],
                         count=len(seeds), out_dir=out, workers=workers or os.cpu_count() or 1,
                         scheduler=scheduler, retry_failed=retry_failed, progress=progress, figures=figures,
@@ -154,7 +156,8 @@ def run_batch(network: str | Path, *, seeds: int | Iterable[int], functions: Any
               traffic_file: str | Path | Iterable[str | Path] | None = None, workers: int | None = None,
               scheduler: str | None = None, out: str | Path, config: Config | str | Path | None = None,
               overrides: Overrides | None = None, retry_failed: bool = False, figures: bool = True,
-              task_timeout_s: float | None = None, progress: bool = False) -> BatchResults:
+              task_timeout_s: float | None = None, progress: bool = False,
+              keep_trajectories: bool = False) -> BatchResults:
     """Run every function in identical traffic for each seed (a paired design), on ``workers`` local
     processes (default: one per core) or the Dask cluster at ``scheduler``.
 
@@ -162,7 +165,9 @@ def run_batch(network: str | Path, *, seeds: int | Iterable[int], functions: Any
     ``traffic`` / ``traffic_file`` as for ``run_scenario`` (one is needed, here or in the configuration).
     ``out`` is required: the batch journals every finished run there, and the same call again runs
     only what is missing. User functions must import by reference (``module:attr``): the workers import
-    them. Returns the runs and, once all are there, the comparison with linear.
+    them. ``keep_trajectories``: each run's trajectories.csv also goes into ``out`` as
+    trajectories/s<seed>-<function>.csv (runs done before without it get none). Returns the runs and,
+    once all are there, the comparison with linear.
     """
     if out is None:
         raise UserError("run_batch needs out: the folder where the batch journals its runs")
@@ -180,7 +185,7 @@ def run_batch(network: str | Path, *, seeds: int | Iterable[int], functions: Any
               f"Repeat with: odgpf-sumo {network} --config <this file> --batch {len(chosen)} --seed {chosen[0]}")
     request = batch_request(prepared, chosen, out_dir, workers=workers, scheduler=scheduler,
                             retry_failed=retry_failed, figures=figures, task_timeout_s=task_timeout_s,
-                            progress=progress, header=header)
+                            progress=progress, header=header, keep_trajectories=keep_trajectories)
     return run_request(request, prepared)
 
 

@@ -2,13 +2,15 @@
 
 ``run_batch`` checks that the output folder can take the batch, runs what the
 journal does not hold yet (on local worker processes or a Dask cluster), keeps
-runs.csv current as runs finish, and, once every run is there, writes
-comparison.csv and the figures.
+runs.csv current as runs finish (with ``keep_trajectories``, each run's
+trajectories as trajectories/<run_id>.csv beside it), and, once every run is
+there, writes comparison.csv and the figures.
 """
 
 from __future__ import annotations
 
 import hashlib
+import re
 import signal
 import threading
 import time
@@ -23,11 +25,13 @@ from odgpf_sumo.report.tables import frame_to_csv
 from odgpf_sumo.sumo.traffic import GENERATOR_VERSION
 from odgpf_sumo.batch.compare import comparison_frame
 from odgpf_sumo.batch.io import STATUS_FAILED, Journal, RunsTable
-from odgpf_sumo.batch.tasks import BatchSpec
+from odgpf_sumo.batch.tasks import TRAJECTORIES_KEY, BatchSpec
 
 RUNS_CSV = "runs.csv"
 COMPARISON_CSV = "comparison.csv"
 CONFIG_TOML = "config.toml"
+TRAJECTORIES_DIR = "trajectories"
+"""With keep_trajectories, each run's trajectories.csv goes here as <run_id>.csv (trajectory_file)."""
 
 REWRITE_INTERVAL_S = 1.0
 """runs.csv is rewritten at most this often while runs finish (and always at the end);
@@ -68,6 +72,24 @@ class BatchOutcome:
     complete: bool
     warnings: tuple[str, ...] = ()
     """Why the batch may not be the experiment it claims to be (e.g. traffic never in lidar range)."""
+
+
+def trajectory_file(out_dir: Path, run_id: str) -> Path:
+    """Where a batch keeps one run's trajectories: trajectories/<run_id>.csv (s<seed>-<function>; a
+    character a file name should not hold, such as module:attr's colon, becomes "_")."""
+    return out_dir / TRAJECTORIES_DIR / (re.sub(r"[^A-Za-z0-9_.-]", "_", run_id) + ".csv")
+
+
+def _write_trajectories(out_dir: Path, row: dict[str, object]) -> None:
+    """The run's trajectories (popped from ``row``) as trajectories.csv's columns, atomically."""
+    trajectories = row.pop(TRAJECTORIES_KEY, None)
+    if trajectories is None:
+        return
+    import pandas as pd
+
+    frame = pd.DataFrame(trajectories.columns())
+    frame.insert(0, "function", row["function"])
+    atomic_write_text(trajectory_file(out_dir, str(row["run_id"])), frame_to_csv(frame))
 
 
 def fingerprint(request: BatchRequest) -> str:
@@ -146,6 +168,7 @@ def run_batch(request: BatchRequest) -> BatchOutcome:
 
         def on_row(row: dict[str, object]) -> None:
             nonlocal ran, last_write
+            _write_trajectories(out, row)  # before the journal: a run it holds has its file
             journal.write(row)
             table.add(row)
             ran += 1
@@ -187,4 +210,4 @@ def run_batch(request: BatchRequest) -> BatchOutcome:
     return BatchOutcome(len(planned), done_before, ran, failures, complete, warnings)
 
 
-__all__ = ["BatchOutcome", "BatchRequest", "run_batch"]
+__all__ = ["BatchOutcome", "BatchRequest", "run_batch", "trajectory_file"]

@@ -34,6 +34,9 @@ from odgpf_sumo.batch.io import METRIC_COLUMNS, STATUS_FAILED, STATUS_OK, run_id
 FAULT_EXIT_STATUS = 17
 """Exit status of a worker that a Fault of mode 'exit' kills."""
 FAULT_MODES = ("raise", "exit", "hang")
+TRAJECTORIES_KEY = "_trajectories"
+"""A run's row carries its sim.trajectories.Trajectories under this key when the batch keeps them
+(not a runs.csv column: orchestrate pops it before the row is journalled)."""
 FAULT_ENV = "ODGPF_SUMO_FAULT"
 """Test hook, read when a batch starts: 'MODE:SEED:FUNCTION' (MODE raise, exit or hang) makes that run fail."""
 
@@ -78,6 +81,9 @@ class BatchSpec:
     """Wall time a worker may spend on one warm-up or run before it is ended [s]."""
     functions: tuple[AttractiveFunction, ...] = ()
     """The batch's user functions (and built-ins), by name; they travel by reference (core.functions)."""
+    keep_trajectories: bool = False
+    """Each run also builds its trajectories (sim.trajectories); they travel back beside its row, under
+    TRAJECTORIES_KEY, and the parent writes them into the batch folder (--keep-trajectories)."""
 
     def function(self, name: str) -> AttractiveFunction | AttractiveKind:
         """The function that runs.csv names ``name``: one of ``functions``, else the built-in of that name."""
@@ -190,8 +196,12 @@ def run_task(spec: BatchSpec, seed: int, function: str, warm: WarmUp) -> dict[st
         try:
             path.write_bytes(warm.state)
             _inject(spec.fault, seed, function)
-            run = run_from_state(_PROCESS.sim, spec.setup, seed, spec.function(function), path)
-            return ok_row(spec, seed, replace(run, warmup_s=warm.warmup_s))
+            run = run_from_state(_PROCESS.sim, spec.setup, seed, spec.function(function), path,
+                                 trajectories=spec.keep_trajectories)
+            row = ok_row(spec, seed, replace(run, warmup_s=warm.warmup_s))
+            if run.result.trajectories is not None:
+                row[TRAJECTORIES_KEY] = run.result.trajectories
+            return row
         except Exception as exc:  # noqa: BLE001 - a failing run is recorded, the batch goes on
             _PROCESS.sim.close()
             return failed_row(spec, seed, function, describe_error(exc))

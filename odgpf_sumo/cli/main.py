@@ -70,7 +70,8 @@ def check_batch_options(args: argparse.Namespace, config: Config) -> None:
     """The batch options' own rules, checked before anything runs."""
     if args.batch is None:
         for flag, value in (("--workers", args.workers), ("--scheduler", args.scheduler),
-                            ("--retry-failed", args.retry_failed or None), ("--task-timeout", args.task_timeout)):
+                            ("--retry-failed", args.retry_failed or None), ("--task-timeout", args.task_timeout),
+                            ("--keep-trajectories", args.keep_trajectories or None)):
             if value is not None:
                 raise UserError(f"{flag} needs --batch K")
         return

@@ -160,7 +160,8 @@ def build_parser(prog: str | None = None) -> argparse.ArgumentParser:
                         "--config and the obstacle flags go on top of it (default: none)")
     p.add_argument("--list-scenarios", action="store_true", help="name the catalogue's scenarios and exit")
     p.add_argument("--keep-trajectories", action="store_true",
-                   help="a batch keeps every run's trajectories.csv (default: only a single run writes it)")
+                   help="a batch writes each run's trajectories into its folder as trajectories/s<seed>-<function>.csv "
+                        "(default: off; a single run always writes trajectories.csv)")
     p.add_argument("--minimum-rule", choices=[r.value for r in MinimumRule],
                    help="how the field's minimum is picked " + conf(d.field.minimum_rule.value))
     p.add_argument("--road-boundaries", action="store_true", default=None,

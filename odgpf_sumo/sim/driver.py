@@ -76,7 +76,7 @@ class FunctionRun:
     result: EpisodeResult
     removed_at_start: int = 0
     """Traffic vehicles removed from the ego's start zone, or within START_CLEARANCE_M of its box, when it
-    appeared [-]."""
+    appeared, or within MOVING_START_CLEARANCE_M of a moving obstacle's start (sim.obstacles) [-]."""
     warmup_s: float = math.nan
     """How long its seed's traffic warmed up [s] (NaN: no traffic, or not known here)."""
 
@@ -96,14 +96,16 @@ def warm_up_seed(sim: Simulation, setup: RunSetup, seed: int, state_file: Path) 
                    setup.begin_s, state_file)
 
 
-def run_from_state(sim: Simulation, setup: RunSetup, seed: int, kind: AttractiveKind, state_file: Path) -> FunctionRun:
+def run_from_state(sim: Simulation, setup: RunSetup, seed: int, kind: AttractiveKind, state_file: Path,
+                   trajectories: bool = True) -> FunctionRun:
     """One run of ``kind`` from the warm-up saved in ``state_file``: the traffic vehicles in the ego's start
-    zone, then those within START_CLEARANCE_M of its box, are removed before it appears."""
+    zone, then those within START_CLEARANCE_M of its box, are removed before it appears. ``trajectories``:
+    also build every vehicle's trajectory (a batch's runs do only with --keep-trajectories)."""
     sim.reset(setup.run_args(seed, as_function(kind).name, state_file))
     removed = clear_start(sim, setup.placement, setup.config)
-    start_moving(sim, setup.placement.obstacles, setup.config.vehicle)
+    removed += start_moving(sim, setup.placement.obstacles, setup.config.vehicle)
     state = place_ego(sim, setup.placement, setup.config)
-    return FunctionRun(run_episode(sim, setup.placement, kind, setup.config, state), len(removed))
+    return FunctionRun(run_episode(sim, setup.placement, kind, setup.config, state, trajectories), len(removed))
 
 
 def run_on_empty_road(sim: Simulation, setup: RunSetup, seed: int, kind: AttractiveKind) -> FunctionRun:

@@ -239,12 +239,23 @@ def add_obstacles(sim, placed: tuple[PlacedObstacle, ...], body, *, moving: bool
     return tuple(ids)
 
 
-def start_moving(sim, placed: tuple[PlacedObstacle, ...], body) -> None:
-    """After a warm-up: each moving obstacle's parked stand-in gives way to the moving obstacle."""
+MOVING_START_CLEARANCE_M = 5.0
+"""After a warm-up, traffic within this distance of a moving obstacle's start box is removed: SUMO refuses to
+insert a vehicle at speed next to one queued behind or standing in front of its parked stand-in [m]."""
+
+
+def start_moving(sim, placed: tuple[PlacedObstacle, ...], body) -> tuple[str, ...]:
+    """After a warm-up: each moving obstacle's parked stand-in gives way to the moving obstacle; the traffic
+    vehicles within MOVING_START_CLEARANCE_M of its box are removed first (their ids, none without moving
+    obstacles)."""
+    keep = tuple(ob.vehicle_id for ob in placed)
+    removed: tuple[str, ...] = ()
     for ob in placed:
         if ob.moving:
             sim.remove(ob.vehicle_id)
+            removed += sim.remove_near(ob.box, MOVING_START_CLEARANCE_M, (*keep, *removed))
     add_obstacles(sim, placed, body, moving=True)
+    return removed
 
 
 def set_laterals(sim, placed: tuple[PlacedObstacle, ...], ids: tuple[str, ...]) -> None:

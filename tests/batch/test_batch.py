@@ -71,6 +71,25 @@ def test_a_batch_row_is_the_single_run_of_its_seed(reference_batch, tmp_path):
         assert {k: row[k] for k in single if k != "function"} == {k: v for k, v in single.items() if k != "function"}
 
 
+def test_a_batch_keeps_trajectories_only_when_asked(reference_batch, tmp_path):
+    assert not (reference_batch / "trajectories").exists()
+    out, single = tmp_path / "kept", tmp_path / "single"
+    assert main([str(NETWORK_DIR), "--traffic", "100", "--seed", "1", "--batch", "1", "--functions",
+                 "linear,parabola", "--no-figures", "--keep-trajectories", "--workers", "1", "--out", str(out)]) == 0
+    assert sorted(p.name for p in (out / "trajectories").iterdir()) == ["s1-linear.csv", "s1-parabola.csv"]
+    assert (out / "runs.csv").read_bytes() == b"".join(  # the same rows as without the flag
+        line for line in (reference_batch / "runs.csv").read_bytes().splitlines(keepends=True)
+        if line.startswith((b"run_id", b"s1-")))
+    # each file holds the rows the single run of that seed writes for that function into trajectories.csv
+    assert main([str(NETWORK_DIR), "--traffic", "100", "--seed", "1", "--functions", "linear,parabola",
+                 "--no-figures", "--out", str(single)]) == 0
+    header, *lines = (single / "trajectories.csv").read_text().splitlines(keepends=True)
+    for function in ("linear", "parabola"):
+        kept = (out / "trajectories" / f"s1-{function}.csv").read_text()
+        assert kept == header + "".join(line for line in lines if line.startswith(f"{function},"))
+        assert f"\n{function},0.0,ego,ego," in kept and ",traffic," in kept
+
+
 @pytest.mark.parametrize("mode, seed, function, extra, error", [
     ("exit", 1, "parabola", (), "worker process died (exit status 17)"),
     ("raise", 2, "linear", (), "RuntimeError: fault injected into seed 2, linear"),

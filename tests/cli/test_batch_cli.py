@@ -20,6 +20,7 @@ from odgpf_sumo.cli.main import main
     (["--scheduler", "127.0.0.1:8786", "--traffic", "10"], "--scheduler needs --batch"),
     (["--retry-failed", "--traffic", "10"], "--retry-failed needs --batch"),
     (["--task-timeout", "60", "--traffic", "10"], "--task-timeout needs --batch"),
+    (["--keep-trajectories", "--traffic", "10"], "--keep-trajectories needs --batch"),
     (["--batch", "2", "--traffic", "10", "--task-timeout", "0"], "--task-timeout"),
     (["--batch", "2", "--traffic", "10", "--task-timeout", "-3"], "--task-timeout"),
     (["--batch", "2", "--traffic", "10", "--task-timeout", "inf"], "--task-timeout"),

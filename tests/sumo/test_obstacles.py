@@ -87,3 +87,27 @@ def test_every_catalogue_scenario_runs(tmp_path, name):
     assert main([net, "--scenario", name, "--out", str(out), "--no-figures"]) == 0
     summary = pd.read_csv(out / "summary.csv")
     assert list(summary.function) == ["linear", "parabola", "exponential", "modified"]
+
+
+def test_a_moving_obstacle_in_traffic_starts_from_the_warm_up_and_drives(tmp_path):
+    # the warm-up's parked stand-in leaves its route in SUMO's saved state; the moving obstacle must
+    # not need that route's id again (every run in traffic failed with "Could not add route")
+    out = _run(tmp_path, "lead", "--scenario", "slow_lead", "--traffic", "100", "--seed", "3",
+               "--functions", "linear")
+    tr = pd.read_csv(out / "trajectories.csv")
+    lead = tr[tr.role == "obstacle"]
+    assert lead.x_m.iloc[-1] != lead.x_m.iloc[0] and (lead.speed_mps > 0.0).all()
+    assert pd.read_csv(out / "summary.csv").reached_goal.all()
+
+
+def test_a_catalogue_scenario_runs_in_a_batch_and_the_plot_draws_it(tmp_path):
+    out = tmp_path / "batch"
+    assert main(["networks/square_crossroad", "--scenario", "cut_in", "--traffic", "100", "--batch", "1",
+                 "--functions", "linear", "--workers", "1", "--no-figures", "--out", str(out)]) == 0
+    assert set(pd.read_csv(out / "runs.csv").status) == {"ok"}
+    assert not (out / "trajectories").exists()
+    from odgpf_sumo.report.scenario_figures import scenario_path_figure
+
+    single = _run(tmp_path, "single", "--scenario", "cut_in", "--functions", "linear,modified")
+    png = scenario_path_figure(single, tmp_path / "paths.png")
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
