@@ -10,7 +10,6 @@ from __future__ import annotations
 import dataclasses
 import enum
 import math
-import tomllib
 from dataclasses import dataclass, fields, replace
 from dataclasses import field as dc_field
 from pathlib import Path
@@ -20,7 +19,7 @@ from odgpf_sumo.controller_config import ControllerConfig  # noqa: F401  (re-exp
 from odgpf_sumo.bounds import check_bounds, check_steps
 from odgpf_sumo.errors import ConfigError
 from odgpf_sumo.obstacles import ObstacleConfig, check_scenario_obstacles, merge_obstacles, obstacles_after_scenario
-from odgpf_sumo.tomlio import dict_to_toml, enum_member, section_from_dict
+from odgpf_sumo.tomlio import dict_to_toml, enum_member, read_toml, section_from_dict
 
 
 class AttractiveKind(enum.Enum):
@@ -366,19 +365,9 @@ def config_from_dict(data: dict[str, Any], base: Config | None = None) -> Config
 
 def load_config(path: Path, base: Config | None = None) -> Config:
     """Read a TOML file into a Config; unknown sections and keys are errors."""
-    try:
-        with open(path, "rb") as f:
-            data = tomllib.load(f)
-    except FileNotFoundError:
-        raise ConfigError(f"no such configuration file: {path}") from None
-    except IsADirectoryError:
-        raise ConfigError(f"{path} is a folder, not a configuration file") from None
-    except UnicodeDecodeError as exc:
-        raise ConfigError(f"{path} is not valid TOML: not UTF-8 text (byte {exc.start})") from None
-    except tomllib.TOMLDecodeError as exc:
-        raise ConfigError(f"{path} is not valid TOML: {exc}") from None
-    except OSError as exc:
-        raise ConfigError(f"cannot read {path}: {exc.strerror or exc}") from None
+    from odgpf_sumo.version import split_provenance  # [provenance]: read past, a mismatch a warning
+
+    data = split_provenance(path, read_toml(path))
     try:
         return config_from_dict(data, base)
     except ConfigError as exc:

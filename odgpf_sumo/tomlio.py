@@ -8,7 +8,9 @@ writes one level of tables of scalars back. The project's schema is in config.py
 from __future__ import annotations
 
 import enum
+import tomllib
 from dataclasses import fields, is_dataclass
+from pathlib import Path
 from types import UnionType
 from typing import Any, Union, get_args, get_origin, get_type_hints
 
@@ -81,6 +83,24 @@ def section_from_dict(cls: type, data: dict[str, Any], prefix: str) -> Any:
         raise ConfigError(f"unknown key {prefix}.{unknown[0]} (known: {', '.join(sorted(names))})")
     kwargs = {k: _coerce(f"{prefix}.{k}", hints[k], v) for k, v in data.items()}
     return cls(**kwargs)
+
+
+def read_toml(path: Path) -> dict[str, Any]:
+    """A TOML file as a dict; ConfigError (one line) for a missing file, a folder, bytes that are not
+    UTF-8 or not TOML, and a file that cannot be read."""
+    try:
+        with open(path, "rb") as f:
+            return tomllib.load(f)
+    except FileNotFoundError:
+        raise ConfigError(f"no such configuration file: {path}") from None
+    except IsADirectoryError:
+        raise ConfigError(f"{path} is a folder, not a configuration file") from None
+    except UnicodeDecodeError as exc:
+        raise ConfigError(f"{path} is not valid TOML: not UTF-8 text (byte {exc.start})") from None
+    except tomllib.TOMLDecodeError as exc:
+        raise ConfigError(f"{path} is not valid TOML: {exc}") from None
+    except OSError as exc:
+        raise ConfigError(f"cannot read {path}: {exc.strerror or exc}") from None
 
 
 _ESCAPES = {"\\": "\\\\", '"': '\\"', "\n": "\\n", "\t": "\\t", "\r": "\\r"}

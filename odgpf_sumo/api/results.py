@@ -61,7 +61,10 @@ class Results:
         from odgpf_sumo.report.tables import write_results
 
         folder = Path(folder)
-        paths = write_results(folder, [r.result for r in self.runs], self.config, self.header)
+        from odgpf_sumo.version import provenance
+
+        paths = write_results(folder, [r.result for r in self.runs], self.config, self.header,
+                              provenance(self.net_file))
         return paths + (self.figures(folder) if figures else [])
 
     def figures(self, folder: str | Path) -> list[Path]:

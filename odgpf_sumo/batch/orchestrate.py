@@ -153,8 +153,12 @@ def run_batch(request: BatchRequest) -> BatchOutcome:
         executor = DaskExecutor(request.scheduler).open()  # a bad address fails before anything is written
     try:
         journal.open()
-        atomic_write_text(out / CONFIG_TOML, config_to_toml(request.config, request.header))
+        from odgpf_sumo.version import code_version, provenance, with_provenance
+
+        atomic_write_text(out / CONFIG_TOML, with_provenance(config_to_toml(request.config, request.header),
+                                                             provenance(request.spec.setup.net_file)))
         table = RunsTable(request.functions)
+        recorded_by = code_version()
         planned = {(s, f) for s in request.seeds for f in request.functions}
         for key, row in journal.load().items():
             if key in planned and not (request.retry_failed and row["status"] == STATUS_FAILED):
@@ -168,6 +172,7 @@ def run_batch(request: BatchRequest) -> BatchOutcome:
 
         def on_row(row: dict[str, object]) -> None:
             nonlocal ran, last_write
+            row = {**row, "code_version": row.get("code_version") or recorded_by}
             _write_trajectories(out, row)  # before the journal: a run it holds has its file
             journal.write(row)
             table.add(row)

@@ -11,6 +11,7 @@ import pandas as pd
 
 from odgpf_sumo.atomic import atomic_write_text
 from odgpf_sumo.config import Config, config_to_toml
+from odgpf_sumo.version import with_provenance
 from odgpf_sumo.sim.episode import EpisodeResult
 from odgpf_sumo.sim.metrics import FLAG_COLUMNS, SUMMARY_COLUMNS, TIMESERIES_COLUMNS
 from odgpf_sumo.sim.trajectories import COLUMNS as TRAJECTORY_COLUMNS
@@ -49,13 +50,14 @@ def trajectories_frame(results: Iterable[EpisodeResult]) -> pd.DataFrame:
     return pd.concat(parts, ignore_index=True) if parts else pd.DataFrame(columns=list(TRAJECTORY_COLUMNS))
 
 
-def write_results(out_dir: Path, results: Sequence[EpisodeResult], config: Config, header: str) -> list[Path]:
-    """summary.csv, timeseries.csv, trajectories.csv (where the runs kept them) and config.toml into
-    ``out_dir``; returns the paths."""
+def write_results(out_dir: Path, results: Sequence[EpisodeResult], config: Config, header: str,
+                  provenance: dict | None = None) -> list[Path]:
+    """summary.csv, timeseries.csv, trajectories.csv (where the runs kept them) and config.toml (with
+    ``provenance`` as its [provenance] table) into ``out_dir``; returns the paths."""
     paths = [out_dir / "summary.csv", out_dir / "timeseries.csv", out_dir / "config.toml"]
     atomic_write_text(paths[0], frame_to_csv(summary_frame(results)))
     atomic_write_text(paths[1], frame_to_csv(timeseries_frame(results)))
-    atomic_write_text(paths[2], config_to_toml(config, header))
+    atomic_write_text(paths[2], with_provenance(config_to_toml(config, header), provenance))
     if any(r.trajectories is not None for r in results):
         paths.insert(2, out_dir / "trajectories.csv")
         atomic_write_text(paths[2], frame_to_csv(trajectories_frame(results)))

@@ -319,3 +319,29 @@ def test_real_processes_keep_the_contract(net, work, extra):
     lines = proc.stderr.splitlines()
     assert len(lines) == 1 and lines[0].startswith("error: "), proc.stderr
     assert not out.exists()
+
+
+# --- results files (issue 13, item 3) and provenance (item 4) ---------------------------------------
+@pytest.mark.sumo
+def test_results_files_respect_the_umask_overwrite_and_provenance(net, work):
+    from odgpf_sumo.config import load_config
+
+    out = fresh(work, "files")
+    assert main([str(net), *FAST, "--out", str(out)]) == 0
+    for path in out.iterdir():
+        assert path.stat().st_mode & 0o777 == 0o666 & ~_umask(), path
+    (out / "fig07_total_field.png").write_bytes(b"an older run's figure")
+    status, err = check_contract([str(net), *FAST, "--out", str(out)], out)
+    assert status == 2 and "--overwrite" in err
+    assert main([str(net), *FAST, "--out", str(out), "--overwrite"]) == 0
+    assert not (out / "fig07_total_field.png").exists()  # --no-figures: the old figure went
+    text = (out / "config.toml").read_text()
+    assert "[provenance]" in text and "network_sha256 = " in text and "numpy = " in text
+    config = load_config(out / "config.toml")  # read past the table: it repeats the run
+    assert config.scenario.goal_distance_m == 25
+
+
+def _umask() -> int:
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return mask

@@ -1,0 +1,94 @@
+"""What made a result: the ``[provenance]`` table of every config.toml (issue 13).
+
+``provenance`` gathers the package version, the git commit where the package runs from a git checkout,
+the versions of SUMO, numpy, numba and Python, the command line and the network file's SHA-256;
+``with_provenance`` appends it to a configuration's TOML. ``load_config`` reads past the table
+(``split_provenance``): it never changes a run, and a mismatch with the running code is a warning.
+"""
+
+from __future__ import annotations
+
+import functools
+import hashlib
+import platform
+import shlex
+import subprocess
+import sys
+from importlib import metadata
+from pathlib import Path
+from typing import Any
+
+from odgpf_sumo.tomlio import dict_to_toml
+
+SECTION = "provenance"
+
+
+def _version(distribution: str) -> str:
+    try:
+        return metadata.version(distribution)
+    except metadata.PackageNotFoundError:
+        return ""
+
+
+def package_version() -> str:
+    """This package's version, as installed (pyproject.toml)."""
+    return _version("odgpf-sumo") or "unknown"
+
+
+@functools.lru_cache(maxsize=1)
+def git_commit() -> str:
+    """``git rev-parse HEAD`` in the package's folder, with ``+dirty`` for local changes; '' outside a checkout."""
+    folder = Path(__file__).resolve().parent
+    try:
+        head = subprocess.run(["git", "rev-parse", "HEAD"], cwd=folder, capture_output=True, text=True, timeout=5)
+        if head.returncode != 0:
+            return ""
+        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no", "--", "."], cwd=folder,
+                               capture_output=True, text=True, timeout=5)
+    except (OSError, subprocess.SubprocessError):
+        return ""
+    return head.stdout.strip() + ("+dirty" if dirty.returncode == 0 and dirty.stdout.strip() else "")
+
+
+def code_version() -> str:
+    """The package version, and its commit where there is one: ``0.1.0`` or ``0.1.0+g<commit>``."""
+    commit = git_commit()
+    return f"{package_version()}+g{commit[:12]}{'.dirty' if commit.endswith('+dirty') else ''}" if commit else __version__
+
+
+def sha256_of(path: Path) -> str:
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        for block in iter(lambda: f.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
+
+
+def provenance(net_file: Path | None = None, argv: list[str] | None = None) -> dict[str, Any]:
+    """The ``[provenance]`` table."""
+    table = {"package": "odgpf-sumo", "version": package_version(), "git_commit": git_commit(),
+             "sumo": _version("eclipse-sumo") or _version("libsumo"), "numpy": _version("numpy"),
+             "numba": _version("numba"), "python": platform.python_version(),
+             "command": shlex.join(sys.argv if argv is None else argv)}
+    if net_file is not None:
+        table["network"] = str(net_file)
+        table["network_sha256"] = sha256_of(Path(net_file))
+    return table
+
+
+def with_provenance(toml_text: str, table: dict[str, Any] | None) -> str:
+    """A configuration's TOML with the ``[provenance]`` table after it (unchanged for None)."""
+    return toml_text if table is None else toml_text + "\n" + dict_to_toml({SECTION: table})
+
+
+def split_provenance(path: Path, data: dict[str, Any]) -> dict[str, Any]:
+    """``data`` without its ``[provenance]`` table; a warning on stderr where the table names other code."""
+    table = data.pop(SECTION, None)
+    if isinstance(table, dict):
+        made = {"version": table.get("version"), "git_commit": table.get("git_commit")}
+        here = {"version": package_version(), "git_commit": git_commit() if made["git_commit"] else None}
+        if made["version"] != here["version"] or (made["git_commit"] and made["git_commit"] != here["git_commit"]):
+            print(f"warning: {path} was written by odgpf-sumo {made['version']} (commit {made['git_commit'] or '?'}); "
+                  f"this is {here['version']}" + (f" (commit {here['git_commit']})" if here["git_commit"] else ""),
+                  file=sys.stderr)
+    return data
