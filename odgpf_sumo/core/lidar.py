@@ -187,10 +187,12 @@ def cluster_kernel(angles_deg, ranges_m, range_m, resolution_deg, gap_m, full_ci
             k += 1
         prev, prev_r = i, r
     lo = 0
-    if (full_circle and k > 0 and no_return >= 0 and ranges_m[0] < range_m and ranges_m[n - 1] < range_m
+    if no_return < 0 and k > 1:  # every beam returns: the first range jump plays the beam without a return
+        no_return = start[1]
+    if (full_circle and k > 1 and no_return >= 0 and ranges_m[0] < range_m and ranges_m[n - 1] < range_m
             and not abs(ranges_m[0] - ranges_m[n - 1]) > gap_m):
-        # the last obstacle runs on into the first; list from the first beam without a return,
-        # counting the beams before it one turn later (+360 deg), as the reference does
+        # the last obstacle runs on into the first; list from the first beam without a return (or the
+        # first jump), counting the beams before it one turn later (+360 deg), as the reference does
         if distance[0] < distance[k - 1]:
             distance[k - 1] = distance[0]
         count[k - 1] += count[0]

@@ -138,11 +138,13 @@ def cluster_returns_reference(
     jump = np.abs(np.diff(ranges)) > gap_m
     starts_mask = hit.copy()
     starts_mask[1:] &= ~hit[:-1] | jump
-    if full_circle and not hit.all():
+    later_starts = np.flatnonzero(starts_mask[1:]) + 1
+    if full_circle and (not hit.all() or later_starts.size):
         wraps = hit[0] and hit[-1] and abs(ranges[0] - ranges[-1]) <= gap_m
         if wraps:
-            # rotate so that no obstacle straddles the array's end
-            shift = int(np.flatnonzero(~hit)[0])
+            # rotate so that no obstacle straddles the array's end: from the first beam without a
+            # return, or, where every beam returns, from the first range jump
+            shift = int(np.flatnonzero(~hit)[0]) if not hit.all() else int(later_starts[0])
             angles = np.roll(angles, -shift)
             angles[-shift:] += 360.0
             ranges = np.roll(ranges, -shift)
