@@ -93,8 +93,11 @@ def test_run_writes_results_and_repeats_identically(tmp_path, network_dir):
         proc = run_cli(network_dir, "--functions", "linear,modified", "--no-figures", "--out", out)
         assert proc.returncode == 0, proc.stderr
         assert f"results: {out}" in proc.stdout
-    for name in ("summary.csv", "timeseries.csv", "config.toml"):
+    for name in ("summary.csv", "timeseries.csv"):
         assert (first / name).read_bytes() == (second / name).read_bytes(), name
+    # config.toml too, but for its [provenance] table, which names the command line (--out differs)
+    configs = [(out / "config.toml").read_text().split("\n[provenance]\n") for out in (first, second)]
+    assert configs[0][0] == configs[1][0] and "network_sha256" in configs[0][1]
     summary = pd.read_csv(first / "summary.csv")
     assert list(summary.columns) == list(SUMMARY_COLUMNS)
     assert list(summary["function"]) == ["linear", "modified"]

@@ -60,8 +60,10 @@ def test_a_run_in_sparse_traffic_waits_prints_its_warm_up_and_repeats_identicall
                     "--out", out)
         assert proc.returncode == 0, proc.stderr
         assert "removed at the start, warm-up 511 s" in proc.stdout
-    for name in ("summary.csv", "timeseries.csv", "config.toml"):
+    for name in ("summary.csv", "timeseries.csv"):
         assert (outs[0] / name).read_bytes() == (outs[1] / name).read_bytes(), name
+    configs = [(out / "config.toml").read_text().split("\n[provenance]\n")[0] for out in outs]  # less its command
+    assert configs[0] == configs[1]
     fixed = tmp_path / "fixed"
     proc = _run(network_dir, "--traffic", "5", "--seed", "3", "--functions", "linear", "--no-figures",
                 "--warmup", "300", "--lateral-resolution", "0.8", "--out", fixed)
