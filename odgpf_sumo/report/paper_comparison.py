@@ -1,6 +1,6 @@
 """Our results beside the paper's reported numbers (paper_reference.toml beside this module, package data).
 
-    python -m odgpf_sumo.paper_comparison RESULTS_DIR [--doc docs/paper-comparison.md]
+    python -m odgpf_sumo.report.paper_comparison RESULTS_DIR [--doc docs/paper-comparison.md]
 
 Reads a scenario run's summary.csv and timeseries.csv, derives the quantities the
 paper reports (peaks and their times, ratios to linear, the avoidance window),
@@ -23,7 +23,7 @@ from odgpf_sumo.atomic import atomic_write_text
 
 REFERENCE = resources.files("odgpf_sumo.report") / "paper_reference.toml"
 """The paper's reported numbers, shipped in the package (a Path or a package resource: both have read_text)."""
-BEGIN, END = "<!-- BEGIN GENERATED: python -m odgpf_sumo.paper_comparison -->", "<!-- END GENERATED -->"
+BEGIN, END = "<!-- BEGIN GENERATED: python -m odgpf_sumo.report.paper_comparison -->", "<!-- END GENERATED -->"
 HEADING_THRESHOLD_DEG = 1.0
 """The avoidance window is where the heading is turned more than this towards the avoidance side;
 the counter-turn window is where the heading back towards the path exceeds half its peak [deg]."""
@@ -128,7 +128,7 @@ def replace_block(doc: Path, block: str) -> None:
 
 
 def main(argv: list[str] | None = None) -> int:
-    p = argparse.ArgumentParser(prog="python -m odgpf_sumo.paper_comparison", description=__doc__.splitlines()[0])
+    p = argparse.ArgumentParser(prog="python -m odgpf_sumo.report.paper_comparison", description=__doc__.splitlines()[0])
     p.add_argument("results", type=Path, help="a run_scenario.py results folder")
     p.add_argument("--doc", type=Path, help="replace the generated block of this Markdown file")
     args = p.parse_args(argv)
