@@ -79,7 +79,7 @@ class TrajectoryLog:
                 if pose is not None:
                     rows.append((t, ob.vehicle_id, "obstacle", pose[0], pose[1],
                                  float(_wrap_deg(math.degrees(pose[2]) - path_deg)), pose[3], ob.length_m, ob.width_m))
-            if not len(ids):
+            if not any(not vid.startswith(OBSTACLE_ID) for vid in ids):  # no traffic: spare the numpy below
                 continue
             ox = x + math.cos(yaw) * lidar.mount_x_m - math.sin(yaw) * lidar.mount_y_m
             oy = y + math.sin(yaw) * lidar.mount_x_m + math.cos(yaw) * lidar.mount_y_m
