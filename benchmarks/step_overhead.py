@@ -100,6 +100,10 @@ class Bench:
         sim = self.sim.reset(sumo_args(self.net_file, self.dt, self.seed, route_files=[trips]))
         for _ in range(int(round(WARMUP_S / self.dt))):
             sim.step()
+        # a saturated network (500 on square_crossroad) keeps a backlog of departures that could not be
+        # inserted; dropped, so that it cannot fill the scenario's edge in the step after it is cleared
+        for vid in sim.raw.simulation.getPendingVehicles():
+            sim.raw.vehicle.remove(vid)
         state = self.tmp / f"state_{n_vehicles}.xml"
         sim.save_state(state)
         count = sim.vehicle_count()
@@ -198,7 +202,7 @@ def measure_level(bench: Bench, name: str, args: list[str], vehicles: int, repea
         "bare_min_max_us": [round(min(bare), 1), round(max(bare), 1)],
         "sumo_steps_per_repeat": per_rep[0][3], "repeats": repeats,
         "clusters_per_step_mean": round(float(np.mean(n_obstacles)), 2),
-        "episodes_reached_goal": sum(o[1] for o in outcomes), "episodes_collided": sum(o[2] for o in outcomes),
+        "episodes_reached_goal": sum(bool(o[1]) for o in outcomes), "episodes_collided": sum(bool(o[2]) for o in outcomes),
         "episodes": len(outcomes),
     }
 
