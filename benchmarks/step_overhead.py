@@ -336,7 +336,7 @@ def main(argv=None) -> int:
     def emit(row: dict) -> None:
         row["loadavg_1min"] = round(os.getloadavg()[0], 2)  # other work on the machine skews every timing
         results.append(row)
-        print(json.dumps(row), flush=True)
+        print(json.dumps(row, default=lambda v: v.item() if hasattr(v, "item") else str(v)), flush=True)  # numpy scalars
 
     with tempfile.TemporaryDirectory(prefix="odgpf-bench-") as tmp:
         bench = Bench(args.seed, Path(tmp))

@@ -189,12 +189,11 @@ class FieldConfig:
 
 @dataclass(frozen=True)
 class ScenarioConfig:
-    """Where the paper's scenario sits in the network.
+    """Where the scenario sits in the network, and its obstacles (TOML: ``[[obstacles]]``, odgpf_sumo/obstacles.py).
 
-    The obstacle is parked on the centre of ``lane``; the ego drives on a straight
-    line parallel to it, ``obstacle_offset_m`` to the right of the obstacle, so the
-    obstacle sits that far to the ego's left (negative: to its right).
-    An empty ``lane`` means: pick the longest straight stretch where it fits.
+    The first same-direction obstacle stands on the centre of ``lane``; the ego's straight path runs
+    parallel to it, that obstacle's ``offset_m`` to its right; the others stand at their offsets from the path.
+    An empty ``lane`` means: pick the straight stretch where it fits best.
     """
 
     lane: str = ""

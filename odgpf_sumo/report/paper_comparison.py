@@ -118,13 +118,14 @@ def tables(results_dir: Path, reference: Path = REFERENCE) -> str:
     return "\n".join(lines) + "\n"
 
 
-def replace_block(doc: Path, block: str) -> None:
+def replace_block(doc: Path, block: str, begin: str = BEGIN, end: str = END) -> None:
+    """Replace what stands between the markers ``begin`` and ``end`` of the Markdown file ``doc``."""
     text = doc.read_text()
-    if BEGIN not in text or END not in text:
-        raise SystemExit(f"error: {doc} has no generated block ({BEGIN} ... {END})")
-    head, rest = text.split(BEGIN, 1)
-    _, tail = rest.split(END, 1)
-    atomic_write_text(doc, f"{head}{BEGIN}\n{block}{END}{tail}")
+    if begin not in text or end not in text:
+        raise SystemExit(f"error: {doc} has no generated block ({begin} ... {end})")
+    head, rest = text.split(begin, 1)
+    _, tail = rest.split(end, 1)
+    atomic_write_text(doc, f"{head}{begin}\n{block}{end}{tail}")
 
 
 def main(argv: list[str] | None = None) -> int:

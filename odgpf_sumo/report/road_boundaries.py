@@ -19,7 +19,7 @@ from pathlib import Path
 import pandas as pd
 
 from odgpf_sumo.atomic import atomic_write_text
-from odgpf_sumo.report.paper_comparison import REFERENCE
+from odgpf_sumo.report.paper_comparison import REFERENCE, replace_block
 from odgpf_sumo.report.sensitivity import _findings
 
 BEGIN = "<!-- BEGIN GENERATED: python -m odgpf_sumo.report.road_boundaries -->"
@@ -136,10 +136,7 @@ def main(argv: list[str] | None = None) -> int:
     parts += [batch(t, Path(a), Path(b)) for t, a, b in args.batch]
     block = "\n".join(parts)
     if args.doc:
-        text = args.doc.read_text()
-        head, rest = text.split(BEGIN, 1)
-        _, tail = rest.split(END, 1)
-        atomic_write_text(args.doc, f"{head}{BEGIN}\n{block}{END}{tail}")
+        replace_block(args.doc, block, BEGIN, END)
     else:
         print(block, end="")
     return 0

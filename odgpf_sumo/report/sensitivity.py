@@ -18,7 +18,7 @@ from pathlib import Path
 import pandas as pd
 
 from odgpf_sumo.config import AttractiveKind, Config, MinimumRule, load_config
-from odgpf_sumo.report.paper_comparison import REFERENCE
+from odgpf_sumo.report.paper_comparison import REFERENCE, replace_block
 from odgpf_sumo.atomic import atomic_write_text
 from odgpf_sumo.report.tables import frame_to_csv
 from odgpf_sumo.sim.driver import RunSetup, run_functions
@@ -114,10 +114,7 @@ def main(argv: list[str] | None = None) -> int:
     if args.csv:
         atomic_write_text(args.csv, frame_to_csv(runs))
     if args.doc:
-        text = args.doc.read_text()
-        head, rest = text.split(BEGIN, 1)
-        _, tail = rest.split(END, 1)
-        atomic_write_text(args.doc, f"{head}{BEGIN}\n{block}{END}{tail}")
+        replace_block(args.doc, block, BEGIN, END)
     else:
         print(block, end="")
     return 0
