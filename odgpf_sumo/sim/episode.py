@@ -13,8 +13,8 @@ from odgpf_sumo.config import AttractiveKind, Config
 from odgpf_sumo.core.controller import TimedController, command_for, target_bearing_deg, wrap_deg
 from odgpf_sumo.core.geometry import Boxes
 from odgpf_sumo.core.lidar import Obstacles
-from odgpf_sumo.core.encounters import ROLE_OBSTACLE, ROLE_TRAFFIC, Role, contact_side, encounters
-from odgpf_sumo.core.road_area import RoadCheck
+from odgpf_sumo.core.encounters import ROLE_OBSTACLE, ROLE_TRAFFIC, Role, contact_side, encounter_kernel
+from odgpf_sumo.core.road_area import road_check
 from odgpf_sumo.sim.metrics import TIMESERIES_COLUMNS, Contact, Recorder, RunOutcome, summarize
 from odgpf_sumo.sim.obstacles import CutIns, add_obstacles, set_laterals
 from odgpf_sumo.sim.trajectories import TrajectoryLog, Trajectories
@@ -98,7 +98,10 @@ def run_episode(sim: Simulation, placement: Placement, kind: AttractiveKind, con
     vehicle_count = in_range_steps = 0
     gap_obstacle = gap_traffic = math.inf
     contact = None
-    on_road = RoadCheck(0.0, False, False)
+    on_road = (0.0, False, False)  # (off_road_m, on_forbidden_lane, wrong_way) where no road is known
+    half_length, half_width, range_m = 0.5 * veh.length_m, 0.5 * veh.width_m, float(config.lidar.range_m)
+    road_arrays = (area.segments, area.joints, area.junction_xy, area.junction_start) if area else None
+    last_ids, roles = None, np.zeros(0, dtype=np.int64)
     log, cut_ins = TrajectoryLog(placement), CutIns(placement.obstacles)
     moving = log.moving_ids
     timed = TimedController.of(config.controller, veh, dt)  # None: the plain controller (docs/method.md, step 5)
@@ -121,13 +124,21 @@ def run_episode(sim: Simulation, placement: Placement, kind: AttractiveKind, con
         if view is not None:
             view.show(perception.lidar.origin(state.x_m, state.y_m, state.yaw_rad),
                       state.yaw_rad + math.radians(chosen))
-        roles = np.fromiter((ROLE_OBSTACLE if i.startswith(OBSTACLE_ID) else ROLE_TRAFFIC for i in ids),
-                            dtype=np.int64, count=len(ids))
-        near = encounters(state.x_m, state.y_m, state.yaw_rad, veh.length_m, veh.width_m, others, roles,
-                          perception.lidar.origin(state.x_m, state.y_m, state.yaw_rad), config.lidar.range_m)
-        gap_obstacle, gap_traffic = min(gap_obstacle, near.gap_obstacle_m), min(gap_traffic, near.gap_traffic_m)
-        in_range_steps += near.traffic_in_range
-        road = area.check(state.x_m, state.y_m, state.yaw_rad, veh.length_m, veh.width_m) if area else on_road
+        if ids != last_ids:  # the same vehicles as the step before (the usual case): the same roles
+            roles = np.fromiter((ROLE_OBSTACLE if i.startswith(OBSTACLE_ID) else ROLE_TRAFFIC for i in ids),
+                                dtype=np.int64, count=len(ids))
+            last_ids = ids
+        nearest = -1
+        if ids:  # core.encounters.encounters, without its wrapper (one compiled call per step)
+            ox, oy = perception.lidar.origin(state.x_m, state.y_m, state.yaw_rad)
+            g_obs, g_tr, nearest, in_range = encounter_kernel(
+                state.x_m, state.y_m, state.yaw_rad, half_length, half_width, others.x_m, others.y_m,
+                others.yaw_rad, others.length_m, others.width_m, roles, ox, oy, range_m)
+            gap_obstacle, gap_traffic = min(gap_obstacle, g_obs), min(gap_traffic, g_tr)
+            in_range_steps += bool(in_range)
+        # core.road_area.RoadArea.check, without its wrapper
+        off_road, forbidden, wrong_way = (road_check(*road_arrays, state.x_m, state.y_m, state.yaw_rad, half_length,
+                                                     half_width) if road_arrays else on_road)
         sumo_collided |= sim.in_collision(EGO_ID)
         # our exact outline check decides; SUMO's lane-based check ignores lateral position and reports
         # rear-end "collisions" between side-by-side cars (kept as sumo_reported_collision)
@@ -139,10 +150,10 @@ def run_episode(sim: Simulation, placement: Placement, kind: AttractiveKind, con
             t, state.x_m, state.y_m, heading, math.degrees(state.yaw_rate_radps), math.degrees(state.steer_rad),
             state.speed_mps, lateral_acceleration_mps2(state.speed_mps, state.yaw_rate_radps),
             heading + chosen, min_gap, n_obstacles, s, offset, sumo_error,
-            road.off_road_m, road.on_forbidden_lane, road.wrong_way,
+            off_road, forbidden, wrong_way,
         ))
         if collided:
-            contact = _contact(state, veh, others, ids, roles, near.nearest)
+            contact = _contact(state, veh, others, ids, roles, nearest)
             break
         if s >= path.length_m - scen.goal_tolerance_m:
             at_goal, time_to_goal = True, t

@@ -68,18 +68,25 @@ class TrajectoryLog:
         path_deg = math.degrees(path.heading_rad)
         steps = timeseries[:, col["t_s"]]
         pending: list[int] = []  # rows of traffic seen first, whose speed the next step gives
+        # a parked obstacle's row is the same every step but for t: worked out once
+        parked = {ob.vehicle_id: (ob.vehicle_id, "obstacle", ob.x_m, ob.y_m,
+                                  float(_wrap_deg(math.degrees(ob.yaw_rad) - path_deg)), 0.0, ob.length_m, ob.width_m)
+                  for ob in self.placed if not ob.moving}
+        i_x, i_y, i_h, i_v = col["x_m"], col["y_m"], col["heading_deg"], col["speed_mps"]
         for k, (boxes, ids, poses) in enumerate(self.frames[:len(steps)]):
             t, ts = float(steps[k]), timeseries[k]
-            x, y, yaw = ts[col["x_m"]], ts[col["y_m"]], math.radians(ts[col["heading_deg"]] + path_deg)
-            rows.append((t, "ego", "ego", x, y, ts[col["heading_deg"]], ts[col["speed_mps"]], body.length_m,
-                         body.width_m))
-            moving = dict(zip(self.moving_ids, poses or ()))
+            x, y, yaw = ts[i_x], ts[i_y], math.radians(ts[i_h] + path_deg)
+            rows.append((t, "ego", "ego", x, y, ts[i_h], ts[i_v], body.length_m, body.width_m))
+            moving = dict(zip(self.moving_ids, poses)) if poses else {}
             for ob in self.placed:
-                pose = moving.get(ob.vehicle_id) if ob.moving else (ob.x_m, ob.y_m, ob.yaw_rad, 0.0)
+                if not ob.moving:
+                    rows.append((t, *parked[ob.vehicle_id]))
+                    continue
+                pose = moving.get(ob.vehicle_id)
                 if pose is not None:
                     rows.append((t, ob.vehicle_id, "obstacle", pose[0], pose[1],
                                  float(_wrap_deg(math.degrees(pose[2]) - path_deg)), pose[3], ob.length_m, ob.width_m))
-            if not any(not vid.startswith(OBSTACLE_ID) for vid in ids):  # no traffic: spare the numpy below
+            if all(vid.startswith(OBSTACLE_ID) for vid in ids):  # no traffic: spare the numpy below
                 continue
             ox = x + math.cos(yaw) * lidar.mount_x_m - math.sin(yaw) * lidar.mount_y_m
             oy = y + math.sin(yaw) * lidar.mount_x_m + math.cos(yaw) * lidar.mount_y_m

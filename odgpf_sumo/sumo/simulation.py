@@ -302,8 +302,9 @@ class Simulation:
         tc = self._conn.constants
         pos, ang, length, width = tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_LENGTH, tc.VAR_WIDTH
         result = self._conn.vehicle.getContextSubscriptionResults(ego_id)
-        ids = [vid for vid in result if vid != ego_id]
-        rows = [(*result[vid][pos], result[vid][ang], result[vid][length], result[vid][width]) for vid in ids]
+        items = [(vid, v) for vid, v in result.items() if vid != ego_id]
+        ids = [vid for vid, _ in items]
+        rows = [(*v[pos], v[ang], v[length], v[width]) for _, v in items]
         n = len(rows)
         ego = self._conn.vehicle.getSubscriptionResults(ego_id)
         if ego:

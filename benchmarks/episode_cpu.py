@@ -1,0 +1,49 @@
+"""CPU time per SUMO step of the paper scenario's whole episode (SUMO's step, moveToXY, the read-out and
+the controller), for comparing two code trees on a busy machine.
+
+    python benchmarks/episode_cpu.py                       # this tree
+    PYTHONPATH=/path/to/other/checkout python benchmarks/episode_cpu.py   # another commit
+
+Runs the four functions once untimed (kernels compiled or loaded), then five times, and prints one JSON
+line with the code's location and the five CPU times per step (``time.process_time``: this process,
+libsumo included), sorted. Process time, not wall time: on the project's shared 2-core machines other
+processes move wall times by a factor of two, this process's CPU time much less. Alternate the two
+trees (A, B, A, B, ...) and compare the best values. Uses only the API that the layered package has had
+since 8e255f0, so older commits run it too.
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from pathlib import Path
+
+import odgpf_sumo
+from odgpf_sumo.config import AttractiveKind, load_config
+from odgpf_sumo.sim.driver import RunSetup, run_functions
+from odgpf_sumo.sim.scenario import place_scenario
+from odgpf_sumo.sumo.network import read_road_network
+from odgpf_sumo.sumo.simulation import Simulation
+
+HERE = Path(__file__).resolve().parents[1] / "networks" / "square_crossroad"
+"""This checkout's network and scenario, used for both trees (the same network for both)."""
+
+
+def main() -> None:
+    net = HERE / "square_crossroad.net.xml"
+    config = load_config(HERE / "scenario.toml")
+    placement = place_scenario(read_road_network(net), config.scenario, config.vehicle)
+    setup = RunSetup(net, placement, config)
+    sim = Simulation()
+    run_functions(setup, list(AttractiveKind), sim=sim)
+    per_step = []
+    for _ in range(5):
+        t0 = time.process_time()
+        runs = run_functions(setup, list(AttractiveKind), sim=sim)
+        per_step.append((time.process_time() - t0) / sum(len(r.result.timeseries) for r in runs) * 1e6)
+    sim.close()
+    print(json.dumps({"code": str(Path(odgpf_sumo.__file__).resolve().parents[1]), "us_per_step": sorted(per_step)}))
+
+
+if __name__ == "__main__":
+    main()
