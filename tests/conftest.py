@@ -87,7 +87,10 @@ def installed_package(tmp_path_factory) -> Installed:
     # the dependencies come from this interpreter's environment (itself maybe a virtual environment,
     # which --system-site-packages alone would skip); the venv's own site-packages stays first
     (purelib / "outer-environment.pth").write_text("\n".join(site.getsitepackages()) + "\n")
-    subprocess.run([str(python), "-m", "pip", "install", "--no-deps", "--no-index", "--quiet", str(wheel)],
+    # --ignore-installed: the outer environment may hold odgpf-sumo itself (CI installs it there), which
+    # pip would take as already satisfied and not install here
+    subprocess.run([str(python), "-m", "pip", "install", "--no-deps", "--no-index", "--ignore-installed", "--quiet",
+                    str(wheel)],
                    check=True, capture_output=True, text=True, timeout=300)
     env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "PYTHONHOME")}
     env["PATH"] = os.pathsep.join([str(venv / "bin"), env.get("PATH", "")])
