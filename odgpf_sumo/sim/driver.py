@@ -76,7 +76,7 @@ class FunctionRun:
     result: EpisodeResult
     removed_at_start: int = 0
     """Traffic vehicles removed from the ego's start zone, or within START_CLEARANCE_M of its box, when it
-    appeared, or within MOVING_START_CLEARANCE_M of a moving obstacle's start (sim.obstacles) [-]."""
+    appeared [-]."""
     warmup_s: float = math.nan
     """How long its seed's traffic warmed up [s] (NaN: no traffic, or not known here)."""
 

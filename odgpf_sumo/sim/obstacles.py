@@ -219,7 +219,7 @@ def add_obstacles(sim, placed: tuple[PlacedObstacle, ...], body, *, moving: bool
                   parked: bool = False) -> tuple[str, ...]:
     """Add the obstacles (``moving``: only the moving ones, or only the parked ones; None: all) to ``sim``;
     their ids. ``parked``: the moving ones too are parked where they start (a traffic warm-up's stand-ins,
-    which ``start_moving`` replaces). The first parked one is added exactly as the paper's obstacle always was."""
+    which ``start_moving`` sets driving). The first parked one is added exactly as the paper's obstacle always was."""
     from odgpf_sumo.sumo.simulation import OBSTACLE_TYPE, LaneSpot
 
     ids = []
@@ -239,23 +239,16 @@ def add_obstacles(sim, placed: tuple[PlacedObstacle, ...], body, *, moving: bool
     return tuple(ids)
 
 
-MOVING_START_CLEARANCE_M = 5.0
-"""After a warm-up, traffic within this distance of a moving obstacle's start box is removed: SUMO refuses to
-insert a vehicle at speed next to one queued behind or standing in front of its parked stand-in [m]."""
-
-
 def start_moving(sim, placed: tuple[PlacedObstacle, ...], body) -> tuple[str, ...]:
-    """After a warm-up: each moving obstacle's parked stand-in gives way to the moving obstacle; the traffic
-    vehicles within MOVING_START_CLEARANCE_M of its box are removed first (their ids, none without moving
-    obstacles)."""
-    keep = tuple(ob.vehicle_id for ob in placed)
-    removed: tuple[str, ...] = ()
+    """After a warm-up: each moving obstacle's parked stand-in drives on where it stands, as the moving obstacle
+    (``Simulation.resume_parked``: its stop ends, it takes its route, speed and lane-change mode). Nothing is
+    inserted, so the traffic queued behind or beside the stand-in stays, and SUMO cannot refuse the obstacle
+    at its speed in a busy lane (which a removed stand-in and a newly inserted car risked). The traffic
+    vehicles removed (none)."""
     for ob in placed:
         if ob.moving:
-            sim.remove(ob.vehicle_id)
-            removed += sim.remove_near(ob.box, MOVING_START_CLEARANCE_M, (*keep, *removed))
-    add_obstacles(sim, placed, body, moving=True)
-    return removed
+            sim.resume_parked(ob.vehicle_id, list(ob.route_edges), ob.config.speed_mps, ob.config.lane_change)
+    return ()
 
 
 def set_laterals(sim, placed: tuple[PlacedObstacle, ...], ids: tuple[str, ...]) -> None:

@@ -199,6 +199,22 @@ class Simulation:
         if not lane_change:
             self._conn.vehicle.setLaneChangeMode(vehicle_id, LANE_CHANGE_MODE_NONE)
 
+    def resume_parked(self, vehicle_id: str, route_edges: list[str], speed_mps: float,
+                      lane_change: bool = False) -> None:
+        """Let a vehicle parked by ``add_parked`` drive on, where it stands, as ``add_moving`` would have
+        inserted it there: its stop ends, it takes ``route_edges`` (from its edge on), drives ``speed_mps``
+        from the next step on (its previous speed set to it, so it does not accelerate from standstill;
+        SUMO's safe-speed and right-of-way rules stay on) and, unless ``lane_change``, keeps its lane.
+        Nothing is inserted, so the traffic around it cannot make SUMO refuse it. It moves in the next step
+        already (an inserted vehicle stands in its insertion step): one step farther along than ``add_moving``'s."""
+        v = self._conn.vehicle
+        v.resume(vehicle_id)
+        v.setRoute(vehicle_id, list(route_edges))
+        v.setSpeed(vehicle_id, float(speed_mps))
+        v.setPreviousSpeed(vehicle_id, float(speed_mps))
+        if not lane_change:
+            v.setLaneChangeMode(vehicle_id, LANE_CHANGE_MODE_NONE)
+
     def set_lateral(self, vehicle_id: str, lateral_m: float, lane_index: int | None = None) -> None:
         """Put an inserted vehicle ``lateral_m`` left of its lane's centre (SUMO's lane-based model keeps it,
         driving or parked); with ``lane_index``, on that lane of its edge from the next step on."""

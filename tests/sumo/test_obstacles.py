@@ -111,3 +111,14 @@ def test_a_catalogue_scenario_runs_in_a_batch_and_the_plot_draws_it(tmp_path):
     single = _run(tmp_path, "single", "--scenario", "cut_in", "--functions", "linear,modified")
     png = scenario_path_figure(single, tmp_path / "paths.png")
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+@pytest.mark.parametrize("seed", [8, 16, 18])
+def test_a_cut_in_in_busy_traffic_starts_where_its_stand_in_waited(tmp_path, seed):
+    # these seeds failed with "SUMO could not insert obstacle": the stand-in was removed and a new car
+    # inserted at 3 m/s in the busy right lane; now the stand-in itself drives on (Simulation.resume_parked)
+    out = _run(tmp_path, "cut", "--scenario", "cut_in", "--traffic", "100", "--seed", str(seed),
+               "--functions", "linear")
+    tr = pd.read_csv(out / "trajectories.csv")
+    car = tr[tr.role == "obstacle"]
+    assert (car.speed_mps.sub(3.0).abs() <= 0.03).all() and car.x_m.iloc[-1] != car.x_m.iloc[0]
