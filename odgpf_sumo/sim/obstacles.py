@@ -215,22 +215,34 @@ class _Body:
         self.length_m, self.width_m = length_m, width_m
 
 
+def waits_in_warm_up(ob: PlacedObstacle) -> bool:
+    """Whether ``ob`` stands where it starts during a traffic warm-up: every obstacle but a moving oncoming one
+    (not the first), which would block the opposite lane for the whole warm-up, so that its traffic queued
+    behind it and followed it into the run as a platoon (on a road with one lane per direction it cannot
+    pass). That one is inserted at the run's start instead (``start_moving``). The first obstacle always
+    waits: the warm-up's look for traffic near the ego (sim.traffic) hangs on it."""
+    return not (ob.moving and ob.config.direction is Direction.ONCOMING and ob.vehicle_id != OBSTACLE_ID)
+
+
 def add_obstacles(sim, placed: tuple[PlacedObstacle, ...], body, *, moving: bool | None = None,
-                  parked: bool = False) -> tuple[str, ...]:
-    """Add the obstacles (``moving``: only the moving ones, or only the parked ones; None: all) to ``sim``;
-    their ids. ``parked``: the moving ones too are parked where they start (a traffic warm-up's stand-ins,
-    which ``start_moving`` sets driving). The first parked one is added exactly as the paper's obstacle always was."""
+                  warm_up: bool = False, only: tuple[str, ...] | None = None) -> tuple[str, ...]:
+    """Add the obstacles (``moving``: only the moving ones, or only the parked ones; None: all; ``only``: only
+    these ids) to ``sim``; their ids. ``warm_up``: those that ``waits_in_warm_up``, the moving ones among them
+    parked where they start (a traffic warm-up's stand-ins, which ``start_moving`` sets driving). The first
+    parked one is added exactly as the paper's obstacle always was."""
     from odgpf_sumo.sumo.simulation import OBSTACLE_TYPE, LaneSpot
 
     ids = []
     for i, ob in enumerate(placed):
         if moving is not None and ob.moving != moving:
             continue
+        if (only is not None and ob.vehicle_id not in only) or (warm_up and not waits_in_warm_up(ob)):
+            continue
         spot = LaneSpot(ob.edge_id, ob.lane_index, ob.lane_pos_m)
         same_body = (ob.length_m, ob.width_m) == (body.length_m, body.width_m)
         size = body if same_body else _Body(ob.length_m, ob.width_m)
         type_id = OBSTACLE_TYPE if i == 0 else f"{OBSTACLE_TYPE}{i}"
-        if ob.moving and not parked:
+        if ob.moving and not warm_up:
             sim.add_moving(ob.vehicle_id, list(ob.route_edges), spot, size, ob.config.speed_mps,
                            ob.config.lane_change, type_id)
         else:
@@ -239,16 +251,39 @@ def add_obstacles(sim, placed: tuple[PlacedObstacle, ...], body, *, moving: bool
     return tuple(ids)
 
 
+INSERT_CLEARANCE_M = 2.0
+"""Traffic whose outline comes this close to a moving obstacle inserted at a run's start is removed first, on
+any lane (sim.traffic's START_CLEARANCE_M for the ego) [m]."""
+
+
 def start_moving(sim, placed: tuple[PlacedObstacle, ...], body) -> tuple[str, ...]:
-    """After a warm-up: each moving obstacle's parked stand-in drives on where it stands, as the moving obstacle
-    (``Simulation.resume_parked``: its stop ends, it takes its route, speed and lane-change mode). Nothing is
-    inserted, so the traffic queued behind or beside the stand-in stays, and SUMO cannot refuse the obstacle
-    at its speed in a busy lane (which a removed stand-in and a newly inserted car risked). The traffic
-    vehicles removed (none)."""
+    """After a warm-up, the moving obstacles start; the traffic vehicles removed for them (their ids).
+
+    One that waited as a parked stand-in (``waits_in_warm_up``) drives on where it stands
+    (``Simulation.resume_parked``: its stop ends, it takes its route, speed and lane-change mode): nothing is
+    inserted, so the traffic queued behind or beside it stays, and SUMO cannot refuse it at its speed in a
+    busy lane (which a removed stand-in and a newly inserted car risked). One that did not (an oncoming one)
+    is inserted at its start as on an empty road, after the traffic that would keep SUMO from inserting it
+    there at its speed is removed (``Simulation.clear_for_insertion``: on its lane, overlapping, or too
+    close behind or ahead for the speeds), and the traffic within INSERT_CLEARANCE_M of its box."""
+    from odgpf_sumo.sumo.simulation import LaneSpot
+
+    keep = tuple(ob.vehicle_id for ob in placed)
+    removed: tuple[str, ...] = ()
+    late = []
     for ob in placed:
-        if ob.moving:
+        if not ob.moving:
+            continue
+        if waits_in_warm_up(ob):
             sim.resume_parked(ob.vehicle_id, list(ob.route_edges), ob.config.speed_mps, ob.config.lane_change)
-    return ()
+            continue
+        removed += sim.clear_for_insertion(LaneSpot(ob.edge_id, ob.lane_index, ob.lane_pos_m), ob.length_m,
+                                           ob.config.speed_mps, (*keep, *removed))
+        removed += sim.remove_near(ob.box, INSERT_CLEARANCE_M, (*keep, *removed))
+        late.append(ob.vehicle_id)
+    if late:
+        add_obstacles(sim, placed, body, only=tuple(late))
+    return removed
 
 
 def set_laterals(sim, placed: tuple[PlacedObstacle, ...], ids: tuple[str, ...]) -> None:

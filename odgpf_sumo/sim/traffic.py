@@ -126,12 +126,14 @@ def warm_up(sim: Simulation, args: list[str], placement: Placement, config: Conf
 
     tr = config.traffic
     sim.reset(args)
-    if placement.obstacles:  # every obstacle parked where it starts (a moving one starts with the run)
-        add_obstacles(sim, placement.obstacles, config.vehicle, parked=True)
+    if placement.obstacles:  # parked where they start (a moving one starts with the run; an oncoming one is
+        # inserted then: sim.obstacles.waits_in_warm_up)
+        added = add_obstacles(sim, placement.obstacles, config.vehicle, warm_up=True)
     else:
         sim.add_parked(OBSTACLE_ID, obstacle_spot(placement), config.vehicle)
+        added = (OBSTACLE_ID,)
     sim.step()
-    sim.check_inserted(placement.obstacle_ids)
+    sim.check_inserted(added)
     if sim.time_s < begin_s + tr.warmup_s:
         sim.step(begin_s + tr.warmup_s)
     if tr.warmup_until_traffic:

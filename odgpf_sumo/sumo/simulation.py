@@ -282,6 +282,36 @@ class Simulation:
             v.remove(i, self._conn.constants.REMOVE_VAPORIZED)
         return tuple(removed)
 
+    def clear_for_insertion(self, spot: LaneSpot, length_m: float, speed_mps: float, keep: tuple[str, ...],
+                            margin_m: float = 1.0) -> tuple[str, ...]:
+        """Remove the vehicles but ``keep`` on ``spot``'s lane that would make SUMO refuse to insert a car
+        (``add_moving``'s: a copy of DEFAULT_VEHTYPE) ``length_m`` long there at ``speed_mps``; their ids.
+
+        Removed are, in sorted id order: one whose extent along the lane overlaps the car's; a follower whose
+        gap to the car's rear is below what it needs to follow it (SUMO's ``getSecureGap`` of the follower at
+        its speed behind the car at ``speed_mps``, plus its minGap) plus ``margin_m``; a leader whose gap ahead
+        of the car is below what the car needs behind it (``getSecureGap`` with the leader's car-following
+        model, the car at ``speed_mps``) plus ``margin_m``. Once per run: plain getters."""
+        v = self._conn.vehicle
+        decel = self._conn.vehicletype.getDecel("DEFAULT_VEHTYPE")
+        rear, front = spot.centre_pos_m - 0.5 * length_m, spot.centre_pos_m + 0.5 * length_m
+        on_lane = self._conn.lane.getLastStepVehicleIDs(f"{spot.edge_id}_{spot.lane_index}")
+        removed = []
+        for i in sorted(set(on_lane) - set(keep)):
+            head, speed = v.getLanePosition(i), v.getSpeed(i)
+            tail = head - v.getLength(i)
+            if head <= rear:
+                blocks = rear - head < v.getSecureGap(i, speed, float(speed_mps), decel) + v.getMinGap(i) + margin_m
+            elif tail >= front:
+                blocks = tail - front < v.getSecureGap(i, float(speed_mps), speed, v.getDecel(i)) + margin_m
+            else:
+                blocks = True
+            if blocks:
+                removed.append(i)
+        for i in removed:
+            v.remove(i, self._conn.constants.REMOVE_VAPORIZED)
+        return tuple(removed)
+
     def check_inserted(self, ids: tuple[str, ...]) -> None:
         """Raise ScenarioError if SUMO could not insert one of ``ids`` (its spot was blocked)."""
         present = set(self._conn.vehicle.getIDList())

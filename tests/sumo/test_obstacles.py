@@ -122,3 +122,31 @@ def test_a_cut_in_in_busy_traffic_starts_where_its_stand_in_waited(tmp_path, see
     tr = pd.read_csv(out / "trajectories.csv")
     car = tr[tr.role == "obstacle"]
     assert (car.speed_mps.sub(3.0).abs() <= 0.03).all() and car.x_m.iloc[-1] != car.x_m.iloc[0]
+
+
+def test_oncoming_in_traffic_meets_the_stream_not_a_platoon_and_its_seeds_differ(tmp_path):
+    # the oncoming car used to wait as a parked stand-in in its lane through the warm-up, so the route file's
+    # stream queued behind it (about 39 vehicles on the road instead of about 9); and a fixed flow made the seeds
+    # nearly the same. Now it is inserted at the run's start and the flow's departures are random (probability)
+    from odgpf_sumo.api.inputs import prepare
+    from odgpf_sumo.config import AttractiveKind
+    from odgpf_sumo.sim.catalogue import scenario_file
+    from odgpf_sumo.sim.driver import run_from_state, warm_up_seed
+    from odgpf_sumo.sumo.simulation import Simulation
+
+    prepared = prepare("networks/two_lane_road", config=scenario_file("oncoming"), functions=["linear"],
+                       traffic_file="networks/two_lane_road/oncoming_traffic.rou.xml")
+    setup = prepared.run_setup(tmp_path / "cache")
+    sim, warmed = Simulation(), []
+    try:
+        for seed in (0, 1):
+            state = tmp_path / f"warmup-{seed}.xml"
+            warm_up_seed(sim, setup, seed, state)
+            ids = set(sim.vehicle_ids())
+            assert "obstacle" in ids and "obstacle1" not in ids  # the parked car waits, the oncoming one not
+            warmed.append(ids)
+            run = run_from_state(sim, setup, seed, AttractiveKind.LINEAR, state, trajectories=False)
+            assert run.result.timeseries.shape[0] > 0 and run.mean_vehicles < 20.0
+    finally:
+        sim.close()
+    assert warmed[0] != warmed[1]
