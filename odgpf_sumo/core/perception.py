@@ -27,7 +27,7 @@ from typing import NamedTuple
 import numpy as np
 
 from odgpf_sumo.config import AttractiveKind, Config, MinimumRule
-from odgpf_sumo.core import boundaries, geometry, lidar, potential
+from odgpf_sumo.core import boundaries, geometry, lidar, minimum, potential
 from odgpf_sumo.core.boundaries import BoundaryTerm, CarriagewayEdges, boundary_repulsion_into, reach_m
 from odgpf_sumo.core.geometry import Boxes, min_gap_kernel, min_outline_gap
 from odgpf_sumo.core.jit import composite
@@ -99,7 +99,7 @@ class KernelArgs(NamedTuple):
         return tuple(self.ego) + tuple(self.sensor) + tuple(self.field)
 
 
-@composite(geometry, lidar, potential)
+@composite(geometry, lidar, minimum, potential)
 def _sense_and_plan(x, y, yaw, bx, by, byaw, blen, bwid, ox, oy, target_deg,
                     ahx, ahy,
                     angles_deg, angles_rad, two_turns_rad, range_m, resolution_deg, gap_m, full_circle,
@@ -121,7 +121,7 @@ def _sense_and_plan(x, y, yaw, bx, by, byaw, blen, bwid, ox, oy, target_deg,
     return min_gap, distance.shape[0], chosen
 
 
-@composite(geometry, lidar, potential, boundaries)
+@composite(geometry, lidar, minimum, potential, boundaries)
 def _sense_and_plan_bounded(x, y, yaw, bx, by, byaw, blen, bwid, ox, oy, target_deg, s0, e0, alpha0,
                             ahx, ahy,
                             angles_deg, angles_rad, two_turns_rad, range_m, resolution_deg, gap_m, full_circle,
@@ -238,12 +238,12 @@ class Perception:
                                               others.length_m, others.width_m, ox, oy, *ego, *sensor)
         att = self.function.evaluate(np.abs(field.theta - target_deg))
         if self.boundary is not None:
-            chosen = field_with_attractive_plus_kernel(att, field.theta, field.step, distance, sweep, centre,
-                                                       sensor.range_m, field.margin_m, field.nearest_local,
+            chosen = field_with_attractive_plus_kernel(att, field.theta, field.step, target_deg, distance, sweep,
+                                                       centre, sensor.range_m, field.margin_m, field.nearest_local,
                                                        self.boundary.repulsion(x_m, y_m, yaw_rad))[2]
             return float(gap), int(distance.shape[0]), float(chosen)
-        chosen = field_with_attractive_kernel(att, field.theta, field.step, distance, sweep, centre, sensor.range_m,
-                                              field.margin_m, field.nearest_local)[2]
+        chosen = field_with_attractive_kernel(att, field.theta, field.step, target_deg, distance, sweep, centre,
+                                              sensor.range_m, field.margin_m, field.nearest_local)[2]
         return float(gap), int(distance.shape[0]), float(chosen)
 
     def detailed(self, x_m: float, y_m: float, yaw_rad: float, others: Boxes,
@@ -256,7 +256,7 @@ class Perception:
         if self.kind is None:
             att = self.function.evaluate(np.abs(self.theta_deg - target_deg))
             field = field_from_attractive(att, obstacles, self.config.field, self.lidar.range_m, veh.track_width_m,
-                                          self.theta_deg, extra)
+                                          self.theta_deg, target_deg, extra)
         else:
             field = evaluate_field(self.kind, obstacles, target_deg, self.config.field, self.lidar.range_m,
                                    veh.track_width_m, self.theta_deg, extra)

@@ -15,8 +15,10 @@ from typing import NamedTuple
 import numpy as np
 
 from odgpf_sumo.config import AttractiveKind, FieldConfig, MinimumRule, WidthMargin
-from odgpf_sumo.core.jit import kernel
+from odgpf_sumo.core import minimum
+from odgpf_sumo.core.jit import composite, kernel
 from odgpf_sumo.core.lidar import Obstacles
+from odgpf_sumo.core.minimum import _refine, choose_from  # noqa: F401  (_refine: for the tests)
 
 SQRT_E = math.exp(0.5)
 """The exp(1/2) factor of Eq. 12."""
@@ -207,36 +209,7 @@ class Field:
     global_min_deg: float
 
 
-@kernel
-def _refine(theta, total, i):
-    """Sub-grid position of the minimum at index i by a parabola through its neighbours."""
-    if i <= 0 or i >= total.shape[0] - 1:
-        return theta[i]
-    f0, f1, f2 = total[i - 1], total[i], total[i + 1]
-    denom = f0 - 2.0 * f1 + f2
-    if denom <= 0:
-        return theta[i]
-    step = theta[1] - theta[0]
-    return theta[i] + 0.5 * step * (f0 - f2) / denom
-
-
-@kernel
-def _nearest_local_index(total, start):
-    """Index reached by walking downhill from ``start`` (ties stop the walk)."""
-    n = total.shape[0]
-    left = total[start - 1] if start > 0 else np.inf
-    right = total[start + 1] if start < n - 1 else np.inf
-    i = start
-    if right < left:
-        while i + 1 < n and total[i + 1] < total[i]:
-            i += 1
-    elif left < total[start]:
-        while i > 0 and total[i - 1] < total[i]:
-            i -= 1
-    return i
-
-
-@kernel
+@composite(minimum)
 def field_kernel(code, theta, step, target_deg, g_lin, g_par, ln_exp, g_mod, ln_mod,
                   distance_m, sweep_deg, centre_deg, range_m, margin_m, nearest_local):
     """Attractive, repulsive and total field, the heading the rule picks and the global minimum.
@@ -246,22 +219,23 @@ def field_kernel(code, theta, step, target_deg, g_lin, g_par, ln_exp, g_mod, ln_
     att, rep = np.empty(n), np.empty(n)
     _attractive_into(code, theta, target_deg, g_lin, g_par, ln_exp, g_mod, ln_mod, step, att)
     _repulsive_into(theta, distance_m, sweep_deg, centre_deg, range_m, margin_m, step, rep)
-    total, chosen, global_min = _total_and_choice(theta, att, rep, nearest_local)
+    total, chosen, global_min = _total_and_choice(theta, att, rep, target_deg, nearest_local)
     return att, rep, total, chosen, global_min
 
 
-@kernel
-def field_with_attractive_kernel(att, theta, step, distance_m, sweep_deg, centre_deg, range_m, margin_m,
+@composite(minimum)
+def field_with_attractive_kernel(att, theta, step, target_deg, distance_m, sweep_deg, centre_deg, range_m, margin_m,
                                  nearest_local):
     """``field_kernel`` with the attractive field ``att`` given (a user function's, worked out in numpy):
-    the repulsive and total field, the heading the rule picks and the global minimum."""
+    the repulsive and total field, the heading the rule picks and the global minimum (``target_deg`` breaks
+    ties, ``_prefer``)."""
     rep = np.empty(theta.shape[0])
     _repulsive_into(theta, distance_m, sweep_deg, centre_deg, range_m, margin_m, step, rep)
-    total, chosen, global_min = _total_and_choice(theta, att, rep, nearest_local)
+    total, chosen, global_min = _total_and_choice(theta, att, rep, target_deg, nearest_local)
     return rep, total, chosen, global_min
 
 
-@kernel
+@composite(minimum)
 def field_plus_kernel(code, theta, step, target_deg, g_lin, g_par, ln_exp, g_mod, ln_mod,
                       distance_m, sweep_deg, centre_deg, range_m, margin_m, nearest_local, extra):
     """``field_kernel`` with ``extra`` (one value per heading, e.g. ``core.boundaries``' term) added to the
@@ -272,40 +246,34 @@ def field_plus_kernel(code, theta, step, target_deg, g_lin, g_par, ln_exp, g_mod
     _repulsive_into(theta, distance_m, sweep_deg, centre_deg, range_m, margin_m, step, rep)
     for i in range(n):
         rep[i] += extra[i]
-    total, chosen, global_min = _total_and_choice(theta, att, rep, nearest_local)
+    total, chosen, global_min = _total_and_choice(theta, att, rep, target_deg, nearest_local)
     return att, rep, total, chosen, global_min
 
 
-@kernel
-def field_with_attractive_plus_kernel(att, theta, step, distance_m, sweep_deg, centre_deg, range_m, margin_m,
-                                      nearest_local, extra):
+@composite(minimum)
+def field_with_attractive_plus_kernel(att, theta, step, target_deg, distance_m, sweep_deg, centre_deg, range_m,
+                                      margin_m, nearest_local, extra):
     """``field_with_attractive_kernel`` with ``extra`` added to the repulsive field before the choice."""
     rep = np.empty(theta.shape[0])
     _repulsive_into(theta, distance_m, sweep_deg, centre_deg, range_m, margin_m, step, rep)
     for i in range(theta.shape[0]):
         rep[i] += extra[i]
-    total, chosen, global_min = _total_and_choice(theta, att, rep, nearest_local)
+    total, chosen, global_min = _total_and_choice(theta, att, rep, target_deg, nearest_local)
     return rep, total, chosen, global_min
 
 
-@kernel
-def _total_and_choice(theta, att, rep, nearest_local):
-    """The total field att + rep, the heading the rule picks and the global minimum."""
+@composite(minimum)
+def _total_and_choice(theta, att, rep, target_deg, nearest_local):
+    """The total field att + rep, the heading the rule picks and the global minimum (``minimum.choose``, with
+    the lowest value found while the sum is formed)."""
     n = theta.shape[0]
     total = np.empty(n)
-    best = 0
+    lowest = 0
     for i in range(n):
         total[i] = att[i] + rep[i]
-        if total[i] < total[best]:
-            best = i
-    global_min = _refine(theta, total, best)
-    chosen = global_min
-    if nearest_local:
-        start = 0
-        for i in range(n):
-            if abs(theta[i]) < abs(theta[start]):
-                start = i
-        chosen = _refine(theta, total, _nearest_local_index(total, start))
+        if total[i] < total[lowest]:
+            lowest = i
+    chosen, global_min = choose_from(theta, total, lowest, target_deg, nearest_local)
     return total, chosen, global_min
 
 
@@ -344,13 +312,16 @@ def field_from_attractive(
     range_m: float,
     track_width_m: float,
     theta_deg: np.ndarray,
+    target_deg: float,
     extra: np.ndarray | None = None,
 ) -> Field:
-    """``evaluate_field`` with the attractive field given at each of ``theta_deg`` (a user function's)."""
+    """``evaluate_field`` with the attractive field given at each of ``theta_deg`` (a user function's);
+    ``target_deg``, the target direction [deg], breaks ties between minima (``_prefer``)."""
     theta = np.ascontiguousarray(theta_deg, dtype=float)
     att = np.ascontiguousarray(attractive_values, dtype=float)
-    args = (att, theta, uniform_step(theta), obstacles.distance_m, obstacles.sweep_deg, obstacles.centre_deg,
-            float(range_m), width_margin_m(track_width_m, cfg.width_margin), cfg.minimum_rule is not MinimumRule.GLOBAL)
+    args = (att, theta, uniform_step(theta), float(target_deg), obstacles.distance_m, obstacles.sweep_deg,
+            obstacles.centre_deg, float(range_m), width_margin_m(track_width_m, cfg.width_margin),
+            cfg.minimum_rule is not MinimumRule.GLOBAL)
     if extra is None:
         rep, total, chosen, global_min = field_with_attractive_kernel(*args)
     else:

@@ -7,7 +7,8 @@ Each reference is the straightforward numpy form of what a kernel computes:
 * ``cast_rays_reference``: every beam against every box with the slab method, and
   ``cluster_returns_reference``: clustering on the full beam array (``lidar``);
 * ``half_width_deg``, ``attractive_reference`` and ``repulsive_reference``: Eqs. 6-12
-  written out literally (``potential``).
+  written out literally (``potential``), and ``choose_reference``: the minimum rule with its
+  tie-break (``minimum.choose``).
 
 The helpers run the compiled kernels on inputs the per-step path never sees:
 ``outline_gaps`` (the gap to each box, not only the smallest) and ``cast_rays``
@@ -18,9 +19,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from odgpf_sumo.config import AttractiveKind, FieldConfig, WidthMargin
+from odgpf_sumo.config import AttractiveKind, FieldConfig, MinimumRule, WidthMargin
 from odgpf_sumo.core.geometry import Boxes, box_corners, boxes_overlap, pair_gap
 from odgpf_sumo.core.lidar import BeamTable, Obstacles, cast_rays_table
+from odgpf_sumo.core.minimum import TIE_HEADING_DEG, TIE_RTOL
 from odgpf_sumo.core.potential import SQRT_E, width_margin_m
 
 
@@ -201,3 +203,54 @@ def repulsive_reference(
     height = (np.maximum(range_m - obstacles.distance_m, 0.0) * SQRT_E)[:, None]
     diff = obstacles.centre_deg[:, None] - theta_deg[None, :]
     return (height * np.exp(-(diff * diff) / (2.0 * sigma * sigma))).sum(axis=0)
+
+
+def _refine_reference(theta: np.ndarray, total: np.ndarray, i: int) -> float:
+    """The vertex of the parabola through headings i - 1, i, i + 1 (theta[i] at the grid's ends or where it opens
+    downwards)."""
+    if i <= 0 or i >= len(total) - 1:
+        return float(theta[i])
+    f0, f1, f2 = total[i - 1:i + 2]
+    denom = f0 - 2.0 * f1 + f2
+    return float(theta[i]) if denom <= 0 else float(theta[i] + 0.5 * (theta[1] - theta[0]) * (f0 - f2) / denom)
+
+
+def _preferred(theta: np.ndarray, indices: np.ndarray, target_deg: float) -> int:
+    """Of tied headings, the one closest to the target, then the left one (the largest theta)."""
+    distance = np.abs(theta[indices] - target_deg)
+    closest = indices[distance <= distance.min() + TIE_HEADING_DEG]
+    return int(closest[np.argmax(theta[closest])])
+
+
+def choose_reference(theta_deg: np.ndarray, total: np.ndarray, target_deg: float,
+                     rule: MinimumRule = MinimumRule.GLOBAL) -> tuple[float, float]:
+    """(the heading ``rule`` picks, the global minimum) [deg]: ``minimum.choose`` written out in numpy.
+
+    Values within TIE_RTOL x max(1, |lowest value|) of each other tie. The global minimum: of the headings
+    within that of the lowest value, the one closest to the target, then the left one. Nearest local: from
+    the heading nearest 0 downhill towards the lower neighbour while each step lowers the field by more than
+    the tolerance; where both neighbours are lower and tie, both ways, the lower end (a tie as before).
+    """
+    theta, total = np.asarray(theta_deg, dtype=float), np.asarray(total, dtype=float)
+    tol = TIE_RTOL * max(1.0, abs(float(total.min())))
+    best = _preferred(theta, np.flatnonzero(total <= total.min() + tol), target_deg)
+    global_min = _refine_reference(theta, total, best)
+    if MinimumRule(rule) is MinimumRule.GLOBAL:
+        return global_min, global_min
+
+    def walk(i: int, step: int) -> int:
+        while 0 <= i + step < len(total) and total[i + step] < total[i] - tol:
+            i += step
+        return i
+
+    start = int(np.argmin(np.abs(theta)))
+    ends = [walk(start, -1), walk(start, 1)]
+    down = [total[e] < total[start] - tol for e in ends]
+    if all(down) and abs(total[start - 1] - total[start + 1]) <= tol:
+        low = min(total[e] for e in ends)
+        i = _preferred(theta, np.array([e for e in ends if total[e] <= low + tol]), target_deg)
+    elif down[1] and (not down[0] or total[start + 1] < total[start - 1]):
+        i = ends[1]
+    else:
+        i = ends[0]
+    return _refine_reference(theta, total, i), global_min

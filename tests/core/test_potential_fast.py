@@ -16,7 +16,7 @@ from odgpf_sumo.core.potential import (
     NEGLIGIBLE_REPULSION, AttractiveArgs, _refine, attractive, attractive_args, candidate_headings_deg,
     evaluate_field, repulsive,
 )
-from odgpf_sumo.core.reference import attractive_reference, repulsive_reference
+from odgpf_sumo.core.reference import attractive_reference, choose_reference, repulsive_reference
 
 ATT_RTOL = 1e-12
 REP_ATOL = 1e-9
@@ -82,8 +82,11 @@ def test_chosen_heading_matches_reference_field(rule):
             field = evaluate_field(kind, obs, target, cfg, D_MAX, TRACK_M, theta)
             total = attractive_reference(kind, theta - target, cfg) + repulsive_reference(
                 theta, obs, D_MAX, TRACK_M, cfg.width_margin)
-            assert field.global_min_deg == pytest.approx(_refine(theta, total, int(np.argmin(total))),
-                                                         abs=HEADING_TOL_DEG)
+            chosen, global_min = choose_reference(theta, total, target, rule)
+            assert field.global_min_deg == pytest.approx(global_min, abs=HEADING_TOL_DEG)
+            assert field.chosen_deg == pytest.approx(chosen, abs=HEADING_TOL_DEG)
+            # random scenes never tie: the global minimum is the grid's lowest heading, refined
+            assert global_min == pytest.approx(_refine(theta, total, int(np.argmin(total))), abs=HEADING_TOL_DEG)
             np.testing.assert_allclose(field.total, total, rtol=1e-12, atol=REP_ATOL)
 
 
