@@ -21,6 +21,7 @@ from pathlib import Path
 from odgpf_sumo.config import Config, config_to_dict, config_to_toml
 from odgpf_sumo.tomlio import dict_to_toml
 from odgpf_sumo.atomic import atomic_write_text
+from odgpf_sumo.errors import UserError
 from odgpf_sumo.report.tables import frame_to_csv
 from odgpf_sumo.sumo.traffic import GENERATOR_VERSION
 from odgpf_sumo.batch.compare import comparison_frame
@@ -117,6 +118,28 @@ def fingerprint(request: BatchRequest) -> str:
     return h.hexdigest()
 
 
+class _Unwritable(Exception):
+    """A results file of the batch could not be written (``_recording``): the batch stops."""
+
+    def __init__(self, folder: Path, exc: OSError) -> None:
+        super().__init__(f"cannot write in {folder} ({exc.strerror or exc})")
+
+
+@contextmanager
+def _recording(folder: Path):
+    """An OSError while the batch writes into ``folder`` becomes ``_Unwritable`` naming that folder."""
+    try:
+        yield
+    except OSError as exc:
+        raise _Unwritable(folder, exc) from exc
+
+
+def _stopped(error: _Unwritable, recorded: int, planned: int) -> UserError:
+    """The one error line of a batch stopped by an unwritable folder."""
+    return UserError(f"{error}: the batch stopped; {recorded} of {planned} runs are recorded and kept; "
+                     f"run the same command again, once the folder can be written, to complete it")
+
+
 @contextmanager
 def _terminate_as_interrupt():
     """SIGTERM ends the batch like Ctrl-C: finished rows are written out first."""
@@ -152,11 +175,16 @@ def run_batch(request: BatchRequest) -> BatchOutcome:
 
         executor = DaskExecutor(request.scheduler).open()  # a bad address fails before anything is written
     try:
-        journal.open()
         from odgpf_sumo.version import code_version, provenance, with_provenance
 
-        atomic_write_text(out / CONFIG_TOML, with_provenance(config_to_toml(request.config, request.header),
-                                                             provenance(request.spec.setup.net_file)))
+        try:
+            with _recording(journal.folder):
+                journal.open()
+            with _recording(out):
+                atomic_write_text(out / CONFIG_TOML, with_provenance(config_to_toml(request.config, request.header),
+                                                                     provenance(request.spec.setup.net_file)))
+        except _Unwritable as exc:
+            raise UserError(str(exc)) from None
         table = RunsTable(request.functions)
         recorded_by = code_version()
         planned = {(s, f) for s in request.seeds for f in request.functions}
@@ -173,17 +201,21 @@ def run_batch(request: BatchRequest) -> BatchOutcome:
         def on_row(row: dict[str, object]) -> None:
             nonlocal ran, last_write
             row = {**row, "code_version": row.get("code_version") or recorded_by}
-            _write_trajectories(out, row)  # before the journal: a run it holds has its file
-            journal.write(row)
+            with _recording(out / TRAJECTORIES_DIR):
+                _write_trajectories(out, row)  # before the journal: a run it holds has its file
+            with _recording(journal.folder):
+                journal.write(row)
             table.add(row)
             ran += 1
             bar.update(1)
             bar.set_postfix(failed=sum(r["status"] == STATUS_FAILED for r in table.rows.values()), refresh=False)
             now = time.monotonic()
             if now - last_write >= REWRITE_INTERVAL_S:
-                atomic_write_text(out / RUNS_CSV, table.text())
+                with _recording(out):
+                    atomic_write_text(out / RUNS_CSV, table.text())
                 last_write = now
 
+        stopped: _Unwritable | None = None
         try:
             with _terminate_as_interrupt():
                 if missing and executor is not None:
@@ -192,9 +224,17 @@ def run_batch(request: BatchRequest) -> BatchOutcome:
                     from odgpf_sumo.batch.pool import run_local
 
                     run_local(request.spec, missing, request.workers, on_row)
+        except _Unwritable as exc:  # the executors have ended their workers; the rows recorded stand
+            stopped = exc
         finally:
             bar.close()
-            atomic_write_text(out / RUNS_CSV, table.text())
+            try:
+                with _recording(out):
+                    atomic_write_text(out / RUNS_CSV, table.text())
+            except _Unwritable as exc:
+                stopped = stopped or exc  # the journal holds the rows; a rerun writes runs.csv from it
+        if stopped is not None:
+            raise _stopped(stopped, len(table), len(planned)) from None
     finally:
         if executor is not None:
             executor.close()

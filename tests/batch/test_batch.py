@@ -145,3 +145,32 @@ def test_a_folder_of_another_batch_is_refused(reference_batch, capsys):
     assert main(args) == 2
     assert "different configuration" in capsys.readouterr().err
     assert (reference_batch / "runs.csv").read_bytes() == before
+
+
+def test_an_unwritable_journal_mid_batch_stops_with_one_error_line_and_a_rerun_completes(
+        reference_batch, tmp_path, monkeypatch, capsys):
+    # root writes through chmod, so the journal folder refuses writes from the third run on by other means
+    import odgpf_sumo.batch.io as batch_io
+
+    out = tmp_path / "unwritable"
+    real_write, calls = batch_io.atomic_write_text, []
+
+    def write(path, text):
+        calls.append(path)
+        if len(calls) > 3:  # the manifest, then two runs
+            raise PermissionError(13, "Permission denied", str(path))
+        real_write(path, text)
+
+    monkeypatch.setattr(batch_io, "atomic_write_text", write)
+    assert main([str(NETWORK_DIR), *BATCH_ARGS, "--workers", "2", "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and err.startswith(f"error: cannot write in {out / 'journal'} (Permission denied)")
+    assert "2 of 6 runs are recorded" in err and "Traceback" not in err
+    monkeypatch.undo()
+    reference_lines = (reference_batch / "runs.csv").read_text().splitlines()
+    kept = (out / "runs.csv").read_text().splitlines()
+    assert kept[0] == reference_lines[0] and len(kept) == 3 and set(kept[1:]) <= set(reference_lines[1:])
+    assert len(list((out / "journal").glob("s*.json"))) == 2
+    assert main([str(NETWORK_DIR), *BATCH_ARGS, "--workers", "2", "--out", str(out)]) == 0
+    assert "resumed: 2 of 6 runs were already done" in capsys.readouterr().out
+    assert (out / "runs.csv").read_bytes() == (reference_batch / "runs.csv").read_bytes()
