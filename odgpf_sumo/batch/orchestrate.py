@@ -164,11 +164,41 @@ def _progress(request: BatchRequest, total: int, initial: int):
                 dynamic_ncols=True)
 
 
+def check_first_start(request: BatchRequest) -> None:
+    """SUMO started once, in a subprocess, as the first seed's warm-up and runs start it (that seed's demand, the
+    additional files, the warm-up's and the runs' options), so that an input every run would fail on (a route
+    or additional file naming an unknown route, edge or vType, a step SUMO refuses) ends the batch with one
+    error line before its first run and before anything is written. A random demand's trips of that seed
+    are made in a temporary folder and then cached where the workers look for them."""
+    import shutil
+    import tempfile
+
+    from odgpf_sumo.sumo.network import check_sumo_starts
+
+    setup, seed = request.spec.setup, request.first_seed
+    if setup.demand is None:
+        return
+    with tempfile.TemporaryDirectory(prefix="odgpf-first-start-") as tmp:
+        probe = setup if setup.demand.route_files else replace(setup, demand=replace(setup.demand, cache_dir=Path(tmp)))
+        demand = [p.name for p in setup.demand.route_files] or [f"seed {seed}'s random trips"]
+        names = [*demand, *(p.name for p in setup.additional_files)]
+        what = f"{setup.net_file} with {', '.join(names)}"
+        check_sumo_starts(probe.sumo_args(seed, setup.config.traffic.warmup_step_s), f"{what} (the warm-up)")
+        check_sumo_starts(probe.run_args(seed, "check"), what)
+        if probe is not setup and setup.demand.cache_dir is not None:
+            for made in Path(tmp).rglob("*.trips.xml"):
+                target = setup.demand.cache_dir / made.relative_to(tmp)
+                if not target.is_file():
+                    target.parent.mkdir(parents=True, exist_ok=True)
+                    shutil.copyfile(made, target)
+
+
 def run_batch(request: BatchRequest) -> BatchOutcome:
     """Run what is missing of ``request``; write runs.csv (and, when complete, the comparison)."""
     out = request.out_dir
     journal = Journal(out, fingerprint(request))
     journal.check()
+    check_first_start(request)
     executor = None
     if request.scheduler is not None:
         from odgpf_sumo.batch.dask_executor import DaskExecutor

@@ -253,17 +253,28 @@ def check_sumo_loads(net_file: Path, additional_files: tuple[Path, ...] = (), ro
     and the step length) once, so that what sumolib reads but SUMO rejects (an unknown route, edge or
     vType, a bad departure, an impossible step) becomes a one-line NetworkError naming the files and
     SUMO's reason, instead of a libsumo failure at the start of every run."""
+    extra = ["-a", ",".join(str(p) for p in additional_files)] if additional_files else []
+    if route_files:
+        extra += ["-r", ",".join(str(p) for p in route_files)]
+    if step_length_s is not None:
+        extra += ["--step-length", repr(float(step_length_s))]
+    others = [p.name for p in (*additional_files, *route_files)]
+    what = net_file if not others else f"{net_file} with {', '.join(others)}"
+    check_sumo_starts(["-n", str(net_file), *extra, "--begin", "0"], what)
+
+
+def check_sumo_starts(args: list[str], what: object) -> None:
+    """Start the ``sumo`` binary with ``args`` (SUMO's options, without the binary; their ``--begin``, if
+    any, is also the end, and every route is loaded at once) and let it quit at once; a refusal becomes a
+    one-line NetworkError "SUMO cannot load ``what``: SUMO's reason"."""
     import subprocess
 
     from odgpf_sumo.sumo.launch import sumo_binary
 
-    extra = ["-a", ",".join(str(p) for p in additional_files)] if additional_files else []
-    if route_files:
-        extra += ["-r", ",".join(str(p) for p in route_files), "--route-steps", "0"]
-    if step_length_s is not None:
-        extra += ["--step-length", repr(float(step_length_s))]
-    proc = subprocess.run([sumo_binary(), "-n", str(net_file), *extra, "--begin", "0", "--end", "0", "--no-step-log",
-                           "true", "--no-warnings", "true"], capture_output=True, text=True, errors="replace")
+    begin = args[args.index("--begin") + 1] if "--begin" in args else "0"
+    quiet = {"--end": begin, "--route-steps": "0", "--no-step-log": "true", "--no-warnings": "true"}
+    extra = [part for option, value in quiet.items() if option not in args for part in (option, value)]
+    proc = subprocess.run([sumo_binary(), *args, *extra], capture_output=True, text=True, errors="replace")
     if proc.returncode != 0:
         lines = [ln.strip() for ln in (proc.stderr + proc.stdout).splitlines() if ln.strip()]
         start = next((i for i, ln in enumerate(lines) if ln.startswith("Error")), None)
@@ -273,6 +284,4 @@ def check_sumo_loads(net_file: Path, additional_files: tuple[Path, ...] = (), ro
             rest = [ln for ln in lines[start + 1:] if not ln.startswith(("Warning", "Error"))]
             cut = next((i for i, ln in enumerate(rest) if ln.startswith("Quitting")), len(rest))
             reason = " ".join([lines[start], *rest[:cut]])
-        others = [p.name for p in (*additional_files, *route_files)]
-        what = net_file if not others else f"{net_file} with {', '.join(others)}"
         raise NetworkError(f"SUMO cannot load {what}: {reason}")

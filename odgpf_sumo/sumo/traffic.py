@@ -20,11 +20,14 @@ from __future__ import annotations
 
 import hashlib
 import importlib.util
+import io
 import json
 import math
+import os
 import sys
 import tempfile
 import xml.etree.ElementTree as ET
+from contextlib import contextmanager, redirect_stderr, redirect_stdout
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Sequence
@@ -149,12 +152,46 @@ def _random_trips_module():
     return module
 
 
-def _run_random_trips(args: list[str]) -> None:
+@contextmanager
+def _captured_output():
+    """This process's stdout and stderr, Python's streams and file descriptors 1 and 2 (so duarouter's too), into
+    a buffer and a temporary file while the block runs; yields a function that returns what was written."""
+    with tempfile.TemporaryFile() as sink, io.StringIO() as python_output:
+        sys.stdout.flush()
+        sys.stderr.flush()
+        saved = os.dup(1), os.dup(2)
+        os.dup2(sink.fileno(), 1)
+        os.dup2(sink.fileno(), 2)
+
+        def text() -> str:
+            sink.seek(0)
+            return python_output.getvalue() + sink.read().decode("utf-8", "replace")
+
+        try:
+            with redirect_stdout(python_output), redirect_stderr(python_output):
+                yield text
+        finally:
+            for fd, copy in zip((1, 2), saved):
+                os.dup2(copy, fd)
+                os.close(copy)
+
+
+def _sumo_error(output: str) -> str:
+    """The first ``Error`` line of a SUMO tool's output, as ': Error: ...' ('' for none)."""
+    line = next((ln.strip() for ln in output.splitlines() if ln.strip().startswith("Error")), "")
+    return f": {line}" if line else ""
+
+
+def _run_random_trips(args: list[str]) -> str:
+    """SUMO's randomTrips with ``args``; what it and duarouter printed (not shown: one error line at most)."""
     rt = _random_trips_module()
-    try:
-        rt.main(rt.get_options(args))
-    except SystemExit as exc:  # randomTrips exits on bad options or unroutable networks
-        raise NetworkError(f"randomTrips failed (exit {exc.code}) with {' '.join(args)}") from None
+    with _captured_output() as output:
+        try:
+            rt.main(rt.get_options(args))
+        except SystemExit as exc:  # randomTrips exits on bad options or unroutable networks
+            raise NetworkError(f"randomTrips failed (exit {exc.code}) with {' '.join(args)}"
+                               f"{_sumo_error(output())}") from None
+        return output()
 
 
 def _common_args(net_file: Path, min_distance_m: float, seed: int) -> list[str]:
@@ -177,14 +214,15 @@ def free_flow_trip_time_s(net_file: Path, net, min_distance_m: float) -> float:
     """
     with tempfile.TemporaryDirectory(prefix="odgpf-calibration-") as tmp:
         routes = Path(tmp) / "sample.rou.xml"
-        _run_random_trips([*_common_args(net_file, min_distance_m, 0), "-o", str(Path(tmp) / "sample.trips.xml"),
-                           "-r", str(routes), "--validate", "-b", "0", "-e", str(CALIBRATION_TRIPS), "-p", "1"])
+        output = _run_random_trips([*_common_args(net_file, min_distance_m, 0), "-o",
+                                    str(Path(tmp) / "sample.trips.xml"), "-r", str(routes), "--validate", "-b", "0",
+                                    "-e", str(CALIBRATION_TRIPS), "-p", "1"])
         times = []
         for route in ET.parse(routes).getroot().iter("route"):
             edges = [net.getEdge(e) for e in route.get("edges", "").split()]
             times.append(sum(e.getLength() / e.getSpeed() for e in edges))
     if not times:
-        raise NetworkError(f"randomTrips found no routable trips in {net_file}")
+        raise NetworkError(f"randomTrips found no routable trips in {net_file}{_sumo_error(output)}")
     return sum(times) / len(times)
 
 

@@ -92,8 +92,10 @@ def test_every_catalogue_scenario_runs(tmp_path, name):
 def test_a_moving_obstacle_in_traffic_starts_from_the_warm_up_and_drives(tmp_path):
     # the warm-up's parked stand-in leaves its route in SUMO's saved state; the moving obstacle must
     # not need that route's id again (every run in traffic failed with "Could not add route")
+    # (modified: since ties break to the left, linear passes the lead dead ahead on the left here, into the
+    # oncoming carriageway, and meets its traffic)
     out = _run(tmp_path, "lead", "--scenario", "slow_lead", "--traffic", "100", "--seed", "3",
-               "--functions", "linear")
+               "--functions", "modified")
     tr = pd.read_csv(out / "trajectories.csv")
     lead = tr[tr.role == "obstacle"]
     assert lead.x_m.iloc[-1] != lead.x_m.iloc[0] and (lead.speed_mps > 0.0).all()
