@@ -198,13 +198,13 @@ def run_batch(request: BatchRequest) -> BatchOutcome:
     out = request.out_dir
     journal = Journal(out, fingerprint(request))
     journal.check()
-    check_first_start(request)
     executor = None
     if request.scheduler is not None:
         from odgpf_sumo.batch.dask_executor import DaskExecutor
 
         executor = DaskExecutor(request.scheduler).open()  # a bad address fails before anything is written
     try:
+        check_first_start(request)  # after the scheduler's check: it caches the first seed's trips in the folder
         from odgpf_sumo.version import code_version, provenance, with_provenance
 
         try:
