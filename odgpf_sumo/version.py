@@ -53,7 +53,7 @@ def git_commit() -> str:
 def code_version() -> str:
     """The package version, and its commit where there is one: ``0.1.0`` or ``0.1.0+g<commit>``."""
     commit = git_commit()
-    return f"{package_version()}+g{commit[:12]}{'.dirty' if commit.endswith('+dirty') else ''}" if commit else __version__
+    return f"{package_version()}+g{commit[:12]}{'.dirty' if commit.endswith('+dirty') else ''}" if commit else package_version()
 
 
 def sha256_of(path: Path) -> str:

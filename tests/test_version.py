@@ -1,0 +1,13 @@
+"""The code version recorded with every run (runs.csv's code_version, config.toml's [provenance])."""
+
+from odgpf_sumo import version
+
+
+def test_code_version_outside_a_git_checkout_is_the_package_version(monkeypatch):
+    monkeypatch.setattr(version, "git_commit", lambda: "")  # an installed copy: no checkout around it
+    assert version.code_version() == version.package_version()
+
+
+def test_code_version_in_a_checkout_names_the_commit(monkeypatch):
+    monkeypatch.setattr(version, "git_commit", lambda: "0123456789abcdef0123+dirty")
+    assert version.code_version() == f"{version.package_version()}+g0123456789ab.dirty"
