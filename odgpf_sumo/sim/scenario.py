@@ -310,17 +310,25 @@ def place_for(road: RoadNetwork, config: Config, functions: Sequence, route_file
     placement, and the placement's ``note`` says so (a catalogue scenario on a network's scenario.toml)."""
     need = manoeuvre(functions, config)
     edges = demand_edges(route_files)
+    auto = replace(config.scenario, lane="", ego_start_m=-1.0)
     try:
-        return place_scenario(road, config.scenario, config.vehicle, need, require_fit=config.scenario.require_fit,
-                              preferred_edges=edges)
+        placed = place_scenario(road, config.scenario, config.vehicle, need, require_fit=config.scenario.require_fit,
+                                preferred_edges=edges)
     except ScenarioError as exc:
         if not (fallback and config.scenario.lane):
             raise
-        auto = replace(config.scenario, lane="", ego_start_m=-1.0)
         placed = place_scenario(road, auto, config.vehicle, need, require_fit=config.scenario.require_fit,
                                 preferred_edges=edges)
         return replace(placed, note=f"the scenario does not fit lane {config.scenario.lane} ({exc}); "
                                     f"placed automatically on {placed.lane_id}")
+    if fallback and config.scenario.lane and placed.fit is not None and not placed.fit.fits:
+        # the folder's lane holds the scenario but not its manoeuvre (e.g. a catalogue scenario that passes
+        # on the other side): a stretch with the room, where there is one
+        other = place_scenario(road, auto, config.vehicle, need, require_fit=False, preferred_edges=edges)
+        if other.fit is not None and other.fit.fits:
+            return replace(other, note=f"lane {config.scenario.lane} cannot hold this scenario's manoeuvre "
+                                       f"({placed.fit.describe()}); placed automatically on {other.lane_id}")
+    return placed
 
 
 def demand_edges(route_files: Sequence[Path]) -> frozenset[str]:

@@ -161,3 +161,18 @@ def test_cli_warns_and_require_fit_refuses(tmp_path):
     ran = subprocess.run(common + ["--out", str(out)], capture_output=True, text=True)
     assert ran.returncode == 0, ran.stderr
     assert "cannot hold the manoeuvre" in ran.stderr and "off the drivable road" in ran.stderr
+
+
+def test_a_catalogue_scenario_leaves_a_folder_lane_without_room_for_its_manoeuvre(network_dir):
+    """slow_lead's lead is straight ahead, so the ego passes it on the left (ties go left): the paper's
+    lane 3, the left-most, has 1.6 m there, lane 0 of the same block 11.2 m."""
+    from odgpf_sumo.sim.catalogue import scenario_file
+
+    cfg = load_config(scenario_file("slow_lead"), base=load_config(network_dir / "scenario.toml"))
+    road = read_road_network(find_network(network_dir))
+    placed = place_for(road, cfg, list(AttractiveKind), fallback=True)
+    assert placed.lane_id == "n1_2_to_n2_2_0" and placed.fit.fits
+    assert "cannot hold this scenario's manoeuvre" in placed.note
+    # without the fallback (a user's own scenario.toml) the configured lane stands, with the warning
+    kept = place_for(road, cfg, list(AttractiveKind))
+    assert kept.lane_id == "n1_2_to_n2_2_3" and "cannot hold the manoeuvre" in kept.fit_warning
