@@ -118,9 +118,9 @@ def batch_seeds(seeds: int | Iterable[int], config: Config, name: str = "seeds")
 
 
 def batch_request(prepared: Prepared, seeds: range, out: Path, *, workers: int | None = None,
-                  scheduler: str | None = None, retry_failed: bool = False, figures: bool = True,
-                  task_timeout_s: float | None = None, progress: bool = True, header: str = "",
-                  keep_trajectories: bool = False):
+                  scheduler: str | None = None, dask_security: str | Path | None = None,
+                  retry_failed: bool = False, figures: bool = True, task_timeout_s: float | None = None,
+                  progress: bool = True, header: str = "", keep_trajectories: bool = False):
     """The batch layer's request for ``prepared`` over ``seeds`` (whose first is the configuration's seed)."""
     from odgpf_sumo.batch import DEFAULT_TASK_TIMEOUT_S
     from odgpf_sumo.batch.orchestrate import BatchRequest
@@ -133,13 +133,16 @@ def batch_request(prepared: Prepared, seeds: range, out: Path, *, workers: int |
         raise UserError("workers and scheduler exclude each other (Dask decides the workers)")
     if scheduler is not None and not scheduler.strip():
         raise UserError("scheduler is empty")
+    if dask_security is not None and scheduler is None:
+        raise UserError("dask_security needs scheduler (a tls:// Dask cluster)")
     fault = fault_from_env()
     setup = prepared.run_setup(out.resolve() / CACHE_DIR)
     spec = BatchSpec(setup, fault, task_timeout_s or DEFAULT_TASK_TIMEOUT_S, functions=prepared.functions,
                      keep_trajectories=keep_trajectories)
     return BatchRequest(spec=spec, functions=tuple(f.name for f in prepared.functions), first_seed=seeds[0],
                         count=len(seeds), out_dir=out, workers=workers or os.cpu_count() or 1,
-                        scheduler=scheduler, retry_failed=retry_failed, progress=progress, figures=figures,
+                        scheduler=scheduler, dask_security=None if dask_security is None else str(dask_security),
+                        retry_failed=retry_failed, progress=progress, figures=figures,
                         header=header)
 
 
@@ -154,12 +157,13 @@ def run_request(request, prepared: Prepared) -> BatchResults:
 
 def run_batch(network: str | Path, *, seeds: int | Iterable[int], functions: Any = None, traffic: int | None = None,
               traffic_file: str | Path | Iterable[str | Path] | None = None, workers: int | None = None,
-              scheduler: str | None = None, out: str | Path, config: Config | str | Path | None = None,
+              scheduler: str | None = None, dask_security: str | Path | None = None, out: str | Path, config: Config | str | Path | None = None,
               overrides: Overrides | None = None, retry_failed: bool = False, figures: bool = True,
               task_timeout_s: float | None = None, progress: bool = False,
               keep_trajectories: bool = False) -> BatchResults:
     """Run every function in identical traffic for each seed (a paired design), on ``workers`` local
-    processes (default: one per core) or the Dask cluster at ``scheduler``.
+    processes (default: one per core) or the Dask cluster at ``scheduler`` (for tls://, with Dask's TLS
+    configuration or ``dask_security``, a YAML file in Dask's config format: docs/batch.md).
 
     ``seeds``: a count (from the configuration's seed on) or consecutive seeds (``range(0, 20)``).
     ``traffic`` / ``traffic_file`` as for ``run_scenario`` (one is needed, here or in the configuration).
@@ -184,6 +188,7 @@ def run_batch(network: str | Path, *, seeds: int | Iterable[int], functions: Any
               f"(traffic and SUMO), the first one below; functions: {names}\n"
               f"Repeat with: odgpf-sumo {network} --config <this file> --batch {len(chosen)} --seed {chosen[0]}")
     request = batch_request(prepared, chosen, out_dir, workers=workers, scheduler=scheduler,
+                            dask_security=dask_security,
                             retry_failed=retry_failed, figures=figures, task_timeout_s=task_timeout_s,
                             progress=progress, header=header, keep_trajectories=keep_trajectories)
     return run_request(request, prepared)

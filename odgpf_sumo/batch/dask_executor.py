@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import threading
 import uuid
+from pathlib import Path
 from typing import Callable
 
 from odgpf_sumo.errors import UserError
@@ -74,20 +75,83 @@ def _import_distributed():
     return distributed
 
 
-def _security(address: str, distributed):
-    """Dask's security for ``address``: for tls://, its ``distributed.comm.tls.*`` configuration (mutual TLS:
-    the client's certificate and key, the CA); UserError, before any connection, where that is missing."""
+def _flatten(data: dict, prefix: str = "") -> dict[str, object]:
+    flat = {}
+    for key, value in data.items():
+        name = f"{prefix}{key}"
+        if isinstance(value, dict):
+            flat.update(_flatten(value, f"{name}."))
+        else:
+            flat[name] = value
+    return flat
+
+
+def load_security_file(path: str | Path) -> dict[str, object]:
+    """``--dask-security FILE``: a YAML file in the format of Dask's config (``distributed: comm: tls:
+    ca-file: ..., client: {cert: ..., key: ...}``), as Dask's dotted keys; UserError where it is not."""
+    import yaml
+
+    name = f"--dask-security {path}"
+    try:
+        text = Path(path).read_text(encoding="utf-8")
+    except (OSError, ValueError) as exc:
+        reason = exc.strerror if isinstance(exc, OSError) and exc.strerror else str(exc)
+        raise UserError(f"{name}: cannot read it ({reason})") from None
+    try:
+        data = yaml.safe_load(text)
+    except yaml.YAMLError as exc:
+        first = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+        raise UserError(f"{name}: not YAML ({first})") from None
+    if not isinstance(data, dict):
+        raise UserError(f"{name}: not Dask's config format (a mapping: distributed: comm: tls: ...)")
+    flat = _flatten(data)
+    bad = sorted(k for k in flat if not k.startswith("distributed.comm."))
+    if bad:
+        raise UserError(f"{name}: {bad[0]} is not a distributed.comm.* key (only Dask's security settings go here)")
+    for key, value in flat.items():
+        if key.endswith("require-encryption"):
+            if not isinstance(value, bool) and value is not None:
+                raise UserError(f"{name}: {key} must be true or false")
+        elif not isinstance(value, str) and value is not None:
+            raise UserError(f"{name}: {key} must be a string (a path)")
+    base = Path(path).resolve().parent
+    for key, value in list(flat.items()):
+        if key.split(".")[-1] in ("ca-file", "cert", "key") and isinstance(value, str) \
+                and not value.lstrip().startswith("-----BEGIN"):
+            file = Path(value).expanduser()
+            file = file if file.is_absolute() else base / file  # relative to the YAML file
+            if not file.is_file():
+                raise UserError(f"{name}: {key} {value}: no such file")
+            flat[key] = str(file)
+    return flat
+
+
+def _security(address: str, distributed, security_file: str | Path | None = None):
+    """Dask's security for ``address``: for tls://, ``security_file``'s or else Dask's own
+    ``distributed.comm.tls.*`` configuration (mutual TLS: the client's certificate and key, the CA);
+    UserError, before any connection, where that is missing."""
     scheme = address.split("://", 1)[0].lower() if "://" in address else "tcp"
     if scheme in ("tcp", "inproc", "ws"):
+        if security_file is not None:
+            raise UserError(f"--dask-security needs a tls:// scheduler, not {address}")
         return None
     if scheme == "ucx":
         raise UserError(f"--scheduler {address}: ucx:// is not supported here; use tcp:// or tls://")
     if scheme not in ("tls", "wss"):
         raise UserError(f"--scheduler {address}: unknown protocol {scheme}:// (tcp:// or tls://)")
-    security = distributed.Security()
+    import dask
+
+    settings = load_security_file(security_file) if security_file is not None else {}
+    with dask.config.set(settings):
+        try:
+            security = distributed.Security(require_encryption=True)
+        except (TypeError, ValueError, ImportError) as exc:
+            source = f"--dask-security {security_file}" if security_file is not None else "Dask's config"
+            raise UserError(f"{source}: {exc}") from None
     if not (security.tls_ca_file and security.tls_client_cert):
+        where = f"in --dask-security {security_file}" if security_file is not None else "in Dask's config"
         raise UserError(f"--scheduler {address} needs Dask's TLS configuration: distributed.comm.tls.ca-file and "
-                        f"distributed.comm.tls.client.cert (and .key) in Dask's config (docs/batch.md)")
+                        f"distributed.comm.tls.client.cert (and .key) {where} (docs/batch.md)")
     return security
 
 
@@ -115,13 +179,14 @@ def _reachable(address: str) -> None:
 class DaskExecutor:
     """A client of the scheduler at ``address``; connect with ``open`` before anything is written."""
 
-    def __init__(self, address: str) -> None:
+    def __init__(self, address: str, security_file: str | Path | None = None) -> None:
         self.address = address
+        self.security_file = security_file
         self.client = None
 
     def open(self) -> "DaskExecutor":
         distributed = _import_distributed()
-        security = _security(self.address, distributed)
+        security = _security(self.address, distributed, self.security_file)
         _reachable(self.address)
         try:
             self.client = distributed.Client(self.address, timeout=CONNECT_TIMEOUT_S, set_as_default=False,

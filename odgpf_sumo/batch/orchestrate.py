@@ -50,6 +50,7 @@ class BatchRequest:
     out_dir: Path
     workers: int = 1
     scheduler: str | None = None
+    dask_security: str | None = None
     retry_failed: bool = False
     progress: bool = True
     figures: bool = True
@@ -202,7 +203,7 @@ def run_batch(request: BatchRequest) -> BatchOutcome:
     if request.scheduler is not None:
         from odgpf_sumo.batch.dask_executor import DaskExecutor
 
-        executor = DaskExecutor(request.scheduler).open()  # a bad address fails before anything is written
+        executor = DaskExecutor(request.scheduler, request.dask_security).open()  # a bad address fails before anything is written
     try:
         check_first_start(request)  # after the scheduler's check: it caches the first seed's trips in the folder
         from odgpf_sumo.version import code_version, provenance, with_provenance

@@ -70,6 +70,7 @@ def check_batch_options(args: argparse.Namespace, config: Config) -> None:
     """The batch options' own rules, checked before anything runs."""
     if args.batch is None:
         for flag, value in (("--workers", args.workers), ("--scheduler", args.scheduler),
+                            ("--dask-security", args.dask_security),
                             ("--retry-failed", args.retry_failed or None), ("--task-timeout", args.task_timeout),
                             ("--keep-trajectories", args.keep_trajectories or None)):
             if value is not None:
@@ -81,6 +82,8 @@ def check_batch_options(args: argparse.Namespace, config: Config) -> None:
         raise UserError("--workers and --scheduler exclude each other (Dask decides the workers)")
     if args.scheduler is not None and not args.scheduler.strip():
         raise UserError("--scheduler is empty")
+    if args.dask_security is not None and args.scheduler is None:
+        raise UserError("--dask-security needs --scheduler tls://HOST:PORT")
     last = config.simulation.seed + args.batch - 1
     if last > MAX_SEED:
         raise UserError(f"--seed + --batch - 1 = {last} exceeds SUMO's largest seed {MAX_SEED}")

@@ -201,6 +201,8 @@ def build_parser(prog: str | None = None) -> argparse.ArgumentParser:
                    help="worker processes (default: one per core)")
     t.add_argument("--scheduler", metavar="ADDRESS", help="run the batch on the Dask cluster at ADDRESS instead "
                    "(default: local workers)")
+    t.add_argument("--dask-security", metavar="FILE", help="for --scheduler tls://...: Dask's TLS settings (CA, the "
+                   "client's certificate and key) from FILE, YAML in Dask's config format (default: Dask's own config)")
     t.add_argument("--retry-failed", action="store_true", help="run the batch's failed runs again (default: keep them)")
     t.add_argument("--task-timeout", type=_task_timeout, metavar="S",
                    help=f"end a warm-up or run that takes more than S seconds of wall time and record it as failed "
