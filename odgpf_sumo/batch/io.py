@@ -99,12 +99,16 @@ class Journal:
             raise UserError(f"{self.folder.parent} holds a batch with a different configuration "
                             f"(network, scenario, traffic or a user function's source); use another --out folder")
 
-    def open(self) -> None:
-        """Create the folder and its manifest."""
+    def open(self, provenance: Mapping[str, object] | None = None) -> None:
+        """Create the folder and its manifest; each session that runs the batch adds its ``provenance``
+        (what made the runs: versions, commit, command) to the manifest's ``sessions`` list."""
         self.check()
         manifest = self.folder / MANIFEST
-        if not manifest.is_file():
-            atomic_write_text(manifest, json.dumps({"fingerprint": self.fingerprint}) + "\n")
+        data = json.loads(manifest.read_text()) if manifest.is_file() else {"fingerprint": self.fingerprint}
+        if provenance is not None:
+            data.setdefault("sessions", []).append(dict(provenance))
+        if provenance is not None or not manifest.is_file():
+            atomic_write_text(manifest, json.dumps(data) + "\n")
 
     def _path(self, seed: int, function: str) -> Path:
         return self.folder / f"{run_id(seed, function)}.json"

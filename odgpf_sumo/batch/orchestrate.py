@@ -210,7 +210,7 @@ def run_batch(request: BatchRequest) -> BatchOutcome:
 
         try:
             with _recording(journal.folder):
-                journal.open()
+                journal.open(provenance(request.spec.setup.net_file))
             with _recording(out):
                 atomic_write_text(out / CONFIG_TOML, with_provenance(config_to_toml(request.config, request.header),
                                                                      provenance(request.spec.setup.net_file)))

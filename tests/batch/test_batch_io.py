@@ -58,3 +58,18 @@ def test_journal_of_another_configuration_is_refused_without_writing(tmp_path):
         Journal(tmp_path, "xyz").check()
     assert sorted(p.name for p in (tmp_path / "journal").iterdir()) == before
 
+
+
+def test_the_manifest_keeps_each_session_s_provenance(tmp_path):
+    """A batch keeps what made its runs: every session that ran it adds its record, the fingerprint stays."""
+    import json
+
+    from odgpf_sumo.batch.io import MANIFEST
+
+    journal = Journal(tmp_path, "abc")
+    journal.open({"package": "0.1.0", "command": "first"})
+    journal.open({"package": "0.1.0", "command": "resumed"})
+    journal.check()  # still the same batch
+    data = json.loads((journal.folder / MANIFEST).read_text())
+    assert data["fingerprint"] == "abc"
+    assert [s["command"] for s in data["sessions"]] == ["first", "resumed"]
