@@ -99,6 +99,22 @@ class KernelArgs(NamedTuple):
         return tuple(self.ego) + tuple(self.sensor) + tuple(self.field)
 
 
+@composite(geometry, lidar)
+def _sense(x, y, yaw, bx, by, byaw, blen, bwid, ox, oy, ahx, ahy,
+           angles_deg, angles_rad, two_turns_rad, range_m, resolution_deg, gap_m, full_circle):
+    """The sensing part of every step, up to the field: (smallest outline gap [m], the obstacles'
+    distances [m], sweeps [deg] and centres [deg]). The field kernels below, and a user's attractive
+    function in numpy (``Perception.step``), take it from there."""
+    min_gap = math.inf
+    ranges = np.empty(angles_rad.shape[0])
+    ranges[:] = range_m
+    if bx.shape[0] > 0:
+        min_gap = min_gap_kernel(x, y, yaw, ahx, ahy, bx, by, byaw, blen, bwid)
+        cast_kernel(ox, oy, yaw, angles_rad, two_turns_rad, bx, by, byaw, blen, bwid, range_m, ranges)
+    distance, sweep, centre = cluster_kernel(angles_deg, ranges, range_m, resolution_deg, gap_m, full_circle)
+    return min_gap, distance, sweep, centre
+
+
 @composite(geometry, lidar, minimum, potential)
 def _sense_and_plan(x, y, yaw, bx, by, byaw, blen, bwid, ox, oy, target_deg,
                     ahx, ahy,
@@ -109,13 +125,8 @@ def _sense_and_plan(x, y, yaw, bx, by, byaw, blen, bwid, ox, oy, target_deg,
     Arguments: the ego's pose, the others' boxes, the lidar's origin and the
     target direction (per step), then ``KernelArgs.flat()``: ``EgoExtents``,
     ``SensorArgs`` and ``FieldArgs``."""
-    min_gap = math.inf
-    ranges = np.empty(angles_rad.shape[0])
-    ranges[:] = range_m
-    if bx.shape[0] > 0:
-        min_gap = min_gap_kernel(x, y, yaw, ahx, ahy, bx, by, byaw, blen, bwid)
-        cast_kernel(ox, oy, yaw, angles_rad, two_turns_rad, bx, by, byaw, blen, bwid, range_m, ranges)
-    distance, sweep, centre = cluster_kernel(angles_deg, ranges, range_m, resolution_deg, gap_m, full_circle)
+    min_gap, distance, sweep, centre = _sense(x, y, yaw, bx, by, byaw, blen, bwid, ox, oy, ahx, ahy, angles_deg,
+                                              angles_rad, two_turns_rad, range_m, resolution_deg, gap_m, full_circle)
     chosen = field_kernel(code, theta, step, target_deg, g_lin, g_par, ln_exp, g_mod, ln_mod,
                           distance, sweep, centre, range_m, margin_m, nearest_local)[3]
     return min_gap, distance.shape[0], chosen
@@ -130,34 +141,14 @@ def _sense_and_plan_bounded(x, y, yaw, bx, by, byaw, blen, bwid, ox, oy, target_
     """``_sense_and_plan`` with the road boundaries' term (``boundaries.boundary_repulsion_into``) added to the
     repulsive field: the ego's pose in the path's frame (s0, e0, alpha0) after the target, the edges, D_b and
     the term's fixed arguments (``BoundaryTerm``: the grid's cosines and sines, ...) after ``KernelArgs.flat()``."""
-    min_gap = math.inf
-    ranges = np.empty(angles_rad.shape[0])
-    ranges[:] = range_m
-    if bx.shape[0] > 0:
-        min_gap = min_gap_kernel(x, y, yaw, ahx, ahy, bx, by, byaw, blen, bwid)
-        cast_kernel(ox, oy, yaw, angles_rad, two_turns_rad, bx, by, byaw, blen, bwid, range_m, ranges)
-    distance, sweep, centre = cluster_kernel(angles_deg, ranges, range_m, resolution_deg, gap_m, full_circle)
+    min_gap, distance, sweep, centre = _sense(x, y, yaw, bx, by, byaw, blen, bwid, ox, oy, ahx, ahy, angles_deg,
+                                              angles_rad, two_turns_rad, range_m, resolution_deg, gap_m, full_circle)
     extra = np.zeros(theta.shape[0])
     boundary_repulsion_into(cos_theta, sin_theta, s0, e0, alpha0, b_half_length, b_half_width, left, right, reach,
                             height, extra)
     chosen = field_plus_kernel(code, theta, step, target_deg, g_lin, g_par, ln_exp, g_mod, ln_mod,
                                distance, sweep, centre, range_m, margin_m, nearest_local, extra)[3]
     return min_gap, distance.shape[0], chosen
-
-
-@composite(geometry, lidar)
-def _sense(x, y, yaw, bx, by, byaw, blen, bwid, ox, oy, ahx, ahy,
-           angles_deg, angles_rad, two_turns_rad, range_m, resolution_deg, gap_m, full_circle):
-    """``_sense_and_plan`` up to the field, for a user's attractive function: (smallest outline gap [m],
-    the obstacles' distances [m], sweeps [deg] and centres [deg])."""
-    min_gap = math.inf
-    ranges = np.empty(angles_rad.shape[0])
-    ranges[:] = range_m
-    if bx.shape[0] > 0:
-        min_gap = min_gap_kernel(x, y, yaw, ahx, ahy, bx, by, byaw, blen, bwid)
-        cast_kernel(ox, oy, yaw, angles_rad, two_turns_rad, bx, by, byaw, blen, bwid, range_m, ranges)
-    distance, sweep, centre = cluster_kernel(angles_deg, ranges, range_m, resolution_deg, gap_m, full_circle)
-    return min_gap, distance, sweep, centre
 
 
 @dataclass(frozen=True)
