@@ -8,12 +8,8 @@ import time
 from pathlib import Path
 from typing import Sequence
 
+from odgpf_sumo.cli.parser import OneLineParser
 from odgpf_sumo.errors import UserError
-
-
-class _Parser(argparse.ArgumentParser):
-    def error(self, message: str):  # noqa: D102 - argparse API: one error: line, no usage dump
-        raise UserError(message)
 
 
 def _fps(text: str) -> float:
@@ -27,7 +23,7 @@ def _fps(text: str) -> float:
 
 
 def build_parser(prog: str) -> argparse.ArgumentParser:
-    p = _Parser(prog=f"{prog} animate",
+    p = OneLineParser(prog=f"{prog} animate",
                 description="Render a finished run (its trajectories.csv, timeseries.csv, config.toml and network) "
                             "as a top-down animation: the vehicles' boxes, the ego's path so far, the lidar's returns "
                             "and the field over the candidate headings with the chosen one, recomputed by the core.")

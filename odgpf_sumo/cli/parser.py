@@ -35,14 +35,14 @@ def invocation(prog: str) -> str:
     return f"python {prog}" if prog.endswith(".py") else prog
 
 
-class _Parser(argparse.ArgumentParser):
+class OneLineParser(argparse.ArgumentParser):
     """argparse, but a usage error is one ``error:`` line (no usage dump)."""
 
     def error(self, message: str):  # noqa: D102 - argparse API
         raise UserError(message)
 
 
-def _non_negative_int(text: str) -> int:
+def non_negative_int(text: str) -> int:
     try:
         value = int(text)
     except ValueError:
@@ -52,14 +52,14 @@ def _non_negative_int(text: str) -> int:
     return value
 
 
-def _positive_int(text: str) -> int:
-    value = _non_negative_int(text)
+def positive_int(text: str) -> int:
+    value = non_negative_int(text)
     if value == 0:
         raise argparse.ArgumentTypeError("must be at least 1")
     return value
 
 
-def _non_negative_float(text: str) -> float:
+def non_negative_float(text: str) -> float:
     try:
         value = float(text)
     except ValueError:
@@ -69,8 +69,8 @@ def _non_negative_float(text: str) -> float:
     return value
 
 
-def _positive_float(text: str) -> float:
-    value = _non_negative_float(text)
+def positive_float(text: str) -> float:
+    value = non_negative_float(text)
     if value == 0:
         raise argparse.ArgumentTypeError("must be more than 0")
     return value
@@ -82,14 +82,14 @@ MAX_WORKERS = 1024
 
 
 def _task_timeout(text: str) -> float:
-    value = _positive_float(text)
+    value = positive_float(text)
     if value > MAX_TASK_TIMEOUT_S:
         raise argparse.ArgumentTypeError(f"must be at most {MAX_TASK_TIMEOUT_S:g} s (a week): {text}")
     return value
 
 
 def _workers(text: str) -> int:
-    value = _positive_int(text)
+    value = positive_int(text)
     if value > MAX_WORKERS:
         raise argparse.ArgumentTypeError(f"must be at most {MAX_WORKERS}: {text}")
     return value
@@ -104,7 +104,7 @@ def _warmup(text: str) -> str | float:
     if text.strip().lower() == WARMUP_AUTO:
         return WARMUP_AUTO
     try:
-        return _non_negative_float(text)
+        return non_negative_float(text)
     except argparse.ArgumentTypeError:
         raise argparse.ArgumentTypeError(f"must be auto or a non-negative number of seconds: {text}") from None
 
@@ -126,7 +126,7 @@ def build_parser(prog: str | None = None) -> argparse.ArgumentParser:
     prog = prog or program_name()
     d = Config()
     conf = "(default: the configuration's, {} built in)".format
-    p = _Parser(
+    p = OneLineParser(
         prog=prog,
         description="Run the paper's ODG-PF obstacle-avoidance scenario in SUMO for the chosen attractive functions. "
                     "An option left out keeps the configuration's value: the network folder's scenario.toml, "
@@ -153,7 +153,7 @@ def build_parser(prog: str | None = None) -> argparse.ArgumentParser:
     p.add_argument("--goal-distance", type=float, metavar="M",
                    help="goal straight ahead of the start [m] " + conf(d.scenario.goal_distance_m))
     p.add_argument("--speed", type=float, metavar="MPS", help="ego speed [m/s] " + conf(d.scenario.speed_mps))
-    p.add_argument("--seed", type=_non_negative_int, metavar="N",
+    p.add_argument("--seed", type=non_negative_int, metavar="N",
                    help="SUMO and traffic seed " + conf(d.simulation.seed))
     p.add_argument("--scenario", metavar="NAME",
                    help="a catalogue scenario (--list-scenarios) on top of the network folder's scenario.toml; "
@@ -182,7 +182,7 @@ def build_parser(prog: str | None = None) -> argparse.ArgumentParser:
     p.add_argument("--version", action="version", version=f"%(prog)s {__version__}",
                    help="print the version and exit")
     t = p.add_argument_group("surrounding traffic and batches (docs/batch.md)")
-    t.add_argument("--traffic", type=_non_negative_int, metavar="N",
+    t.add_argument("--traffic", type=non_negative_int, metavar="N",
                    help="about N random vehicles in the network (SUMO's randomTrips, seeded); 0: none "
                         "(default: the configuration's, none built in)")
     t.add_argument("--traffic-file", metavar="ROUTES[,ROUTES]",
@@ -192,10 +192,10 @@ def build_parser(prog: str | None = None) -> argparse.ArgumentParser:
                         f"parked obstacle, then until a traffic vehicle is on the ego's stretch or within lidar range "
                         f"of its start, at most traffic.warmup_max_s ({d.traffic.warmup_max_s:g} s); S: exactly S "
                         f"seconds (default: the configuration's, auto built in)")
-    t.add_argument("--lateral-resolution", type=_non_negative_float, metavar="M",
+    t.add_argument("--lateral-resolution", type=non_negative_float, metavar="M",
                    help="SUMO's sublane model, lanes cut into stripes M m wide, so that traffic sees the ego's "
                         "lateral position; 0: off, the lane-based model " + conf(d.simulation.lateral_resolution_m))
-    t.add_argument("--batch", type=_positive_int, metavar="K", help="run K traffic seeds, --seed S to S+K-1, "
+    t.add_argument("--batch", type=positive_int, metavar="K", help="run K traffic seeds, --seed S to S+K-1, "
                    "each with every function (writes runs.csv and comparison.csv; default: one run)")
     t.add_argument("--workers", type=_workers, metavar="W",
                    help="worker processes (default: one per core)")

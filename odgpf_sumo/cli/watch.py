@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from odgpf_sumo.cli.parser import non_negative_float
 from odgpf_sumo.errors import UserError
 
 WATCH_FLAGS = ("--gui", "--traci", "--fcd", "--animate", "--gui-delay", "--gui-screenshots",
@@ -24,12 +25,7 @@ def _window(text: str) -> tuple[int, int]:
 
 
 def _delay(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
-    if not value >= 0 or value == float("inf"):
-        raise argparse.ArgumentTypeError(f"must be a non-negative number: {text}")
+    value = non_negative_float(text)
     if value > 60_000:
         raise argparse.ArgumentTypeError(f"must be at most 60000 ms: {text}")
     return value
