@@ -113,6 +113,10 @@ class Demand:
     """A given demand's route files (absolute), in SUMO's loading order; () for a random demand."""
     focus: Focus | None = None
     """Weight the trips' first and last edges towards a point; None (the default): uniform."""
+    allow_fringe: bool = False
+    """randomTrips' ``--allow-fringe``: trips may start on edges that leave the network and end on edges that
+    enter it (one-edge trips). Set only where randomTrips finds no trip without it (``random_demand``), e.g. a
+    road whose edges all end in dead ends (networks/two_lane_road)."""
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "route_files", tuple(Path(p) for p in self.route_files))
@@ -194,10 +198,10 @@ def _run_random_trips(args: list[str]) -> str:
         return output()
 
 
-def _common_args(net_file: Path, min_distance_m: float, seed: int) -> list[str]:
+def _common_args(net_file: Path, min_distance_m: float, seed: int, allow_fringe: bool = False) -> list[str]:
     return ["-n", str(net_file), "--seed", str(seed), "--vclass", "passenger", "--random-departpos",
             "--min-distance", repr(float(min_distance_m)), "--trip-attributes", TRIP_ATTRIBUTES,
-            "--threads", "1"]
+            "--threads", "1", *(["--allow-fringe"] if allow_fringe else [])]
 
 
 def network_diagonal_m(net) -> float:
@@ -206,7 +210,7 @@ def network_diagonal_m(net) -> float:
     return math.hypot(x1 - x0, y1 - y0)
 
 
-def free_flow_trip_time_s(net_file: Path, net, min_distance_m: float) -> float:
+def free_flow_trip_time_s(net_file: Path, net, min_distance_m: float, allow_fringe: bool = False) -> float:
     """Mean free-flow time [s] of CALIBRATION_TRIPS trips (seed 0) routed by duarouter.
 
     About 0.3 s on square_crossroad; computed once per command, writes nothing
@@ -214,7 +218,7 @@ def free_flow_trip_time_s(net_file: Path, net, min_distance_m: float) -> float:
     """
     with tempfile.TemporaryDirectory(prefix="odgpf-calibration-") as tmp:
         routes = Path(tmp) / "sample.rou.xml"
-        output = _run_random_trips([*_common_args(net_file, min_distance_m, 0), "-o",
+        output = _run_random_trips([*_common_args(net_file, min_distance_m, 0, allow_fringe), "-o",
                                     str(Path(tmp) / "sample.trips.xml"), "-r", str(routes), "--validate", "-b", "0",
                                     "-e", str(CALIBRATION_TRIPS), "-p", "1"])
         times = []
@@ -240,10 +244,18 @@ def random_demand(net_file: Path, vehicles: int, begin_s: float, end_s: float, c
         raise ConfigError("a random demand needs an end after its begin")
     net = read_network(net_file)
     min_distance = MIN_DISTANCE_FRACTION * network_diagonal_m(net)
-    trip_time = DELAY_FACTOR * free_flow_trip_time_s(net_file, net, min_distance)
+    allow_fringe = False
+    try:
+        free_flow_s = free_flow_trip_time_s(net_file, net, min_distance)
+    except NetworkError as exc:
+        if "allow-fringe" not in str(exc):
+            raise
+        allow_fringe = True  # every edge is a fringe edge (dead ends): one-edge trips are the only ones
+        free_flow_s = free_flow_trip_time_s(net_file, net, min_distance, allow_fringe=True)
+    trip_time = DELAY_FACTOR * free_flow_s
     return Demand(label=str(vehicles), begin_s=float(begin_s), net_file=net_file, vehicles=vehicles,
                   period_s=trip_time / vehicles, end_s=float(end_s), min_distance_m=min_distance,
-                  cache_dir=cache_dir, focus=focus)
+                  cache_dir=cache_dir, focus=focus, allow_fringe=allow_fringe)
 
 
 def file_demand(net_file: Path, route_files: Path | Sequence[Path], begin_s: float) -> Demand:
@@ -294,6 +306,8 @@ def random_trips(demand: Demand, seed: int) -> Path:
     if demand.focus is not None:  # only then: an unfocused demand keeps the cache files it always had
         f = demand.focus
         parts.append(f"focus {f.x_m!r} {f.y_m!r} {f.scale_m!r} {f.floor!r}")
+    if demand.allow_fringe:  # likewise
+        parts.append("allow-fringe")
     key = _key(*parts)
     target = demand.cache_dir / f"traffic-{demand.vehicles}-{key}" / f"seed{seed}.trips.xml"
     if target.is_file():
@@ -307,7 +321,8 @@ def random_trips(demand: Demand, seed: int) -> Path:
             prefix = Path(tmp) / "focus"
             demand.focus.write_weight_files(read_network(demand.net_file), prefix)
             weights = ["--weights-prefix", str(prefix)]
-        _run_random_trips([*_common_args(demand.net_file, demand.min_distance_m, seed), "-o", str(raw),
+        _run_random_trips([*_common_args(demand.net_file, demand.min_distance_m, seed, demand.allow_fringe),
+                           "-o", str(raw),
                            "--no-validate", "--prefix", "t", "-b", repr(demand.begin_s), "-e", repr(demand.end_s),
                            "-p", repr(demand.period_s), *weights])
         root = ET.parse(raw).getroot()

@@ -134,3 +134,22 @@ def test_a_focus_is_part_of_the_cache_key_only_when_set(square_net, tmp_path):
     a = random_trips(_demand(net_file, tmp_path, focus=traffic.Focus(0.0, 0.0)), seed=1)
     b = random_trips(_demand(net_file, tmp_path, focus=traffic.Focus(0.0, 0.0, scale_m=100.0)), seed=1)
     assert len({plain, a, b}) == 3
+
+
+def test_a_road_of_dead_ends_gets_one_edge_trips(tmp_path):
+    # two_lane_road: one edge each way, both from a dead end to a dead end. randomTrips finds no trip
+    # there unless fringe edges may start and end trips; then every trip stays on its one edge
+    net_file = Path(__file__).resolve().parents[2] / "networks" / "two_lane_road" / "two_lane_road.net.xml"
+    demand = random_demand(net_file, 10, 0.0, 60.0, tmp_path)
+    assert demand.allow_fringe
+    # Little's law over one-edge trips from a random position: about half the edge (1 km) at 13.89 m/s
+    assert 250.0 / 13.89 < demand.period_s * 10 / traffic.DELAY_FACTOR < 1000.0 / 13.89
+    trips = ET.parse(random_trips(demand, seed=3)).getroot().findall("trip")
+    assert len(trips) >= 5
+    assert {t.get("from") for t in trips} == {"west_to_east", "east_to_west"}
+    assert all(t.get("from") == t.get("to") for t in trips)
+
+
+def test_square_crossroad_keeps_trips_between_edges(square_net, tmp_path):
+    # the fringe option is only for networks that need it: square_crossroad's demand (and cache key) is as before
+    assert not random_demand(square_net[0], 10, 0.0, 60.0, tmp_path).allow_fringe
