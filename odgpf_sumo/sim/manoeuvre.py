@@ -8,23 +8,29 @@ perception, controller and bicycle model as a run in SUMO (which moves nothing
 else here, so the ego's path is the same as on an empty road). The outline's
 farthest reach to either side, measured from the reference obstacle's lane centre
 (the first of the ego's direction), is what the placement needs of room on the carriageway.
+
+Where the obstacles are mirror images of themselves about the path (a lead dead ahead, say), the field's
+two sides tie and only the tie rule makes the dry run pass on one side (``core.minimum``: the left). On
+an empty road that is the side a run takes; with traffic, whatever it puts within lidar range breaks the
+tie either way, so ``manoeuvre(..., either_side=True)`` asks for the mirrored manoeuvre's room as well
+(docs/method.md, placement).
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Iterable
+from typing import Iterable, Sequence
 
 import numpy as np
 
-from odgpf_sumo.config import AttractiveKind, Config
+from odgpf_sumo.config import AttractiveKind, Config, VehicleConfig
 from odgpf_sumo.core.bicycle import BicycleState, step
 from odgpf_sumo.core.controller import TimedController, command_for, target_bearing_deg
 from odgpf_sumo.core.geometry import Boxes, box_corners
 from odgpf_sumo.core.path import StraightPath
 from odgpf_sumo.core.perception import Perception
-from odgpf_sumo.obstacles import Direction, Side
+from odgpf_sumo.obstacles import Direction, ObstacleConfig, Side
 
 ONCOMING_LANE_M = 3.5
 """The dry run puts an oncoming lane's centre, and a cut-in's start lane, this far beside the path's [m]."""
@@ -41,6 +47,8 @@ class Manoeuvre:
     right_m: float
     by_function: tuple[tuple[str, float, float], ...] = ()
     """(function, left [m], right [m]) of each function's dry run."""
+    either_side: bool = False
+    """Whether the need holds the mirrored manoeuvre too (mirror-symmetric obstacles, with traffic)."""
 
     def lacks(self, left_room_m: float, right_room_m: float) -> tuple[float, float]:
         """(missing on the left, missing on the right) [m] for the given room; (0, 0) when it fits."""
@@ -89,14 +97,43 @@ def dry_run_reach(function, config: Config) -> tuple[float, float]:
     return high - ref, ref - low
 
 
-def manoeuvre(functions: Iterable, config: Config) -> Manoeuvre:
-    """The room that every one of ``functions`` needs, from their dry runs (plus MARGIN_M)."""
+MIRROR_TOLERANCE_M = 1e-6
+"""Obstacles whose distances, offsets (negated), speeds and sizes match within this are mirror images [m]."""
+
+
+def mirror_symmetric(obstacles: Sequence[ObstacleConfig], vehicle: VehicleConfig) -> bool:
+    """Whether the obstacles, as the dry run lays them out, are their own mirror image about the path: every
+    one of the ego's direction has a twin (itself, when on the path) at the negated offset, none is oncoming
+    (its lane is on one side) and none cuts in (it comes from one side). Then the field's two sides are equal
+    and the side of the pass is the tie rule's."""
+    if not obstacles or any(ob.direction is not Direction.SAME or ob.cut_in_at_s is not None for ob in obstacles):
+        return False
+    rows = [(ob.distance_m, ob.offset_m, ob.speed_mps, *ob.size(vehicle)) for ob in obstacles]
+    unmatched = list(rows)
+    for d, off, v, length, width in rows:
+        twin = next((r for r in unmatched if all(abs(a - b) <= MIRROR_TOLERANCE_M
+                                                 for a, b in zip(r, (d, -off, v, length, width)))), None)
+        if twin is None:
+            return False
+        unmatched.remove(twin)
+    return True
+
+
+def manoeuvre(functions: Iterable, config: Config, *, either_side: bool = False) -> Manoeuvre:
+    """The room that every one of ``functions`` needs, from their dry runs (plus MARGIN_M).
+
+    With ``either_side`` (there is traffic to break a tie) and mirror-symmetric obstacles, each function's
+    room is its larger side's on both sides: the mirrored dry run is the same run with left and right
+    swapped, so it is not run again."""
+    mirrored = either_side and mirror_symmetric(config.scenario.obstacles, config.vehicle)
     rows = []
     for function in functions:
         left, right = dry_run_reach(function, config)
+        if mirrored:
+            left = right = max(left, right)
         name = function.value if isinstance(function, AttractiveKind) else getattr(function, "name", str(function))
         rows.append((name, left + MARGIN_M, right + MARGIN_M))
     if not rows:
         return Manoeuvre(0.0, 0.0)
     lefts, rights = np.array([r[1] for r in rows]), np.array([r[2] for r in rows])
-    return Manoeuvre(float(lefts.max()), float(rights.max()), tuple(rows))
+    return Manoeuvre(float(lefts.max()), float(rights.max()), tuple(rows), mirrored)

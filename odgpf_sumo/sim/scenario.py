@@ -75,8 +75,11 @@ class Placement:
         """One line saying why the stretch cannot hold the manoeuvre ('' when it can or was not judged)."""
         if self.fit is None or self.fit.fits:
             return self.note
-        return (f"{self.note}; " if self.note else "") + (f"lane {self.lane_id} cannot hold the manoeuvre ({self.fit.describe()}); the run will likely "
-                f"leave the road (see left_road)")
+        either = (" passing on either side (the obstacles are mirror images about the path: the traffic decides "
+                  "the side)") if self.fit.either_side else ""
+        return (f"{self.note}; " if self.note else "") + (
+            f"lane {self.lane_id} cannot hold the manoeuvre{either} ({self.fit.describe()}); the run will likely "
+            f"leave the road (see left_road)")
 
     @property
     def ego_route(self) -> list[str]:
@@ -176,6 +179,8 @@ class Fit:
     right_room_m: float
     lacks_left_m: float = 0.0
     lacks_right_m: float = 0.0
+    either_side: bool = False
+    """Whether the need holds the pass on either side (``Manoeuvre.either_side``)."""
 
     @property
     def fits(self) -> bool:
@@ -205,7 +210,7 @@ def stretch_fit(area: RoadArea, stretch: Stretch, ego_start_m: float, behind_m: 
         l_room, r_room = lateral_room(near, x, y, stretch.heading_rad)
         left, right = min(left, l_room), min(right, r_room)
     lacks = need.lacks(left, right) if need is not None else (0.0, 0.0)
-    return Fit(left, right, *lacks)
+    return Fit(left, right, *lacks, either_side=need is not None and need.either_side)
 
 
 def _placement(stretch: Stretch, ego_start: float, scenario: ScenarioConfig, auto: bool,
@@ -308,7 +313,7 @@ def place_for(road: RoadNetwork, config: Config, functions: Sequence, route_file
     ``scenario.require_fit``, and a preference for the edges that the demand in ``route_files`` uses.
     With ``fallback``, a configured lane and start that cannot hold the scenario give way to automatic
     placement, and the placement's ``note`` says so (a catalogue scenario on a network's scenario.toml)."""
-    need = manoeuvre(functions, config)
+    need = manoeuvre(functions, config, either_side=config.traffic.enabled)
     edges = demand_edges(route_files)
     auto = replace(config.scenario, lane="", ego_start_m=-1.0)
     try:
@@ -323,9 +328,10 @@ def place_for(road: RoadNetwork, config: Config, functions: Sequence, route_file
                                     f"placed automatically on {placed.lane_id}")
     if fallback and config.scenario.lane and placed.fit is not None and not placed.fit.fits:
         # the folder's lane holds the scenario but not its manoeuvre (e.g. a catalogue scenario that passes
-        # on the other side): a stretch with the room, where there is one
+        # on the other side): a stretch with the room, where there is one, or that lacks less of it
         other = place_scenario(road, auto, config.vehicle, need, require_fit=False, preferred_edges=edges)
-        if other.fit is not None and other.fit.fits:
+        if other.fit is not None and (other.fit.fits or
+                                      round(other.fit.shortfall_m, 2) < round(placed.fit.shortfall_m, 2)):
             return replace(other, note=f"lane {config.scenario.lane} cannot hold this scenario's manoeuvre "
                                        f"({placed.fit.describe()}); placed automatically on {other.lane_id}")
     return placed

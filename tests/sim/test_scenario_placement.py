@@ -76,3 +76,20 @@ def test_the_stretch_with_room_wins_over_a_longer_one_without():
     # a demand that uses only the long edge does not outweigh the room
     assert place_scenario(road, ScenarioConfig(), VehicleConfig(), need,
                           preferred_edges=frozenset({"long"})).lane_id == "wide_1"
+
+
+def test_mirror_symmetric_layouts():
+    from odgpf_sumo.obstacles import Direction, ObstacleConfig
+    from odgpf_sumo.sim.manoeuvre import mirror_symmetric
+
+    body = VehicleConfig()
+    ahead = ObstacleConfig(distance_m=20.0, offset_m=0.0, speed_mps=2.0)
+    pair = (ObstacleConfig(distance_m=30.0, offset_m=1.5), ObstacleConfig(distance_m=30.0, offset_m=-1.5))
+    assert mirror_symmetric((ahead,), body)
+    assert mirror_symmetric((ahead, *pair), body)  # a gate: twins at +-1.5 m
+    assert not mirror_symmetric((ObstacleConfig(distance_m=20.0, offset_m=0.5),), body)  # the paper's
+    assert not mirror_symmetric(pair[:1] * 2, body)  # both on one side
+    assert not mirror_symmetric((pair[0], ObstacleConfig(distance_m=30.0, offset_m=-1.5, width_m=1.0)), body)
+    assert not mirror_symmetric((ahead, ObstacleConfig(distance_m=60.0, speed_mps=8.0,
+                                                        direction=Direction.ONCOMING)), body)
+    assert not mirror_symmetric((ObstacleConfig(distance_m=20.0, speed_mps=3.0, cut_in_at_s=2.0),), body)

@@ -176,3 +176,29 @@ def test_a_catalogue_scenario_leaves_a_folder_lane_without_room_for_its_manoeuvr
     # without the fallback (a user's own scenario.toml) the configured lane stands, with the warning
     kept = place_for(road, cfg, list(AttractiveKind))
     assert kept.lane_id == "n1_2_to_n2_2_3" and "cannot hold the manoeuvre" in kept.fit_warning
+
+
+def test_with_traffic_a_lead_dead_ahead_needs_room_for_a_pass_on_either_side(network_dir):
+    """The lead is its own mirror image, so on the empty road only the tie rule sends the ego left; in
+    traffic anything within lidar range breaks the tie, either way (docs/scenarios.md: 13 of 20 seeds
+    went right from lane 0). The need is then each function's larger side on both sides, and the
+    placement takes the lane that lacks least: lane 1 (7.9 m left, 4.7 m right), not lane 0 (1.6 m right)."""
+    from odgpf_sumo.sim.catalogue import scenario_file
+
+    cfg = load_config(scenario_file("slow_lead"), base=load_config(network_dir / "scenario.toml"))
+    kinds = list(AttractiveKind)
+    alone = manoeuvre(kinds, cfg)
+    both = manoeuvre(kinds, cfg, either_side=True)
+    assert not alone.either_side and both.either_side
+    for (name, left, right), (name2, l2, r2) in zip(alone.by_function, both.by_function):
+        assert name == name2 and l2 == r2 == max(left, right)
+    assert alone.left_m > 5.0 > alone.right_m  # alone: the left pass
+    busy = replace(cfg, traffic=replace(cfg.traffic, vehicles=100))
+    road = read_road_network(find_network(network_dir))
+    placed = place_for(road, busy, kinds, fallback=True)
+    assert placed.lane_id == "n1_2_to_n2_2_1" and placed.fit.either_side and not placed.fit.fits
+    assert "passing on either side" in placed.fit_warning
+    assert place_for(road, cfg, kinds, fallback=True).lane_id == "n1_2_to_n2_2_0"
+    # the paper's obstacle, 0.5 m to the left, is not symmetric: traffic does not change its need
+    paper_cfg = load_config(network_dir / "scenario.toml")
+    assert manoeuvre(kinds, paper_cfg, either_side=True) == manoeuvre(kinds, paper_cfg)
