@@ -21,8 +21,8 @@ DASH = "–"
 
 
 def _num(value, digits: int = 2, signed: bool = False) -> str:
-    if value is None or (isinstance(value, float) and math.isnan(value)):
-        return DASH
+    if value is None or (isinstance(value, float) and not math.isfinite(value)):
+        return DASH  # nan: not reached; inf: nothing to measure (no traffic)
     return f"{value:+.{digits}f}" if signed else f"{value:.{digits}f}"
 
 

@@ -12,7 +12,7 @@ from odgpf_sumo.report.scenario_tables import batch_details, batch_table, main, 
 def test_single_run_row():
     summary = pd.DataFrame([dict(function="linear", reached_goal=False, collided=True, collision_with_role="obstacle",
                                  collision_kind="ego_side", left_road=True, off_road_s=0.0, wrong_way_s=10.15,
-                                 min_gap_obstacle_m=0.0, min_gap_traffic_m=math.nan, max_abs_lat_acc_mps2=1.834,
+                                 min_gap_obstacle_m=0.0, min_gap_traffic_m=math.inf, max_abs_lat_acc_mps2=1.834,
                                  time_to_goal_s=math.nan)])
     row = single_run_table(summary).splitlines()[2]
     assert row == "| linear | no | yes (obstacle, ego_side) | yes (0.00 / 10.15) | 0.00 | – | 1.83 | – |"
