@@ -17,40 +17,10 @@ from typing import Any
 
 from odgpf_sumo.controller_config import ControllerConfig  # noqa: F401  (re-exported: its own module)
 from odgpf_sumo.bounds import check_bounds, check_steps
+from odgpf_sumo.choices import AttractiveKind, MinimumRule, TieSide, WidthMargin  # noqa: F401  (re-exported)
 from odgpf_sumo.errors import ConfigError
 from odgpf_sumo.obstacles import ObstacleConfig, check_scenario_obstacles, merge_obstacles, obstacles_after_scenario
 from odgpf_sumo.tomlio import dict_to_toml, enum_member, read_toml, section_from_dict
-
-
-class AttractiveKind(enum.Enum):
-    """The paper's four attractive functions, Eqs. (6)-(9)."""
-
-    LINEAR = "linear"
-    PARABOLA = "parabola"
-    EXPONENTIAL = "exponential"
-    MODIFIED = "modified"
-
-
-class MinimumRule(enum.Enum):
-    """How the steering target is picked from the total field.
-
-    GLOBAL: the global minimum over the candidate headings.
-    NEAREST_LOCAL: descend from the current heading to the nearest local minimum.
-    """
-
-    GLOBAL = "global"
-    NEAREST_LOCAL = "nearest_local"
-
-
-class WidthMargin(enum.Enum):
-    """What Eq. 10 adds to an obstacle's half extent.
-
-    FULL_TRACK: the track width T (reproduces Table I).
-    HALF_TRACK: T/2 (Fig. 3's words).
-    """
-
-    FULL_TRACK = "full_track"
-    HALF_TRACK = "half_track"
 
 
 def _positive(name: str, value: float) -> None:
@@ -169,11 +139,15 @@ class FieldConfig:
     """What Eq. 10 adds to the obstacle's half extent (see WidthMargin); TOML: 'full_track' or 'half_track'."""
     minimum_rule: MinimumRule = MinimumRule.GLOBAL
     """How the heading is picked from the field (see MinimumRule); TOML: 'global' or 'nearest_local'."""
+    tie_side: TieSide = TieSide.OVERTAKING
+    """The side a tie between minima goes to (see TieSide); TOML: 'overtaking', 'left' or 'right'. Outside a
+    network (the pure core) OVERTAKING is the left, as in right-hand traffic."""
 
     def __post_init__(self) -> None:
         # the enums' values are accepted too, as in TOML: FieldConfig(minimum_rule="nearest_local")
         object.__setattr__(self, "width_margin", enum_member("field.width_margin", WidthMargin, self.width_margin))
         object.__setattr__(self, "minimum_rule", enum_member("field.minimum_rule", MinimumRule, self.minimum_rule))
+        object.__setattr__(self, "tie_side", enum_member("field.tie_side", TieSide, self.tie_side))
         for name in ("gamma_linear", "gamma_parabola", "gamma_modified_linear"):
             _positive(f"field.{name}", getattr(self, name))
         for name in ("gamma_exponential", "gamma_modified_exponential"):

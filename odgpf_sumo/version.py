@@ -64,12 +64,12 @@ def sha256_of(path: Path) -> str:
     return h.hexdigest()
 
 
-def provenance(net_file: Path | None = None, argv: list[str] | None = None) -> dict[str, Any]:
-    """The ``[provenance]`` table."""
+def provenance(net_file: Path | None = None, argv: list[str] | None = None, command: str = "") -> dict[str, Any]:
+    """The ``[provenance]`` table; its ``command`` is ``command``, else ``argv`` joined, else this process's."""
     table = {"package": "odgpf-sumo", "version": package_version(), "git_commit": git_commit(),
              "sumo": _version("eclipse-sumo") or _version("libsumo"), "numpy": _version("numpy"),
              "numba": _version("numba"), "python": platform.python_version(),
-             "command": shlex.join(sys.argv if argv is None else argv)}
+             "command": command or shlex.join(sys.argv if argv is None else argv)}
     if net_file is not None:
         table["network"] = str(net_file)
         table["network_sha256"] = sha256_of(Path(net_file))

@@ -11,3 +11,13 @@ def test_code_version_outside_a_git_checkout_is_the_package_version(monkeypatch)
 def test_code_version_in_a_checkout_names_the_commit(monkeypatch):
     monkeypatch.setattr(version, "git_commit", lambda: "0123456789abcdef0123+dirty")
     assert version.code_version() == f"{version.package_version()}+g0123456789ab.dirty"
+
+
+def test_an_api_call_is_recorded_as_the_call():
+    from odgpf_sumo.api.run import api_call
+    from odgpf_sumo.version import provenance
+
+    call = api_call("run_scenario", "networks/x", functions=["linear"], seed=3, traffic=None, fcd=False)
+    assert call == "odgpf_sumo.run_scenario('networks/x', functions=['linear'], seed=3)"
+    assert provenance(command=call)["command"] == call
+    assert provenance(argv=["a", "b c"])["command"] == "a 'b c'"

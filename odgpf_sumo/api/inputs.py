@@ -11,7 +11,7 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any, Iterable, Mapping
 
-from odgpf_sumo.config import Config, RunConfig, config_from_dict, load_config
+from odgpf_sumo.config import Config, RunConfig, TieSide, config_from_dict, load_config
 from odgpf_sumo.core.functions import AttractiveFunction, resolve_functions
 from odgpf_sumo.errors import ConfigError, UserError
 from odgpf_sumo.sim.driver import RunSetup
@@ -142,14 +142,25 @@ def choose_functions(config: Config, functions: Any = None, *,
     return replace(config, run=RunConfig(tuple(f.entry for f in chosen))), chosen
 
 
+def resolve_tie_side(config: Config, lefthand: bool) -> Config:
+    """``field.tie_side`` OVERTAKING as the side it means on the network: the right where it drives on the left
+    (``lefthand``), else the left; so the run's config.toml records the side taken."""
+    if config.field.tie_side is not TieSide.OVERTAKING:
+        return config
+    side = TieSide.RIGHT if lefthand else TieSide.LEFT
+    return replace(config, field=replace(config.field, tie_side=side))
+
+
 def place(network: NetworkInput, config: Config, functions: tuple[AttractiveFunction, ...], *,
           fallback: bool = False) -> Prepared:
-    """Read the network, let SUMO load it once, place the scenario where ``functions``' manoeuvre fits
-    (preferring the demand's edges); the configuration records the lane and start that were used."""
+    """Read the network, let SUMO load it once, take the network's overtaking side for ties
+    (``resolve_tie_side``), place the scenario where ``functions``' manoeuvre fits (preferring the demand's
+    edges); the configuration records the tie side, lane and start that were used."""
     from odgpf_sumo.sim.scenario import place_for
     from odgpf_sumo.sumo.network import check_sumo_loads, read_road_network
 
     road = read_road_network(network.net_file)
+    config = resolve_tie_side(config, road.lefthand)
     demand = [Path(p) for p in config.traffic.route_file.split(",") if p.strip()]
     check_sumo_loads(network.net_file, tuple(Path(p) for p in config.simulation.additional_files), tuple(demand),
                      config.simulation.step_length_s)

@@ -30,6 +30,8 @@ class Results:
     header: str = ""
     """The comment at the top of config.toml."""
     in_traffic: bool = False
+    command: str = ""
+    """What made the run, for config.toml's ``[provenance]``: the command line, or the API call."""
 
     @cached_property
     def summary(self) -> pd.DataFrame:
@@ -52,7 +54,7 @@ class Results:
 
         found = [w for r in self.runs for w in run_warnings(r.result.summary)]
         if self.in_traffic:
-            found += traffic_warnings([r.result.summary for r in self.runs])
+            found += traffic_warnings([{**r.result.summary, "ahead_at_start": r.ahead_at_start} for r in self.runs])
         return found
 
     def save(self, folder: str | Path, *, figures: bool = True) -> list[Path]:
@@ -64,7 +66,7 @@ class Results:
         from odgpf_sumo.version import provenance
 
         paths = write_results(folder, [r.result for r in self.runs], self.config, self.header,
-                              provenance(self.net_file))
+                              provenance(self.net_file, command=self.command))
         return paths + (self.figures(folder) if figures else [])
 
     def figures(self, folder: str | Path) -> list[Path]:

@@ -41,8 +41,14 @@ def scenario_header(command: str, prepared: Prepared, repeat: str) -> str:
             f"Repeat with: {repeat}")
 
 
+def api_call(name: str, network, **arguments) -> str:
+    """An API call as [provenance] records it: ``odgpf_sumo.run_scenario('net', seed=3)`` (None left out)."""
+    given = "".join(f", {k}={v!r}" for k, v in arguments.items() if v is not None and v is not False)
+    return f"odgpf_sumo.{name}({str(network)!r}{given})"
+
+
 def run_prepared(prepared: Prepared, out: Path | None, header: str, *, sumo: str = "libsumo", gui=None,
-                 fcd: bool = False) -> Results:
+                 fcd: bool = False, command: str = "") -> Results:
     """Run every function of ``prepared`` in its seed's conditions (nothing is written but the trips cache,
     and with ``fcd`` SUMO's fcd-<function>.xml.gz in ``out``). ``sumo``: ``libsumo``, ``traci`` (the
     ``sumo`` binary over TraCI, same results) or ``gui`` (sumo-gui, shown as ``gui``, a GuiOptions, says)."""
@@ -63,7 +69,7 @@ def run_prepared(prepared: Prepared, out: Path | None, header: str, *, sumo: str
         if sim is not None:
             sim.close()
     return Results(tuple(runs), prepared.config, prepared.functions, prepared.placement, prepared.network.net_file,
-                   header, in_traffic=setup.demand is not None)
+                   header, in_traffic=setup.demand is not None, command=command)
 
 
 def run_scenario(network: str | Path, *, functions: Any = None, traffic: int | None = None,
@@ -91,7 +97,10 @@ def run_scenario(network: str | Path, *, functions: Any = None, traffic: int | N
         check_out_dir(out_dir)
     header = scenario_header(f"odgpf_sumo.run_scenario({str(network)!r})", prepared,
                              f"odgpf-sumo {network} --config <this file>")
-    results = run_prepared(prepared, out_dir, header, sumo=sumo, gui=gui, fcd=fcd)
+    call = api_call("run_scenario", network, functions=functions, traffic=traffic, traffic_file=traffic_file,
+                    seed=seed, config=config if not isinstance(config, Config) else "<Config>", overrides=overrides,
+                    sumo=None if sumo == "libsumo" else sumo, fcd=fcd)
+    results = run_prepared(prepared, out_dir, header, sumo=sumo, gui=gui, fcd=fcd, command=call)
     if out_dir is not None:
         results.save(out_dir, figures=figures)
     return results
@@ -120,7 +129,7 @@ def batch_seeds(seeds: int | Iterable[int], config: Config, name: str = "seeds")
 def batch_request(prepared: Prepared, seeds: range, out: Path, *, workers: int | None = None,
                   scheduler: str | None = None, dask_security: str | Path | None = None,
                   retry_failed: bool = False, figures: bool = True, task_timeout_s: float | None = None,
-                  progress: bool = True, header: str = "", keep_trajectories: bool = False):
+                  progress: bool = True, header: str = "", keep_trajectories: bool = False, command: str = ""):
     """The batch layer's request for ``prepared`` over ``seeds`` (whose first is the configuration's seed)."""
     from odgpf_sumo.batch import DEFAULT_TASK_TIMEOUT_S
     from odgpf_sumo.batch.orchestrate import BatchRequest
@@ -143,7 +152,7 @@ def batch_request(prepared: Prepared, seeds: range, out: Path, *, workers: int |
                         count=len(seeds), out_dir=out, workers=workers or os.cpu_count() or 1,
                         scheduler=scheduler, dask_security=None if dask_security is None else str(dask_security),
                         retry_failed=retry_failed, progress=progress, figures=figures,
-                        header=header)
+                        header=header, command=command)
 
 
 def run_request(request, prepared: Prepared) -> BatchResults:
@@ -190,7 +199,10 @@ def run_batch(network: str | Path, *, seeds: int | Iterable[int], functions: Any
     request = batch_request(prepared, chosen, out_dir, workers=workers, scheduler=scheduler,
                             dask_security=dask_security,
                             retry_failed=retry_failed, figures=figures, task_timeout_s=task_timeout_s,
-                            progress=progress, header=header, keep_trajectories=keep_trajectories)
+                            progress=progress, header=header, keep_trajectories=keep_trajectories,
+                            command=api_call("run_batch", network, seeds=chosen, functions=functions, traffic=traffic,
+                                             traffic_file=traffic_file, config=config if not isinstance(config, Config)
+                                             else "<Config>", overrides=overrides))
     return run_request(request, prepared)
 
 

@@ -55,6 +55,8 @@ class BatchRequest:
     progress: bool = True
     figures: bool = True
     header: str = ""
+    command: str = ""
+    """What started the batch, for ``[provenance]`` (the command line, or the API call; '' this process's)."""
 
     @property
     def seeds(self) -> range:
@@ -104,6 +106,8 @@ def fingerprint(request: BatchRequest) -> str:
     sections = {k: v for k, v in config_to_dict(config).items() if k != "run"}
     if not sections["simulation"].get("additional_files"):
         sections["simulation"].pop("additional_files", None)
+    if sections["field"].get("tie_side") == "left":  # the rule before tie_side was a key: such folders resume
+        sections["field"].pop("tie_side")
     h = hashlib.sha256()
     h.update(dict_to_toml(sections).encode())
     for f in request.spec.functions:
@@ -114,6 +118,8 @@ def fingerprint(request: BatchRequest) -> str:
     h.update(repr((d.label, d.vehicles, d.period_s, d.begin_s, d.end_s, d.min_distance_m, GENERATOR_VERSION)).encode())
     for route_file in d.route_files:
         h.update(route_file.read_bytes())
+    if d.allow_fringe:
+        h.update(b"allow-fringe")
     for additional in setup.additional_files:
         h.update(additional.read_bytes())
     return h.hexdigest()
@@ -210,10 +216,11 @@ def run_batch(request: BatchRequest) -> BatchOutcome:
 
         try:
             with _recording(journal.folder):
-                journal.open(provenance(request.spec.setup.net_file))
+                journal.open(provenance(request.spec.setup.net_file, command=request.command))
             with _recording(out):
                 atomic_write_text(out / CONFIG_TOML, with_provenance(config_to_toml(request.config, request.header),
-                                                                     provenance(request.spec.setup.net_file)))
+                                                                     provenance(request.spec.setup.net_file,
+                                                                                command=request.command)))
         except _Unwritable as exc:
             raise UserError(str(exc)) from None
         table = RunsTable(request.functions)

@@ -147,6 +147,7 @@ def ok_row(spec: BatchSpec, seed: int, run: FunctionRun) -> dict[str, object]:
     }
     row.update({column: _plain(summary[column]) for column in METRIC_COLUMNS})
     row["removed_at_start"] = run.removed_at_start
+    row["ahead_at_start"] = run.ahead_at_start
     row["warmup_s"] = None if math.isnan(run.warmup_s) else float(run.warmup_s)
     return row
 
@@ -158,6 +159,7 @@ def failed_row(spec: BatchSpec, seed: int, function: str, error: str) -> dict[st
     }
     row.update({column: None for column in METRIC_COLUMNS})
     row["removed_at_start"] = None
+    row["ahead_at_start"] = None
     row["warmup_s"] = None
     return row
 

@@ -29,7 +29,7 @@ def run_batch_command(args: argparse.Namespace, prog: str, prepared: Prepared, o
     request = batch_request(prepared, range(first, first + count), out_dir, workers=args.workers,
                             scheduler=args.scheduler,
                             dask_security=args.dask_security, retry_failed=args.retry_failed, figures=not args.no_figures,
-                            task_timeout_s=args.task_timeout, header=header,
+                            task_timeout_s=args.task_timeout, header=header, command=args.command_line,
                             keep_trajectories=args.keep_trajectories)
     where = f"the Dask cluster at {args.scheduler}" if args.scheduler else f"{request.workers} worker process(es)"
     print(f"batch: seeds {first}..{first + count - 1} x {len(prepared.functions)} function(s), "

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import argparse
 import datetime as _dt
+import shlex
 import sys
 from pathlib import Path
 from typing import Sequence
@@ -39,7 +40,9 @@ def flag_overrides(args: argparse.Namespace) -> dict[str, dict[str, object]]:
     if args.seed is not None:
         overrides["simulation"] = {"seed": args.seed}
     if args.minimum_rule is not None:
-        overrides["field"] = {"minimum_rule": args.minimum_rule}
+        overrides.setdefault("field", {})["minimum_rule"] = args.minimum_rule
+    if args.tie_side is not None:
+        overrides.setdefault("field", {})["tie_side"] = args.tie_side
     if args.road_boundaries:
         overrides["controller"] = {"road_boundaries": True}
     if args.warmup == WARMUP_AUTO:
@@ -119,6 +122,7 @@ def run(argv: Sequence[str] | None = None) -> int:
 
         return run_animate(argv[1:], prog)
     args = build_parser(prog).parse_args(argv)
+    args.command_line = " ".join([invocation(prog), *map(shlex.quote, argv)])  # for [provenance]
     if args.list_networks:
         return list_networks()
     if args.list_scenarios:
@@ -163,12 +167,14 @@ def _run_single(args: argparse.Namespace, prog: str, prepared: Prepared, out_dir
     cmd = invocation(prog)
     header = scenario_header(f"{prog} {args.network}", prepared, f"{cmd} {args.network} --config <this file>")
     clear(list(stale))  # --overwrite: the previous run's files go before this run writes any
-    results = run_prepared(prepared, out_dir, header, **run_options(args))
+    results = run_prepared(prepared, out_dir, header, command=args.command_line, **run_options(args))
     results.save(out_dir, figures=not args.no_figures)
     for r in results.runs:
         s = r.result.summary
         traffic = "" if not results.in_traffic else (f"  traffic {r.mean_vehicles:.1f} vehicles, "
                                                      f"{r.removed_at_start} removed at the start, "
+                                                     + (f"{r.ahead_at_start} ahead of the ego before the obstacle, "
+                                                        if r.ahead_at_start else "") +
                                                      f"warm-up {r.warmup_s:g} s")
         print(f"{r.function:>12}: reached_goal={s['reached_goal']} collided={s['collided']} "
               f"min_gap={s['min_gap_m']:.2f} m  peak |a_c|={s['max_abs_lat_acc_mps2']:.2f} m/s^2  "

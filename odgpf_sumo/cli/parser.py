@@ -9,7 +9,7 @@ from pathlib import Path
 
 from odgpf_sumo import __version__
 from odgpf_sumo.batch import DEFAULT_TASK_TIMEOUT_S
-from odgpf_sumo.config import Config, MinimumRule
+from odgpf_sumo.config import Config, MinimumRule, TieSide
 from odgpf_sumo.core.functions import BUILTIN_FUNCTIONS
 from odgpf_sumo.errors import UserError
 
@@ -164,6 +164,10 @@ def build_parser(prog: str | None = None) -> argparse.ArgumentParser:
                         "(default: off; a single run always writes trajectories.csv)")
     p.add_argument("--minimum-rule", choices=[r.value for r in MinimumRule],
                    help="how the field's minimum is picked " + conf(d.field.minimum_rule.value))
+    p.add_argument("--tie-side", choices=[t.value for t in TieSide],
+                   help="where two minima of the field tie (an obstacle dead ahead), the side taken: the network's "
+                        "overtaking side (left in right-hand traffic, right in left-hand), left or right "
+                        + conf(d.field.tie_side.value))
     p.add_argument("--road-boundaries", action="store_true", default=None,
                    help="beyond the paper: the edges of the ego's carriageway repel in the field "
                         "([controller] road_boundaries) " + conf("off"))

@@ -2,7 +2,8 @@
 
 The global minimum is the lowest value of the grid; ``nearest_local`` walks downhill from the current
 heading instead. Values within the tie tolerance of each other (``TIE_RTOL``) are a tie, broken by
-``_prefer``: the heading closer to the target, then the left one. Either way the grid's heading is then
+``_prefer``: the heading closer to the target, then the one on the ``tie_left`` side (the left where True,
+the overtaking side of right-hand traffic; the right where False, that of left-hand traffic). Either way the grid's heading is then
 refined below the grid by a parabola through it and its neighbours (``_refine``). ``core.reference``'s
 ``choose_reference`` is the same rule written out in numpy.
 """
@@ -42,12 +43,13 @@ def _tie_tolerance(lowest_value):
 
 
 @kernel
-def _prefer(theta, i, j, target_deg):
-    """Of two tied headings, i rather than j: the one closer to the target, then the left one (larger theta)."""
+def _prefer(theta, i, j, target_deg, tie_left):
+    """Of two tied headings, i rather than j: the one closer to the target, then the left one (larger theta)
+    where ``tie_left``, else the right one."""
     di, dj = abs(theta[i] - target_deg), abs(theta[j] - target_deg)
     if abs(di - dj) > TIE_HEADING_DEG:
         return di < dj
-    return theta[i] > theta[j]
+    return theta[i] > theta[j] if tie_left else theta[i] < theta[j]
 
 
 @kernel
@@ -62,7 +64,7 @@ def _walk(total, start, direction, tol):
 
 
 @kernel
-def _nearest_local_index(theta, total, start, target_deg, tol):
+def _nearest_local_index(theta, total, start, target_deg, tol, tie_left):
     """Index of the local minimum reached by walking downhill from ``start`` towards its lower neighbour;
     where both neighbours are lower and tie, both ways are walked and the lower end taken (a tie by
     ``_prefer``)."""
@@ -76,7 +78,7 @@ def _nearest_local_index(theta, total, start, target_deg, tol):
             return lo
         if total[hi] < total[lo] - tol:
             return hi
-        return hi if _prefer(theta, hi, lo, target_deg) else lo
+        return hi if _prefer(theta, hi, lo, target_deg, tie_left) else lo
     if right_down and (not left_down or total[start + 1] < total[start - 1]):
         return _walk(total, start, 1, tol)
     if left_down:
@@ -85,21 +87,21 @@ def _nearest_local_index(theta, total, start, target_deg, tol):
 
 
 @kernel
-def choose(theta, total, target_deg, nearest_local):
+def choose(theta, total, target_deg, nearest_local, tie_left):
     """(the heading the rule picks, the global minimum) [deg] of the field ``total`` over ``theta``.
 
     The global minimum is the grid's lowest heading, where several tie (within ``_tie_tolerance``) the one
-    closer to ``target_deg``, then the left one (``_prefer``); ``nearest_local`` walks downhill from the
+    closer to ``target_deg``, then the one on the ``tie_left`` side (``_prefer``); ``nearest_local`` walks downhill from the
     heading nearest 0 (``_nearest_local_index``). Both are refined below the grid (``_refine``)."""
     lowest = 0
     for i in range(total.shape[0]):
         if total[i] < total[lowest]:
             lowest = i
-    return choose_from(theta, total, lowest, target_deg, nearest_local)
+    return choose_from(theta, total, lowest, target_deg, nearest_local, tie_left)
 
 
 @kernel
-def choose_from(theta, total, lowest, target_deg, nearest_local):
+def choose_from(theta, total, lowest, target_deg, nearest_local, tie_left):
     """``choose`` with the index of the lowest value worked out by the caller."""
     n = theta.shape[0]
     tol = _tie_tolerance(total[lowest])
@@ -110,7 +112,7 @@ def choose_from(theta, total, lowest, target_deg, nearest_local):
     best = lowest
     if tied > 1:
         for i in range(n):
-            if total[i] <= limit and i != best and _prefer(theta, i, best, target_deg):
+            if total[i] <= limit and i != best and _prefer(theta, i, best, target_deg, tie_left):
                 best = i
     global_min = _refine(theta, total, best)
     if not nearest_local:
@@ -119,4 +121,4 @@ def choose_from(theta, total, lowest, target_deg, nearest_local):
     for i in range(n):
         if abs(theta[i]) < abs(theta[start]):
             start = i
-    return _refine(theta, total, _nearest_local_index(theta, total, start, target_deg, tol)), global_min
+    return _refine(theta, total, _nearest_local_index(theta, total, start, target_deg, tol, tie_left)), global_min

@@ -26,7 +26,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from odgpf_sumo.config import AttractiveKind, Config, MinimumRule
+from odgpf_sumo.config import AttractiveKind, Config, MinimumRule, TieSide
 from odgpf_sumo.core import boundaries, geometry, lidar, minimum, potential
 from odgpf_sumo.core.boundaries import BoundaryTerm, CarriagewayEdges, boundary_repulsion_into, reach_m
 from odgpf_sumo.core.geometry import Boxes, min_gap_kernel, min_outline_gap
@@ -84,6 +84,8 @@ class FieldArgs(NamedTuple):
     """Eq. 10's margin [m] (``width_margin_m``)."""
     nearest_local: bool
     """MinimumRule.NEAREST_LOCAL rather than GLOBAL."""
+    tie_left: bool
+    """Tied minima go to the left (``minimum._prefer``; FieldConfig.tie_side not RIGHT)."""
 
 
 class KernelArgs(NamedTuple):
@@ -119,7 +121,7 @@ def _sense(x, y, yaw, bx, by, byaw, blen, bwid, ox, oy, ahx, ahy,
 def _sense_and_plan(x, y, yaw, bx, by, byaw, blen, bwid, ox, oy, target_deg,
                     ahx, ahy,
                     angles_deg, angles_rad, two_turns_rad, range_m, resolution_deg, gap_m, full_circle,
-                    code, theta, step, g_lin, g_par, ln_exp, g_mod, ln_mod, margin_m, nearest_local):
+                    code, theta, step, g_lin, g_par, ln_exp, g_mod, ln_mod, margin_m, nearest_local, tie_left):
     """(smallest outline gap [m], obstacles [-], chosen heading [deg]) for one step.
 
     Arguments: the ego's pose, the others' boxes, the lidar's origin and the
@@ -128,7 +130,7 @@ def _sense_and_plan(x, y, yaw, bx, by, byaw, blen, bwid, ox, oy, target_deg,
     min_gap, distance, sweep, centre = _sense(x, y, yaw, bx, by, byaw, blen, bwid, ox, oy, ahx, ahy, angles_deg,
                                               angles_rad, two_turns_rad, range_m, resolution_deg, gap_m, full_circle)
     chosen = field_kernel(code, theta, step, target_deg, g_lin, g_par, ln_exp, g_mod, ln_mod,
-                          distance, sweep, centre, range_m, margin_m, nearest_local)[3]
+                          distance, sweep, centre, range_m, margin_m, nearest_local, tie_left)[3]
     return min_gap, distance.shape[0], chosen
 
 
@@ -137,7 +139,7 @@ def _sense_and_plan_bounded(x, y, yaw, bx, by, byaw, blen, bwid, ox, oy, target_
                             ahx, ahy,
                             angles_deg, angles_rad, two_turns_rad, range_m, resolution_deg, gap_m, full_circle,
                             code, theta, step, g_lin, g_par, ln_exp, g_mod, ln_mod, margin_m, nearest_local,
-                            cos_theta, sin_theta, b_half_length, b_half_width, left, right, reach, height):
+                            tie_left, cos_theta, sin_theta, b_half_length, b_half_width, left, right, reach, height):
     """``_sense_and_plan`` with the road boundaries' term (``boundaries.boundary_repulsion_into``) added to the
     repulsive field: the ego's pose in the path's frame (s0, e0, alpha0) after the target, the edges, D_b and
     the term's fixed arguments (``BoundaryTerm``: the grid's cosines and sines, ...) after ``KernelArgs.flat()``."""
@@ -147,7 +149,7 @@ def _sense_and_plan_bounded(x, y, yaw, bx, by, byaw, blen, bwid, ox, oy, target_
     boundary_repulsion_into(cos_theta, sin_theta, s0, e0, alpha0, b_half_length, b_half_width, left, right, reach,
                             height, extra)
     chosen = field_plus_kernel(code, theta, step, target_deg, g_lin, g_par, ln_exp, g_mod, ln_mod,
-                               distance, sweep, centre, range_m, margin_m, nearest_local, extra)[3]
+                               distance, sweep, centre, range_m, margin_m, nearest_local, tie_left, extra)[3]
     return min_gap, distance.shape[0], chosen
 
 
@@ -199,7 +201,7 @@ class Perception:
                             float(lidar.resolution_deg), float(lidar.cluster_gap_m), lidar.fov_deg >= 360.0)
         field = FieldArgs(att.code, theta, uniform_step(theta), att.g_lin, att.g_par, att.ln_exp, att.g_mod,
                           att.ln_mod, width_margin_m(veh.track_width_m, config.field.width_margin),
-                          config.field.minimum_rule is not MinimumRule.GLOBAL)
+                          config.field.minimum_rule is not MinimumRule.GLOBAL, config.field.tie_side is not TieSide.RIGHT)
         boundary = None if edges is None else BoundaryTerm.of(edges, veh.length_m, veh.width_m,
                                                                reach_m(config), lidar.range_m, theta)
         return Perception(lidar, kind, config, theta, KernelArgs(ego, sensor, field), function, boundary)
@@ -231,10 +233,11 @@ class Perception:
         if self.boundary is not None:
             chosen = field_with_attractive_plus_kernel(att, field.theta, field.step, target_deg, distance, sweep,
                                                        centre, sensor.range_m, field.margin_m, field.nearest_local,
+                                                       field.tie_left,
                                                        self.boundary.repulsion(x_m, y_m, yaw_rad))[2]
             return float(gap), int(distance.shape[0]), float(chosen)
         chosen = field_with_attractive_kernel(att, field.theta, field.step, target_deg, distance, sweep, centre,
-                                              sensor.range_m, field.margin_m, field.nearest_local)[2]
+                                              sensor.range_m, field.margin_m, field.nearest_local, field.tie_left)[2]
         return float(gap), int(distance.shape[0]), float(chosen)
 
     def detailed(self, x_m: float, y_m: float, yaw_rad: float, others: Boxes,

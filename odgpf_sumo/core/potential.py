@@ -14,7 +14,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from odgpf_sumo.config import AttractiveKind, FieldConfig, MinimumRule, WidthMargin
+from odgpf_sumo.config import AttractiveKind, FieldConfig, MinimumRule, TieSide, WidthMargin
 from odgpf_sumo.core import minimum
 from odgpf_sumo.core.jit import composite, kernel
 from odgpf_sumo.core.lidar import Obstacles
@@ -211,7 +211,7 @@ class Field:
 
 @composite(minimum)
 def field_kernel(code, theta, step, target_deg, g_lin, g_par, ln_exp, g_mod, ln_mod,
-                  distance_m, sweep_deg, centre_deg, range_m, margin_m, nearest_local):
+                  distance_m, sweep_deg, centre_deg, range_m, margin_m, nearest_local, tie_left):
     """Attractive, repulsive and total field, the heading the rule picks and the global minimum.
 
     ``step`` is ``uniform_step(theta)``, worked out once by the caller."""
@@ -219,25 +219,25 @@ def field_kernel(code, theta, step, target_deg, g_lin, g_par, ln_exp, g_mod, ln_
     att, rep = np.empty(n), np.empty(n)
     _attractive_into(code, theta, target_deg, g_lin, g_par, ln_exp, g_mod, ln_mod, step, att)
     _repulsive_into(theta, distance_m, sweep_deg, centre_deg, range_m, margin_m, step, rep)
-    total, chosen, global_min = _total_and_choice(theta, att, rep, target_deg, nearest_local)
+    total, chosen, global_min = _total_and_choice(theta, att, rep, target_deg, nearest_local, tie_left)
     return att, rep, total, chosen, global_min
 
 
 @composite(minimum)
 def field_with_attractive_kernel(att, theta, step, target_deg, distance_m, sweep_deg, centre_deg, range_m, margin_m,
-                                 nearest_local):
+                                 nearest_local, tie_left):
     """``field_kernel`` with the attractive field ``att`` given (a user function's, worked out in numpy):
     the repulsive and total field, the heading the rule picks and the global minimum (``target_deg`` breaks
     ties, ``_prefer``)."""
     rep = np.empty(theta.shape[0])
     _repulsive_into(theta, distance_m, sweep_deg, centre_deg, range_m, margin_m, step, rep)
-    total, chosen, global_min = _total_and_choice(theta, att, rep, target_deg, nearest_local)
+    total, chosen, global_min = _total_and_choice(theta, att, rep, target_deg, nearest_local, tie_left)
     return rep, total, chosen, global_min
 
 
 @composite(minimum)
 def field_plus_kernel(code, theta, step, target_deg, g_lin, g_par, ln_exp, g_mod, ln_mod,
-                      distance_m, sweep_deg, centre_deg, range_m, margin_m, nearest_local, extra):
+                      distance_m, sweep_deg, centre_deg, range_m, margin_m, nearest_local, tie_left, extra):
     """``field_kernel`` with ``extra`` (one value per heading, e.g. ``core.boundaries``' term) added to the
     repulsive field before the choice."""
     n = theta.shape[0]
@@ -246,24 +246,24 @@ def field_plus_kernel(code, theta, step, target_deg, g_lin, g_par, ln_exp, g_mod
     _repulsive_into(theta, distance_m, sweep_deg, centre_deg, range_m, margin_m, step, rep)
     for i in range(n):
         rep[i] += extra[i]
-    total, chosen, global_min = _total_and_choice(theta, att, rep, target_deg, nearest_local)
+    total, chosen, global_min = _total_and_choice(theta, att, rep, target_deg, nearest_local, tie_left)
     return att, rep, total, chosen, global_min
 
 
 @composite(minimum)
 def field_with_attractive_plus_kernel(att, theta, step, target_deg, distance_m, sweep_deg, centre_deg, range_m,
-                                      margin_m, nearest_local, extra):
+                                      margin_m, nearest_local, tie_left, extra):
     """``field_with_attractive_kernel`` with ``extra`` added to the repulsive field before the choice."""
     rep = np.empty(theta.shape[0])
     _repulsive_into(theta, distance_m, sweep_deg, centre_deg, range_m, margin_m, step, rep)
     for i in range(theta.shape[0]):
         rep[i] += extra[i]
-    total, chosen, global_min = _total_and_choice(theta, att, rep, target_deg, nearest_local)
+    total, chosen, global_min = _total_and_choice(theta, att, rep, target_deg, nearest_local, tie_left)
     return rep, total, chosen, global_min
 
 
 @composite(minimum)
-def _total_and_choice(theta, att, rep, target_deg, nearest_local):
+def _total_and_choice(theta, att, rep, target_deg, nearest_local, tie_left):
     """The total field att + rep, the heading the rule picks and the global minimum (``minimum.choose``, with
     the lowest value found while the sum is formed)."""
     n = theta.shape[0]
@@ -273,7 +273,7 @@ def _total_and_choice(theta, att, rep, target_deg, nearest_local):
         total[i] = att[i] + rep[i]
         if total[i] < total[lowest]:
             lowest = i
-    chosen, global_min = choose_from(theta, total, lowest, target_deg, nearest_local)
+    chosen, global_min = choose_from(theta, total, lowest, target_deg, nearest_local, tie_left)
     return total, chosen, global_min
 
 
@@ -297,7 +297,8 @@ def evaluate_field(
     code, g_lin, g_par, ln_exp, g_mod, ln_mod = attractive_args(kind, cfg)
     args = (code, theta, uniform_step(theta), float(target_deg), g_lin, g_par, ln_exp, g_mod, ln_mod,
             obstacles.distance_m, obstacles.sweep_deg, obstacles.centre_deg, float(range_m),
-            width_margin_m(track_width_m, cfg.width_margin), cfg.minimum_rule is not MinimumRule.GLOBAL)
+            width_margin_m(track_width_m, cfg.width_margin), cfg.minimum_rule is not MinimumRule.GLOBAL,
+            cfg.tie_side is not TieSide.RIGHT)
     if extra is None:
         att, rep, total, chosen, global_min = field_kernel(*args)
     else:
@@ -321,7 +322,7 @@ def field_from_attractive(
     att = np.ascontiguousarray(attractive_values, dtype=float)
     args = (att, theta, uniform_step(theta), float(target_deg), obstacles.distance_m, obstacles.sweep_deg,
             obstacles.centre_deg, float(range_m), width_margin_m(track_width_m, cfg.width_margin),
-            cfg.minimum_rule is not MinimumRule.GLOBAL)
+            cfg.minimum_rule is not MinimumRule.GLOBAL, cfg.tie_side is not TieSide.RIGHT)
     if extra is None:
         rep, total, chosen, global_min = field_with_attractive_kernel(*args)
     else:

@@ -215,25 +215,27 @@ def _refine_reference(theta: np.ndarray, total: np.ndarray, i: int) -> float:
     return float(theta[i]) if denom <= 0 else float(theta[i] + 0.5 * (theta[1] - theta[0]) * (f0 - f2) / denom)
 
 
-def _preferred(theta: np.ndarray, indices: np.ndarray, target_deg: float) -> int:
-    """Of tied headings, the one closest to the target, then the left one (the largest theta)."""
+def _preferred(theta: np.ndarray, indices: np.ndarray, target_deg: float, tie_left: bool = True) -> int:
+    """Of tied headings, the one closest to the target, then the left one (the largest theta), or with
+    ``tie_left`` False the right one (the smallest)."""
     distance = np.abs(theta[indices] - target_deg)
     closest = indices[distance <= distance.min() + TIE_HEADING_DEG]
-    return int(closest[np.argmax(theta[closest])])
+    return int(closest[np.argmax(theta[closest])] if tie_left else closest[np.argmin(theta[closest])])
 
 
 def choose_reference(theta_deg: np.ndarray, total: np.ndarray, target_deg: float,
-                     rule: MinimumRule = MinimumRule.GLOBAL) -> tuple[float, float]:
+                     rule: MinimumRule = MinimumRule.GLOBAL, tie_left: bool = True) -> tuple[float, float]:
     """(the heading ``rule`` picks, the global minimum) [deg]: ``minimum.choose`` written out in numpy.
 
     Values within TIE_RTOL x max(1, |lowest value|) of each other tie. The global minimum: of the headings
-    within that of the lowest value, the one closest to the target, then the left one. Nearest local: from
+    within that of the lowest value, the one closest to the target, then the left one (``tie_left``; else the
+    right one). Nearest local: from
     the heading nearest 0 downhill towards the lower neighbour while each step lowers the field by more than
     the tolerance; where both neighbours are lower and tie, both ways, the lower end (a tie as before).
     """
     theta, total = np.asarray(theta_deg, dtype=float), np.asarray(total, dtype=float)
     tol = TIE_RTOL * max(1.0, abs(float(total.min())))
-    best = _preferred(theta, np.flatnonzero(total <= total.min() + tol), target_deg)
+    best = _preferred(theta, np.flatnonzero(total <= total.min() + tol), target_deg, tie_left)
     global_min = _refine_reference(theta, total, best)
     if MinimumRule(rule) is MinimumRule.GLOBAL:
         return global_min, global_min
@@ -248,7 +250,7 @@ def choose_reference(theta_deg: np.ndarray, total: np.ndarray, target_deg: float
     down = [total[e] < total[start] - tol for e in ends]
     if all(down) and abs(total[start - 1] - total[start + 1]) <= tol:
         low = min(total[e] for e in ends)
-        i = _preferred(theta, np.array([e for e in ends if total[e] <= low + tol]), target_deg)
+        i = _preferred(theta, np.array([e for e in ends if total[e] <= low + tol]), target_deg, tie_left)
     elif down[1] and (not down[0] or total[start + 1] < total[start - 1]):
         i = ends[1]
     else:

@@ -22,9 +22,15 @@ def run_warnings(summary: Mapping[str, object]) -> list[str]:
 
 
 def traffic_warnings(rows: Iterable[Mapping[str, object]]) -> list[str]:
-    """A warning when no finished run in traffic ever had a traffic vehicle within lidar range."""
+    """A warning when no finished run in traffic ever had a traffic vehicle within lidar range, and one when
+    traffic stood between the ego and the scenario's obstacle as it appeared (``ahead_at_start``)."""
     finished = [r for r in rows if r.get("status", "ok") == "ok"]
+    found = []
     if finished and all(float(r.get("traffic_in_range_s") or 0) == 0 for r in finished):
-        return [f"traffic never came within lidar range of the ego in any of the {len(finished)} runs: they compare "
-                f"the empty-road run with itself (more vehicles, a longer warm-up or another placement?)"]
-    return []
+        found.append(f"traffic never came within lidar range of the ego in any of the {len(finished)} runs: they "
+                     f"compare the empty-road run with itself (more vehicles, a longer warm-up or another placement?)")
+    blocked = [r for r in finished if int(r.get("ahead_at_start") or 0) > 0]
+    if blocked:
+        found.append(f"in {len(blocked)} of {len(finished)} runs traffic stood in the ego's lane between it and the "
+                     f"scenario's obstacle as it appeared (ahead_at_start): the ego met that first")
+    return found

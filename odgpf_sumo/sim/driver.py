@@ -18,7 +18,7 @@ from odgpf_sumo.core.functions import as_function
 from odgpf_sumo.sim.episode import EpisodeResult, place_ego, place_vehicles, run_episode
 from odgpf_sumo.sim.obstacles import start_moving
 from odgpf_sumo.sim.scenario import Placement
-from odgpf_sumo.sim.traffic import clear_start, warm_up, warmup_begin_s
+from odgpf_sumo.sim.traffic import clear_start, traffic_ahead_at_start, warm_up, warmup_begin_s
 from odgpf_sumo.sumo.launch import fcd_args, sumo_args
 from odgpf_sumo.sumo.simulation import OBSTACLE_ID, Simulation
 from odgpf_sumo.sumo.traffic import Demand
@@ -79,6 +79,9 @@ class FunctionRun:
     appeared [-]."""
     warmup_s: float = math.nan
     """How long its seed's traffic warmed up [s] (NaN: no traffic, or not known here)."""
+    ahead_at_start: int = 0
+    """Traffic vehicles standing in the ego's lane between it and the scenario's first obstacle of its direction
+    as it appeared (``sim.traffic.traffic_ahead_at_start``) [-]."""
 
     @property
     def mean_vehicles(self) -> float:
@@ -104,8 +107,10 @@ def run_from_state(sim: Simulation, setup: RunSetup, seed: int, kind: Attractive
     sim.reset(setup.run_args(seed, as_function(kind).name, state_file))
     removed = clear_start(sim, setup.placement, setup.config)
     removed += start_moving(sim, setup.placement.obstacles, setup.config.vehicle)
+    ahead = traffic_ahead_at_start(sim, setup.placement, setup.config)
     state = place_ego(sim, setup.placement, setup.config)
-    return FunctionRun(run_episode(sim, setup.placement, kind, setup.config, state, trajectories), len(removed))
+    return FunctionRun(run_episode(sim, setup.placement, kind, setup.config, state, trajectories), len(removed),
+                       ahead_at_start=ahead)
 
 
 def run_on_empty_road(sim: Simulation, setup: RunSetup, seed: int, kind: AttractiveKind) -> FunctionRun:

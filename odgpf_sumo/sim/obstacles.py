@@ -286,6 +286,35 @@ def start_moving(sim, placed: tuple[PlacedObstacle, ...], body) -> tuple[str, ..
     return removed
 
 
+def make_room(sim, placed: tuple[PlacedObstacle, ...], ids: tuple[str, ...]) -> tuple[str, ...]:
+    """For each of the obstacles ``ids`` that SUMO has not inserted (a traffic vehicle stood on its spot as the
+    warm-up began, e.g. a random trip departing there), remove what keeps it out (``clear_for_insertion`` as a
+    parked car, and the vehicles waiting on its edge ahead of it); the ids removed. The obstacle, still waiting,
+    goes in at the next step."""
+    from odgpf_sumo.sumo.simulation import LaneSpot
+
+    keep = tuple(ob.vehicle_id for ob in placed)
+    removed: tuple[str, ...] = ()
+    for ob in placed:
+        if ob.vehicle_id in sim.missing(ids):
+            removed += sim.clear_for_insertion(LaneSpot(ob.edge_id, ob.lane_index, ob.lane_pos_m), ob.length_m, 0.0,
+                                               (*keep, *removed))
+            removed += sim.remove_pending(ob.edge_id, (*keep, *removed))
+    return removed
+
+
+def clear_late_edges(sim, placed: tuple[PlacedObstacle, ...]) -> tuple[str, ...]:
+    """At a warm-up's end, remove the traffic still waiting to be inserted on the edge of an obstacle that is
+    inserted at the run's start (not ``waits_in_warm_up``); their ids. SUMO inserts an edge's waiting vehicles
+    in order, so one whose departure spot is taken would hold that obstacle back at the start."""
+    keep = tuple(ob.vehicle_id for ob in placed)
+    removed: tuple[str, ...] = ()
+    for ob in placed:
+        if not waits_in_warm_up(ob):
+            removed += sim.remove_pending(ob.edge_id, (*keep, *removed))
+    return removed
+
+
 def set_laterals(sim, placed: tuple[PlacedObstacle, ...], ids: tuple[str, ...]) -> None:
     """Give the inserted obstacles ``ids`` their lateral offsets (none for one on its lane's centre)."""
     for ob in placed:

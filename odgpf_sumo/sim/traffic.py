@@ -29,6 +29,7 @@ from pathlib import Path
 
 from odgpf_sumo.config import Config
 from odgpf_sumo.core.geometry import Boxes
+from odgpf_sumo.obstacles import Direction
 from odgpf_sumo.sim.scenario import Placement
 from odgpf_sumo.sumo.simulation import OBSTACLE_ID, Nearby, Simulation
 from odgpf_sumo.sumo.traffic import Demand, file_demand, random_demand
@@ -92,6 +93,31 @@ def clear_start(sim: Simulation, placement: Placement, config: Config) -> tuple[
     return removed + sim.remove_near(start_box(placement, config), START_CLEARANCE_M, (*keep, *removed))
 
 
+def corridor_to_obstacle(placement: Placement, config: Config) -> Boxes | None:
+    """The ego's lane of travel from the front of its start box to the rear of the first obstacle of its
+    direction ahead, one ego width wide, along the path (None: no such obstacle, or nothing in between)."""
+    path, veh = placement.path, config.vehicle
+    ahead = [ob for ob in placement.obstacles if ob.config.direction is Direction.SAME
+             and ob.config.cut_in_at_s is None]
+    if not ahead:
+        return None
+    first = min(ahead, key=lambda ob: ob.config.distance_m)
+    start, end = 0.5 * veh.length_m, first.config.distance_m - 0.5 * first.length_m
+    if end - start <= 0.0:
+        return None
+    mid = 0.5 * (start + end)
+    c, s = math.cos(path.heading_rad), math.sin(path.heading_rad)
+    return Boxes.of(path.x0_m + mid * c, path.y0_m + mid * s, path.heading_rad, end - start, veh.width_m)
+
+
+def traffic_ahead_at_start(sim: Simulation, placement: Placement, config: Config) -> int:
+    """How many traffic vehicles stand in ``corridor_to_obstacle`` as the ego appears: each is met before the
+    scenario's obstacle, so the run is not quite the scenario (e.g. a queue behind a parked car on a road where
+    SUMO's drivers cannot pass it) [-]."""
+    corridor = corridor_to_obstacle(placement, config)
+    return 0 if corridor is None else len(sim.overlapping(corridor, placement.obstacle_ids))
+
+
 def nearby_radius_m(placement: Placement, config: Config) -> float:
     """The warm-up's subscription radius around the obstacle OBSTACLE_ID (the scenario's first, where it
     waits during the warm-up): it holds the ego's stretch and lidar range around its start [m]."""
@@ -122,7 +148,7 @@ def warm_up(sim: Simulation, args: list[str], placement: Placement, config: Conf
     ``warmup_s`` saves the same state as one of a fixed ``warmup_s``.
     """
     from odgpf_sumo.sim.episode import obstacle_spot
-    from odgpf_sumo.sim.obstacles import add_obstacles
+    from odgpf_sumo.sim.obstacles import add_obstacles, clear_late_edges, make_room
 
     tr = config.traffic
     sim.reset(args)
@@ -133,6 +159,8 @@ def warm_up(sim: Simulation, args: list[str], placement: Placement, config: Conf
         sim.add_parked(OBSTACLE_ID, obstacle_spot(placement), config.vehicle)
         added = (OBSTACLE_ID,)
     sim.step()
+    if placement.obstacles and sim.missing(added) and make_room(sim, placement.obstacles, added):
+        sim.step()  # the traffic that stood where an obstacle goes is gone: it goes in now
     sim.check_inserted(added)
     if sim.time_s < begin_s + tr.warmup_s:
         sim.step(begin_s + tr.warmup_s)
@@ -142,5 +170,6 @@ def warm_up(sim: Simulation, args: list[str], placement: Placement, config: Conf
         while sim.time_s < last_s - 0.5 / MS and not traffic_near(placement, config, sim.nearby(OBSTACLE_ID)):
             sim.step()
         sim.unsubscribe_nearby(OBSTACLE_ID, radius)
+    clear_late_edges(sim, placement.obstacles)
     sim.save_state(state_file)
     return round(sim.time_s - begin_s, 3)

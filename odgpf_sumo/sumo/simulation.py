@@ -17,9 +17,9 @@ from typing import NamedTuple
 import numpy as np
 
 from odgpf_sumo.config import VehicleConfig
-from odgpf_sumo.core.geometry import Boxes, boxes_overlap
-from odgpf_sumo.errors import ScenarioError
+from odgpf_sumo.core.geometry import Boxes
 from odgpf_sumo.sumo import frames
+from odgpf_sumo.sumo.clearing import Clearing
 from odgpf_sumo.sumo.connection import Backend, libsumo_refusal, start
 from odgpf_sumo.sumo.launch import KEEP_ROUTE_ANY_POSITION, STOP_ON_LANE
 
@@ -67,7 +67,7 @@ class Nearby(NamedTuple):
     lane_pos_m: float
 
 
-class Simulation:
+class Simulation(Clearing):
     """One libsumo simulation per process, started once and reloaded for every run.
 
     ``conn`` may be given (a stand-in in tests); otherwise the first ``reset``
@@ -246,78 +246,6 @@ class Simulation:
         """Place a vehicle's centre at (x, y) heading ``yaw_rad`` exactly; SUMO shows it there after the next step."""
         x, y, angle = frames.pose_to_sumo_scalar(x_m, y_m, yaw_rad, length_m)
         self._conn.vehicle.moveToXY(vehicle_id, "", -1, x, y, angle, KEEP_ROUTE_ANY_POSITION)
-
-    def remove_overlapping(self, zone: Boxes, keep: tuple[str, ...]) -> tuple[str, ...]:
-        """Remove every vehicle but ``keep`` whose box overlaps ``zone`` (one box); return their ids.
-
-        Vehicles are examined in sorted id order, so the same state always loses the
-        same vehicles. This runs once per run, so plain getters are fine here.
-        """
-        v = self._conn.vehicle
-        ids = sorted(set(v.getIDList()) - set(keep))
-        if not ids:
-            return ()
-        data = np.array([(*v.getPosition(i), v.getAngle(i), v.getLength(i), v.getWidth(i)) for i in ids])
-        cx, cy, yaw = frames.sumo_to_pose(data[:, 0], data[:, 1], data[:, 2], data[:, 3])
-        hit = boxes_overlap(zone, Boxes.of(cx, cy, yaw, data[:, 3], data[:, 4]))
-        removed = tuple(i for i, h in zip(ids, hit) if h)
-        for i in removed:
-            v.remove(i, self._conn.constants.REMOVE_VAPORIZED)
-        return removed
-
-    def remove_near(self, box: Boxes, clearance_m: float, keep: tuple[str, ...]) -> tuple[str, ...]:
-        """Remove every vehicle but ``keep`` whose outline is within ``clearance_m`` of ``box``'s (one box) [m]."""
-        from odgpf_sumo.core.geometry import min_outline_gap
-
-        v = self._conn.vehicle
-        ids = sorted(set(v.getIDList()) - set(keep))
-        removed = []
-        x, y, yaw = float(box.x_m[0]), float(box.y_m[0]), float(box.yaw_rad[0])
-        for i in ids:
-            cx, cy, cyaw = frames.sumo_to_pose(*v.getPosition(i), v.getAngle(i), v.getLength(i))
-            other = Boxes.of(float(cx), float(cy), float(cyaw), v.getLength(i), v.getWidth(i))
-            if min_outline_gap(x, y, yaw, float(box.length_m[0]), float(box.width_m[0]), other) <= clearance_m:
-                removed.append(i)
-        for i in removed:
-            v.remove(i, self._conn.constants.REMOVE_VAPORIZED)
-        return tuple(removed)
-
-    def clear_for_insertion(self, spot: LaneSpot, length_m: float, speed_mps: float, keep: tuple[str, ...],
-                            margin_m: float = 1.0) -> tuple[str, ...]:
-        """Remove the vehicles but ``keep`` on ``spot``'s lane that would make SUMO refuse to insert a car
-        (``add_moving``'s: a copy of DEFAULT_VEHTYPE) ``length_m`` long there at ``speed_mps``; their ids.
-
-        Removed are, in sorted id order: one whose extent along the lane overlaps the car's; a follower whose
-        gap to the car's rear is below what it needs to follow it (SUMO's ``getSecureGap`` of the follower at
-        its speed behind the car at ``speed_mps``, plus its minGap) plus ``margin_m``; a leader whose gap ahead
-        of the car is below what the car needs behind it (``getSecureGap`` with the leader's car-following
-        model, the car at ``speed_mps``) plus ``margin_m``. Once per run: plain getters."""
-        v = self._conn.vehicle
-        decel = self._conn.vehicletype.getDecel("DEFAULT_VEHTYPE")
-        rear, front = spot.centre_pos_m - 0.5 * length_m, spot.centre_pos_m + 0.5 * length_m
-        on_lane = self._conn.lane.getLastStepVehicleIDs(f"{spot.edge_id}_{spot.lane_index}")
-        removed = []
-        for i in sorted(set(on_lane) - set(keep)):
-            head, speed = v.getLanePosition(i), v.getSpeed(i)
-            tail = head - v.getLength(i)
-            if head <= rear:
-                blocks = rear - head < v.getSecureGap(i, speed, float(speed_mps), decel) + v.getMinGap(i) + margin_m
-            elif tail >= front:
-                blocks = tail - front < v.getSecureGap(i, float(speed_mps), speed, v.getDecel(i)) + margin_m
-            else:
-                blocks = True
-            if blocks:
-                removed.append(i)
-        for i in removed:
-            v.remove(i, self._conn.constants.REMOVE_VAPORIZED)
-        return tuple(removed)
-
-    def check_inserted(self, ids: tuple[str, ...]) -> None:
-        """Raise ScenarioError if SUMO could not insert one of ``ids`` (its spot was blocked)."""
-        present = set(self._conn.vehicle.getIDList())
-        missing = [v for v in ids if v not in present]
-        if missing:
-            raise ScenarioError(f"SUMO could not insert {', '.join(missing)} at the scenario's position")
 
     # --- the ego's surroundings -----------------------------------------------------------------
     def subscribe_surroundings(self, ego_id: str, radius_m: float) -> None:

@@ -199,7 +199,12 @@ def _run_random_trips(args: list[str]) -> str:
 
 
 def _common_args(net_file: Path, min_distance_m: float, seed: int, allow_fringe: bool = False) -> list[str]:
-    return ["-n", str(net_file), "--seed", str(seed), "--vclass", "passenger", "--random-departpos",
+    """randomTrips' options. Trips start at a random position of their first edge; with ``allow_fringe``
+    (a road of dead ends, where every trip is one edge) at its start instead, so cars enter at the road's
+    ends: from a random position, one that cannot go because the spot is taken would hold back every later
+    departure on its edge (SUMO inserts an edge's vehicles in order)."""
+    return ["-n", str(net_file), "--seed", str(seed), "--vclass", "passenger",
+            *([] if allow_fringe else ["--random-departpos"]),
             "--min-distance", repr(float(min_distance_m)), "--trip-attributes", TRIP_ATTRIBUTES,
             "--threads", "1", *(["--allow-fringe"] if allow_fringe else [])]
 
@@ -226,7 +231,9 @@ def free_flow_trip_time_s(net_file: Path, net, min_distance_m: float, allow_frin
             edges = [net.getEdge(e) for e in route.get("edges", "").split()]
             times.append(sum(e.getLength() / e.getSpeed() for e in edges))
     if not times:
-        raise NetworkError(f"randomTrips found no routable trips in {net_file}{_sumo_error(output)}")
+        raise NetworkError(f"randomTrips found no routable trips in {net_file} (a trip's ends at least "
+                           f"{min_distance_m:.0f} m apart, {MIN_DISTANCE_FRACTION:g} of the network's diagonal"
+                           f"{', one-edge trips allowed' if allow_fringe else ''}){_sumo_error(output)}")
     return sum(times) / len(times)
 
 
@@ -307,7 +314,7 @@ def random_trips(demand: Demand, seed: int) -> Path:
         f = demand.focus
         parts.append(f"focus {f.x_m!r} {f.y_m!r} {f.scale_m!r} {f.floor!r}")
     if demand.allow_fringe:  # likewise
-        parts.append("allow-fringe")
+        parts.append("allow-fringe, from the ends")
     key = _key(*parts)
     target = demand.cache_dir / f"traffic-{demand.vehicles}-{key}" / f"seed{seed}.trips.xml"
     if target.is_file():

@@ -57,8 +57,12 @@ def test_batch_writes_runs_comparison_and_config(reference_batch):
 def test_same_batch_on_one_worker_gives_identical_files(reference_batch, tmp_path):
     out = tmp_path / "again"
     assert main([str(NETWORK_DIR), *BATCH_ARGS, "--workers", "1", "--out", str(out)]) == 0
-    for name in ("runs.csv", "comparison.csv", "config.toml"):
+    for name in ("runs.csv", "comparison.csv"):
         assert (out / name).read_bytes() == (reference_batch / name).read_bytes(), name
+    # config.toml too, but for [provenance]'s command, which is this call's (--workers 1, another --out)
+    first, again = ((folder / "config.toml").read_text().split("\ncommand = ") for folder in (reference_batch, out))
+    assert again[0] == first[0] and again[1].split("\n", 1)[1] == first[1].split("\n", 1)[1]
+    assert "--workers 1" in again[1].split("\n", 1)[0]
 
 
 def test_a_batch_row_is_the_single_run_of_its_seed(reference_batch, tmp_path):

@@ -48,11 +48,27 @@ def test_random_traffic_that_sumo_refuses_with_an_additional_file_is_found_up_fr
 
 
 def test_a_network_without_random_trips_gives_one_error_line_with_randomtrips_reason(tmp_path, capsys):
-    # randomTrips and duarouter print their own Error/Warning lines; they are captured into the one line
+    # a 300 m road, and 4 km away a 20 m rail edge: the network's diagonal (4 km) asks for trips whose ends are
+    # 1 km apart, which the road cannot give, even with one-edge trips (randomTrips' --allow-fringe, which
+    # the demand tries when randomTrips finds no edge to start on)
+    import subprocess
+
+    from odgpf_sumo.sumo.launch import sumo_binary
+
+    folder = tmp_path / "net"
+    folder.mkdir()
+    (folder / "r.nod.xml").write_text('<nodes><node id="w" x="0" y="0"/><node id="e" x="300" y="0"/>'
+                                      '<node id="r0" x="0" y="4000"/><node id="r1" x="20" y="4000"/></nodes>')
+    (folder / "r.edg.xml").write_text('<edges><edge id="ab" from="w" to="e" numLanes="2" speed="13.9"/>'
+                                      '<edge id="ba" from="e" to="w" numLanes="1" speed="13.9"/>'
+                                      '<edge id="rail" from="r0" to="r1" speed="30" allow="rail"/></edges>')
+    subprocess.run([sumo_binary("netconvert"), "-n", "r.nod.xml", "-e", "r.edg.xml", "-o", "r.net.xml",
+                    "--no-turnarounds"], cwd=folder, check=True, capture_output=True)
     out = tmp_path / "out"
-    assert main([str(NETWORK_DIR.parent / "two_lane_road"), "--traffic", "30", "--batch", "2", "--functions",
-                 "linear", "--no-figures", "--out", str(out)]) == 2
+    assert main([str(folder), "--traffic", "30", "--batch", "2", "--functions", "linear", "--no-figures",
+                 "--goal-distance", "50", "--out", str(out)]) == 2
     lines = capsys.readouterr().err.splitlines()
     assert [ln for ln in lines if not ln.startswith("warning: ")] == [lines[-1]]
-    assert lines[-1].startswith("error: randomTrips found no routable trips in ") and "no valid edges" in lines[-1]
+    assert lines[-1].startswith("error: randomTrips found no routable trips in ")
+    assert "at least 1003 m apart, 0.25 of the network's diagonal, one-edge trips allowed" in lines[-1]
     assert not out.exists()

@@ -20,7 +20,8 @@ def test_columns_start_as_the_issue_lists_them():
     assert RUN_COLUMNS[:7] == ("run_id", "seed", "function", "traffic", "mean_vehicles", "status", "error")
     assert RUN_COLUMNS[7:7 + len(METRIC_COLUMNS)] == METRIC_COLUMNS
     assert "function" not in METRIC_COLUMNS and "min_gap_m" in METRIC_COLUMNS
-    assert RUN_COLUMNS[7 + len(METRIC_COLUMNS):] == ("removed_at_start", "warmup_s", "code_version")
+    assert RUN_COLUMNS[7 + len(METRIC_COLUMNS):] == ("removed_at_start", "ahead_at_start", "warmup_s",
+                                                            "code_version")
 
 
 def test_csv_line_writes_floats_in_full_nan_empty_and_quotes_errors():

@@ -337,6 +337,15 @@ def test_results_files_respect_the_umask_overwrite_and_provenance(net, work):
     assert not (out / "fig07_total_field.png").exists()  # --no-figures: the old figure went
     text = (out / "config.toml").read_text()
     assert "[provenance]" in text and "network_sha256 = " in text and "numpy = " in text
+    # the command is main()'s own argv, not the host's (here pytest's) command line
+    from odgpf_sumo.tomlio import read_toml
+
+    command = read_toml(out / "config.toml")["provenance"]["command"]
+    import shlex
+
+    from odgpf_sumo.cli.parser import invocation, program_name
+
+    assert command == f"{invocation(program_name())} {shlex.join([str(net), *FAST, '--out', str(out), '--overwrite'])}"
     config = load_config(out / "config.toml")  # read past the table: it repeats the run
     assert config.scenario.goal_distance_m == 25
 

@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from odgpf_sumo.config import AttractiveKind, FieldConfig, MinimumRule
+from odgpf_sumo.config import AttractiveKind, FieldConfig, MinimumRule, TieSide
 from odgpf_sumo.core.lidar import Obstacles
 from odgpf_sumo.core.minimum import TIE_RTOL, choose
 from odgpf_sumo.core.potential import candidate_headings_deg, evaluate_field, field_from_attractive
@@ -82,13 +82,38 @@ def test_the_tie_tolerance_is_relative_to_the_lowest_value():
     for nudge, expected in ((0.1, 10.0), (10.0, -20.0)):  # in multiples of the tolerance: a tie, then not
         raised = att.copy()
         raised[i] += nudge * TIE_RTOL * scale
-        for chosen in (choose(theta, raised, 5.0, False)[1], choose_reference(theta, raised, 5.0)[1]):
+        for chosen in (choose(theta, raised, 5.0, False, True)[1], choose_reference(theta, raised, 5.0)[1]):
             assert chosen == pytest.approx(expected, abs=0.1)
 
 
 def test_nearest_local_walks_towards_the_lower_neighbour_and_stops_on_a_tie():
     theta = np.arange(-5.0, 6.0)
     total = np.array([0.0, 9, 8, 7, 6, 5, 4, 3, 3, 2, 0])  # downhill to the right from 0, then flat at 2..3
-    for path in (lambda: choose(theta, total, 0.0, True)[0],
+    for path in (lambda: choose(theta, total, 0.0, True, True)[0],
                  lambda: choose_reference(theta, total, 0.0, MinimumRule.NEAREST_LOCAL)[0]):
         assert path() == pytest.approx(2.5, abs=1e-9)  # stopped at 2, refined to the flat's middle
+
+
+@pytest.mark.parametrize("rule", RULES)
+def test_tie_side_right_takes_the_right_of_two_equal_minima_in_both_paths(rule):
+    # the wells of test_a_tie_goes_to_the_heading_closer_to_the_target, target midway: the left (+10) by
+    # default and for OVERTAKING (outside a network: right-hand traffic), the right (-20) for RIGHT
+    theta = candidate_headings_deg(FieldConfig())
+    att = _two_wells(theta, -20.0, 10.0) + 1.0
+    for side, expected in ((TieSide.OVERTAKING, 10.0), (TieSide.LEFT, 10.0), (TieSide.RIGHT, -20.0)):
+        cfg = FieldConfig(minimum_rule=rule, tie_side=side)
+        field = field_from_attractive(att, Obstacles.empty(), cfg, D_MAX, TRACK_M, theta, -5.0)
+        assert field.global_min_deg == pytest.approx(expected, abs=1e-9)
+        assert choose_reference(theta, att, -5.0, rule, side is not TieSide.RIGHT)[1] == pytest.approx(expected,
+                                                                                                     abs=1e-9)
+        assert choose(theta, att, -5.0, rule is MinimumRule.NEAREST_LOCAL, side is not TieSide.RIGHT)[1] == \
+            pytest.approx(expected, abs=1e-9)
+
+
+@pytest.mark.parametrize("kind", list(AttractiveKind))
+def test_a_dead_ahead_obstacle_is_passed_on_the_right_with_tie_side_right(kind):
+    theta = candidate_headings_deg(FieldConfig())
+    obs = Obstacles(np.array([12.0]), np.array([18.0]), np.array([0.0]))
+    left = evaluate_field(kind, obs, 0.0, FieldConfig(), D_MAX, TRACK_M, theta).global_min_deg
+    right = evaluate_field(kind, obs, 0.0, FieldConfig(tie_side="right"), D_MAX, TRACK_M, theta).global_min_deg
+    assert left > 5.0 and right == pytest.approx(-left, abs=1e-9)  # the mirror image

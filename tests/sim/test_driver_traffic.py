@@ -187,3 +187,53 @@ def test_the_lidar_sees_every_vehicle_in_range(setup, session, tmp_path):
             near += 1
             assert np.any(np.isclose(boxes.length_m, conn.vehicle.getLength(v)))
     assert len(boxes) >= near >= SCENARIO_VEHICLES - 1
+
+
+def test_traffic_standing_between_the_ego_and_its_obstacle_is_counted_and_warned(tmp_path):
+    """A car stopped in the ego's lane 15 m ahead of the ego, 10 m short of the parked obstacle, is what the ego
+    meets first: ahead_at_start counts it and a warning says so; one stopped in the other lane is not counted."""
+    from pathlib import Path
+
+    from odgpf_sumo import run_scenario
+    from odgpf_sumo.api.inputs import prepare
+
+    network = Path(__file__).resolve().parents[2] / "networks" / "two_lane_road"
+    overrides = {"scenario": {"obstacle_distance_m": 25.0, "obstacle_offset_m": 0.0, "goal_distance_m": 50.0,
+                              "max_time_s": 4.0}}
+    placement = prepare(network, functions=["linear"], overrides=overrides).placement
+    ahead = placement.ego_start_lane_pos_m + 15.0 + 2.5  # the car's front: its centre 15 m ahead of the ego's
+    other = "west_to_east" if placement.edge_id == "east_to_west" else "east_to_west"
+    counts = {}
+    for edge, pos in ((placement.edge_id, ahead), (other, 1000.0 - ahead + 5.0)):
+        routes = tmp_path / f"{edge}.rou.xml"
+        routes.write_text(f"""<routes><vehicle id="stopped" depart="0" departPos="{pos}" departSpeed="0">
+  <route edges="{edge}"/><stop lane="{edge}_0" endPos="{pos}" duration="100000"/></vehicle></routes>\n""")
+        results = run_scenario(network, functions=["linear"], traffic_file=routes, overrides=overrides,
+                               figures=False)
+        counts[edge] = results.runs[0].ahead_at_start
+        assert any("stood in the ego's lane" in w for w in results.warnings) is (edge == placement.edge_id)
+    assert counts == {placement.edge_id: 1, other: 0}
+
+
+def test_a_car_on_the_obstacles_spot_as_the_warm_up_begins_makes_way(tmp_path):
+    """A route file's car that departs, at the demand's first second, where the parked obstacle goes kept SUMO
+    from inserting the obstacle ('could not insert obstacle'); the warm-up now removes it and the obstacle goes
+    in a warm-up step later."""
+    from pathlib import Path
+
+    from odgpf_sumo import run_scenario
+    from odgpf_sumo.api.inputs import prepare
+
+    network = Path(__file__).resolve().parents[2] / "networks" / "two_lane_road"
+    overrides = {"scenario": {"obstacle_distance_m": 25.0, "obstacle_offset_m": 0.0, "goal_distance_m": 50.0,
+                              "max_time_s": 4.0}}
+    placement = prepare(network, functions=["linear"], overrides=overrides).placement
+    front = placement.obstacle_lane_pos_m + 2.0
+    routes = tmp_path / "squatter.rou.xml"
+    routes.write_text(f"""<routes><vehicle id="squatter" depart="0" departPos="{front}" departSpeed="0">
+  <route edges="{placement.edge_id}"/><stop lane="{placement.edge_id}_0" endPos="{front}" duration="100000"/>
+  </vehicle></routes>\n""")
+    results = run_scenario(network, functions=["linear"], traffic_file=routes, overrides=overrides, figures=False)
+    (run,) = results.runs
+    assert run.result.summary["min_gap_obstacle_m"] > 0.5 and run.ahead_at_start == 0
+    assert run.mean_vehicles == pytest.approx(0.0)  # the squatter is gone; nothing else drives

@@ -202,3 +202,24 @@ def test_with_traffic_a_lead_dead_ahead_needs_room_for_a_pass_on_either_side(net
     # the paper's obstacle, 0.5 m to the left, is not symmetric: traffic does not change its need
     paper_cfg = load_config(network_dir / "scenario.toml")
     assert manoeuvre(kinds, paper_cfg, either_side=True) == manoeuvre(kinds, paper_cfg)
+
+
+@pytest.mark.parametrize("lefthand", [False, True], ids=["right-hand", "left-hand"])
+def test_a_lead_dead_ahead_is_passed_on_the_networks_overtaking_side(tmp_path, lefthand):
+    """The tie rule's side follows the network (field.tie_side = overtaking): left in right-hand traffic,
+    right in left-hand traffic; the run's config.toml records the side it took, and a given side stands."""
+    from odgpf_sumo import run_scenario
+    from odgpf_sumo.config import TieSide
+
+    folder = _build(tmp_path / "net", lefthand).parent
+    (folder / "scenario.toml").write_text(
+        "[scenario]\ngoal_distance_m = 60.0\nmax_time_s = 6.0\n\n"
+        "[[obstacles]]\ndistance_m = 20.0\noffset_m = 0.0\nspeed_mps = 2.0\n")
+    out = tmp_path / "out"
+    results = run_scenario(folder, functions=["linear"], out=out, figures=False)
+    first_swerve = results.runs[0].result.summary["initial_min_angle_deg"]
+    assert (first_swerve < -5.0) if lefthand else (first_swerve > 5.0)
+    assert results.config.field.tie_side is (TieSide.RIGHT if lefthand else TieSide.LEFT)
+    assert f'tie_side = "{"right" if lefthand else "left"}"' in (out / "config.toml").read_text()
+    given = run_scenario(folder, functions=["linear"], overrides={"field": {"tie_side": "left"}})
+    assert given.runs[0].result.summary["initial_min_angle_deg"] == pytest.approx(abs(first_swerve), abs=1e-9)

@@ -142,12 +142,12 @@ def test_a_road_of_dead_ends_gets_one_edge_trips(tmp_path):
     net_file = Path(__file__).resolve().parents[2] / "networks" / "two_lane_road" / "two_lane_road.net.xml"
     demand = random_demand(net_file, 10, 0.0, 60.0, tmp_path)
     assert demand.allow_fringe
-    # Little's law over one-edge trips from a random position: about half the edge (1 km) at 13.89 m/s
-    assert 250.0 / 13.89 < demand.period_s * 10 / traffic.DELAY_FACTOR < 1000.0 / 13.89
+    # Little's law over one-edge trips from the road's ends: the whole edge (1 km) at 13.89 m/s
+    assert demand.period_s * 10 / traffic.DELAY_FACTOR == pytest.approx(1000.0 / 13.89, rel=1e-3)
     trips = ET.parse(random_trips(demand, seed=3)).getroot().findall("trip")
     assert len(trips) >= 5
     assert {t.get("from") for t in trips} == {"west_to_east", "east_to_west"}
-    assert all(t.get("from") == t.get("to") for t in trips)
+    assert all(t.get("from") == t.get("to") and t.get("departPos") is None for t in trips)
 
 
 def test_square_crossroad_keeps_trips_between_edges(square_net, tmp_path):

@@ -1,0 +1,50 @@
+"""The configuration's choices, as enums (TOML takes their values): the attractive function, the minimum rule,
+the side a tie goes to and Eq. 10's margin. ``odgpf_sumo.config`` re-exports them."""
+
+from __future__ import annotations
+
+import enum
+
+
+class AttractiveKind(enum.Enum):
+    """The paper's four attractive functions, Eqs. (6)-(9)."""
+
+    LINEAR = "linear"
+    PARABOLA = "parabola"
+    EXPONENTIAL = "exponential"
+    MODIFIED = "modified"
+
+
+class MinimumRule(enum.Enum):
+    """How the steering target is picked from the total field.
+
+    GLOBAL: the global minimum over the candidate headings.
+    NEAREST_LOCAL: descend from the current heading to the nearest local minimum.
+    """
+
+    GLOBAL = "global"
+    NEAREST_LOCAL = "nearest_local"
+
+
+class TieSide(enum.Enum):
+    """Where the field's minimum ties between two headings equally close to the target (a mirror-symmetric
+    scene: an obstacle dead ahead), the side taken.
+
+    OVERTAKING: the network's overtaking side, the left in right-hand traffic and the right in left-hand
+    traffic (SUMO's ``lefthand``); a run records the side it resolved to. LEFT, RIGHT: that side.
+    """
+
+    OVERTAKING = "overtaking"
+    LEFT = "left"
+    RIGHT = "right"
+
+
+class WidthMargin(enum.Enum):
+    """What Eq. 10 adds to an obstacle's half extent.
+
+    FULL_TRACK: the track width T (reproduces Table I).
+    HALF_TRACK: T/2 (Fig. 3's words).
+    """
+
+    FULL_TRACK = "full_track"
+    HALF_TRACK = "half_track"
