@@ -75,12 +75,13 @@ def batch_table(comparison: pd.DataFrame) -> str:
 
 def batch_details(runs: pd.DataFrame, near_m: float = 1.0) -> str:
     """Per function, from runs.csv's ok runs: collisions by role, the gap to the scenario's obstacles
-    (mean, smallest, seeds below ``near_m``), the side of the first swerve and how far off the road it went."""
+    (mean, smallest, seeds below ``near_m``), the side of the first swerve, how often the ego left the road after
+    either, and how long it was off the road and on the wrong way."""
     ok = runs[runs["status"] == "ok"]
     functions = list(dict.fromkeys(ok["function"]))
     rows = {"collisions with obstacle / traffic": [], "gap to the obstacles, mean (smallest) [m]; seeds below "
             f"{near_m:g} m": [], "first swerve left / right (initial minimum's sign)": [],
-            "off road [s], mean; wrong way [s], mean": []}
+            "left_road after a swerve left / right": [], "off road [s], mean; wrong way [s], mean": []}
     for f in functions:
         r = ok[ok["function"] == f]
         role = r["collision_with_role"].astype(object).where(r["collision_with_role"].notna(), "")
@@ -89,7 +90,10 @@ def batch_details(runs: pd.DataFrame, near_m: float = 1.0) -> str:
         rows[list(rows)[1]].append(f"{gap.mean():.2f} ({gap.min():.2f}); {(gap < near_m).sum()} of {len(r)}")
         angle = r["initial_min_angle_deg"].astype(float)
         rows[list(rows)[2]].append(f"{(angle > 0).sum()} / {(angle < 0).sum()}")
-        rows[list(rows)[3]].append(f"{r['off_road_s'].astype(float).mean():.2f}; "
+        left_road = r["left_road"].astype(str).str.lower() == "true"
+        rows[list(rows)[3]].append(" / ".join(f"{left_road[side].sum()} of {side.sum()}"
+                                              for side in (angle > 0, angle < 0)))
+        rows[list(rows)[4]].append(f"{r['off_road_s'].astype(float).mean():.2f}; "
                                    f"{r['wrong_way_s'].astype(float).mean():.2f}")
     lines = ["| | " + " | ".join(functions) + " |", "|---|" + "---|" * len(functions)]
     lines += [f"| {name} | " + " | ".join(values) + " |" for name, values in rows.items()]

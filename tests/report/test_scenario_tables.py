@@ -40,22 +40,23 @@ def test_batch_rows_round_rates_to_percent_and_show_paired_differences():
 def test_batch_details_count_roles_gaps_and_sides_over_ok_runs():
     runs = pd.DataFrame([
         dict(function="linear", status="ok", collision_with_role="obstacle", min_gap_obstacle_m=0.0,
-             initial_min_angle_deg=20.0, off_road_s=1.0, wrong_way_s=0.0),
+             initial_min_angle_deg=20.0, left_road=False, off_road_s=1.0, wrong_way_s=0.0),
         dict(function="linear", status="ok", collision_with_role=None, min_gap_obstacle_m=3.0,
-             initial_min_angle_deg=-20.0, off_road_s=3.0, wrong_way_s=1.0),
+             initial_min_angle_deg=-20.0, left_road=True, off_road_s=3.0, wrong_way_s=1.0),
         dict(function="linear", status="failed", collision_with_role="traffic", min_gap_obstacle_m=math.nan,
-             initial_min_angle_deg=math.nan, off_road_s=math.nan, wrong_way_s=math.nan),
+             initial_min_angle_deg=math.nan, left_road=None, off_road_s=math.nan, wrong_way_s=math.nan),
     ])
     lines = batch_details(runs).splitlines()
     assert lines[2] == "| collisions with obstacle / traffic | 1 / 0 |"
     assert lines[3].endswith("| 1.50 (0.00); 1 of 2 |")
-    assert lines[4].endswith("| 1 / 1 |") and lines[5].endswith("| 2.00; 0.50 |")
+    assert lines[4].endswith("| 1 / 1 |") and lines[5].endswith("| 0 of 1 / 1 of 1 |")
+    assert lines[6].endswith("| 2.00; 0.50 |")
 
 
 def test_cli_replaces_the_named_block_and_refuses_an_empty_folder(tmp_path, capsys):
     pd.DataFrame([_comparison("linear")]).to_csv(tmp_path / "comparison.csv", index=False)
     pd.DataFrame([dict(function="linear", status="ok", collision_with_role=None, min_gap_obstacle_m=2.0,
-                       initial_min_angle_deg=1.0, off_road_s=0.0, wrong_way_s=0.0)]).to_csv(tmp_path / "runs.csv",
+                       initial_min_angle_deg=1.0, left_road=False, off_road_s=0.0, wrong_way_s=0.0)]).to_csv(tmp_path / "runs.csv",
                                                                                                index=False)
     doc = tmp_path / "doc.md"
     doc.write_text("a\n<!-- BEGIN x -->\nold\n<!-- END x -->\nb\n")
