@@ -266,6 +266,14 @@ class Lidar:
         """Range of every beam [m] for a vehicle centre at (x, y) heading ``yaw_rad``."""
         return cast_rays_table(self.origin(x_m, y_m, yaw_rad), yaw_rad, self.beams, boxes, self.range_m)
 
+    def returns_xy(self, x_m: float, y_m: float, yaw_rad: float, boxes: Boxes) -> np.ndarray:
+        """Where the beams that hit something hit, in the world frame: an (n, 2) array [m] (for drawing)."""
+        ranges = self.ranges(x_m, y_m, yaw_rad, boxes)
+        hit = ranges < self.range_m
+        ox, oy = self.origin(x_m, y_m, yaw_rad)
+        bearing = yaw_rad + np.radians(self.angles_deg[hit])
+        return np.column_stack((ox + ranges[hit] * np.cos(bearing), oy + ranges[hit] * np.sin(bearing)))
+
     def obstacles(self, ranges_m: np.ndarray) -> Obstacles:
         """Cluster one scan into obstacles."""
         return cluster_returns(self.angles_deg, ranges_m, self.range_m, self.resolution_deg, self.cluster_gap_m,

@@ -122,8 +122,8 @@ def run_episode(sim: Simulation, placement: Placement, kind: AttractiveKind, con
                                                                       target)
             initial_boxes = others
         if view is not None:
-            view.show(perception.lidar.origin(state.x_m, state.y_m, state.yaw_rad),
-                      state.yaw_rad + math.radians(chosen))
+            view.show(perception.lidar.origin(state.x_m, state.y_m, state.yaw_rad), state.yaw_rad + math.radians(chosen),
+                      perception.lidar.returns_xy(state.x_m, state.y_m, state.yaw_rad, others))
         if ids != last_ids:  # the same vehicles as the step before (the usual case): the same roles
             roles = np.fromiter((ROLE_OBSTACLE if i.startswith(OBSTACLE_ID) else ROLE_TRAFFIC for i in ids),
                                 dtype=np.int64, count=len(ids))

@@ -1,4 +1,5 @@
-"""sumo-gui's view of a run: its command line, the ego tracked, the chosen heading drawn, screenshots.
+"""sumo-gui's view of a run: its command line, the ego tracked, the chosen heading and the lidar's returns
+drawn, screenshots.
 
 The episode does not know about the GUI: a ``Simulation`` started with the GUI
 backend hands out a ``GuiView`` as ``sim.view`` (None otherwise), and the
@@ -8,7 +9,9 @@ once at the end. With libsumo or headless TraCI nothing of this runs.
 The ego and the obstacle have their roles' colours through their vehicle types
 (``simulation.EGO_COLOR``, ``OBSTACLE_COLOR``); traffic keeps SUMO's colours.
 The heading the field chose is drawn from the lidar's mount point as a line
-(a polygon that ``show`` moves every step). ``gui.screenshot`` is written by
+(a polygon that ``show`` moves every step), and the lidar's returns (where a beam hit a vehicle) as
+small points of interest: a pool of them, added as they are first needed, moved every step, the unused
+ones parked out of sight (``RETURN_PARK_XY``). ``gui.screenshot`` is written by
 SUMO at the next simulation step, so ``end`` steps once more if the run's last
 step asked for one.
 """
@@ -25,6 +28,11 @@ HEADING_COLOR = (255, 200, 0, 255)
 HEADING_LENGTH_M = 12.0
 HEADING_LINE_WIDTH_M = 0.25
 MIN_WINDOW = (800, 600)
+RETURN_POI = "odgpf_lidar_return_"
+RETURN_COLOR = (255, 176, 0, 255)
+RETURN_SIZE_M = 0.35
+RETURN_PARK_XY = (-1.0e6, -1.0e6)
+"""Where an unused return point waits, far outside any network [m]."""
 
 
 @dataclass(frozen=True)
@@ -68,6 +76,8 @@ class GuiView:
         self._function = ""
         self._step = 0
         self._pending = False
+        self._returns_shown = 0
+        self._returns_made = 0
         self.screenshots: list[Path] = []
         """Every screenshot asked for, in order."""
 
@@ -84,19 +94,37 @@ class GuiView:
             polygon.remove(HEADING_POLYGON)
         polygon.add(HEADING_POLYGON, [(0.0, 0.0), (0.0, 0.1)], HEADING_COLOR, fill=False, layer=100,
                     lineWidth=HEADING_LINE_WIDTH_M)
+        self._draw_returns(())  # the previous run's returns go out of sight
         if self.options.screenshots_dir is not None:
             Path(self.options.screenshots_dir).mkdir(parents=True, exist_ok=True)
 
-    def show(self, origin_xy: tuple[float, float], heading_rad: float) -> None:
-        """This step's chosen heading (absolute, SUMO's x/y frame, counter-clockwise from +x) from ``origin_xy``."""
+    def show(self, origin_xy: tuple[float, float], heading_rad: float, returns_xy=()) -> None:
+        """This step's chosen heading (absolute, SUMO's x/y frame, counter-clockwise from +x) from ``origin_xy``,
+        and the lidar's returns ``returns_xy`` (points in SUMO's x/y frame [m])."""
         x0, y0 = float(origin_xy[0]), float(origin_xy[1])
         tip = (x0 + HEADING_LENGTH_M * math.cos(heading_rad), y0 + HEADING_LENGTH_M * math.sin(heading_rad))
         self._conn.polygon.setShape(HEADING_POLYGON, [(x0, y0), tip])
+        self._draw_returns(returns_xy)
         if self.options.screenshots_dir is not None and self._step % self.options.screenshot_every == 0:
             self._screenshot(self._step)
         else:
             self._pending = False
         self._step += 1
+
+    def _draw_returns(self, returns_xy) -> None:
+        """Move the first len(returns_xy) return points there (adding points the pool lacks) and park the ones
+        shown last step that are not needed now."""
+        poi = self._conn.poi
+        points = [(float(x), float(y)) for x, y in returns_xy]
+        for i, (x, y) in enumerate(points):
+            if i < self._returns_made:
+                poi.setPosition(f"{RETURN_POI}{i}", x, y)
+            else:
+                poi.add(f"{RETURN_POI}{i}", x, y, RETURN_COLOR, layer=101, width=RETURN_SIZE_M, height=RETURN_SIZE_M)
+                self._returns_made += 1
+        for i in range(len(points), self._returns_shown):
+            poi.setPosition(f"{RETURN_POI}{i}", *RETURN_PARK_XY)
+        self._returns_shown = len(points)
 
     def _screenshot(self, step: int) -> None:
         path = Path(self.options.screenshots_dir) / f"{self._function}-{step:05d}.png"

@@ -97,3 +97,16 @@ def test_ranges_never_exceed_d_max(boxes, heading, d_max):
     obs = cluster_returns(ANGLES, r, d_max, 0.5, 1.0, True)
     assert np.all(obs.distance_m < d_max)
     assert np.all(obs.sweep_deg > 0) and obs.sweep_deg.sum() <= 360.0 + 1e-9
+
+
+def test_returns_lie_on_the_near_faces_of_what_the_beams_hit():
+    # a 2 m x 2 m box centred 10 m ahead of a vehicle heading north (yaw 90 deg): seen from the origin it
+    # spans atan(1/9) = 6.34 deg either side, so the 0.5 deg beams from -6 to +6 deg hit its near face at
+    # y = 9 m; nothing else returns
+    lidar = Lidar.from_config(LidarConfig(fov_deg=360.0, resolution_deg=0.5, range_m=70.0))
+    box = Boxes.of(0.0, 10.0, 0.0, 2.0, 2.0)
+    points = lidar.returns_xy(0.0, 0.0, math.pi / 2, box)
+    assert len(points) == 25
+    assert np.allclose(points[:, 1], 9.0) and np.all(np.abs(points[:, 0]) <= 1.0)
+    assert points[:, 0] == pytest.approx(9.0 * np.tan(np.radians(np.arange(-6.0, 6.5, 0.5)))[::-1])
+    assert lidar.returns_xy(0.0, 0.0, 0.0, Boxes.empty()).shape == (0, 2)

@@ -166,3 +166,35 @@ def test_gui_run_ends_by_itself_with_screenshots(tmp_path, display, libsumo_run)
             centre = image[h // 2 - h // 8:h // 2 + h // 8, w // 2 - w // 8:w // 2 + w // 8]
             near_ego = np.abs(centre - np.array(EGO_COLOR[:3])).sum(axis=2) < 60
             assert near_ego.sum() > 50, f"{name}: the ego's colour is not near the centre"
+
+
+class _Recorder:
+    """Stands in for a TraCI connection's ``poi`` domain: records where each point of interest is."""
+
+    def __init__(self):
+        self.where = {}
+
+    def add(self, poi_id, x, y, color, layer=0, width=1.0, height=1.0):
+        assert poi_id not in self.where
+        self.where[poi_id] = (x, y)
+
+    def setPosition(self, poi_id, x, y):  # noqa: N802 - TraCI's name
+        assert poi_id in self.where
+        self.where[poi_id] = (x, y)
+
+
+def test_the_gui_draws_each_steps_lidar_returns_and_parks_the_rest():
+    from types import SimpleNamespace
+
+    from odgpf_sumo.sumo.gui import RETURN_PARK_XY, RETURN_POI, GuiOptions, GuiView
+
+    poi = _Recorder()
+    conn = SimpleNamespace(poi=poi, polygon=SimpleNamespace(setShape=lambda *a: None))
+    view = GuiView(conn, GuiOptions(), "ego")
+    view._draw_returns([(1.0, 2.0), (3.0, 4.0), (5.0, 6.0)])
+    assert poi.where == {f"{RETURN_POI}0": (1.0, 2.0), f"{RETURN_POI}1": (3.0, 4.0), f"{RETURN_POI}2": (5.0, 6.0)}
+    view.show((0.0, 0.0), 0.0, [(7.0, 8.0)])  # fewer returns: the pool is kept, the unused points parked
+    assert poi.where == {f"{RETURN_POI}0": (7.0, 8.0), f"{RETURN_POI}1": RETURN_PARK_XY,
+                         f"{RETURN_POI}2": RETURN_PARK_XY}
+    view.show((0.0, 0.0), 0.0, [(1.0, 1.0), (2.0, 2.0), (3.0, 3.0), (4.0, 4.0)])  # more: one point added
+    assert len(poi.where) == 4 and poi.where[f"{RETURN_POI}3"] == (4.0, 4.0)
