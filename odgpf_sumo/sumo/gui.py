@@ -94,7 +94,10 @@ class GuiView:
             polygon.remove(HEADING_POLYGON)
         polygon.add(HEADING_POLYGON, [(0.0, 0.0), (0.0, 0.1)], HEADING_COLOR, fill=False, layer=100,
                     lineWidth=HEADING_LINE_WIDTH_M)
-        self._draw_returns(())  # the previous run's returns go out of sight
+        # each run is a new (or reloaded) simulation: the return points that survived it go out of sight
+        mine = [i for i in self._conn.poi.getIDList() if i.startswith(RETURN_POI)]
+        self._returns_made = self._returns_shown = len(mine)
+        self._draw_returns(())
         if self.options.screenshots_dir is not None:
             Path(self.options.screenshots_dir).mkdir(parents=True, exist_ok=True)
 
