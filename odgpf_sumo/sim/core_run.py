@@ -17,13 +17,13 @@ import math
 import numpy as np
 
 from odgpf_sumo.config import AttractiveKind, Config
-from odgpf_sumo.core.bicycle import BicycleState, lateral_acceleration_mps2, step
+from odgpf_sumo.core.bicycle import BicycleState
 from odgpf_sumo.core.boundaries import CarriagewayEdges
-from odgpf_sumo.core.controller import TimedController, command_for, target_bearing_deg, wrap_deg
+from odgpf_sumo.core.drive import Driver
 from odgpf_sumo.core.geometry import Boxes
 from odgpf_sumo.core.perception import Perception
 from odgpf_sumo.core.road_area import RoadCheck
-from odgpf_sumo.sim.metrics import Recorder, RunOutcome, summarize
+from odgpf_sumo.sim.metrics import Recorder, RunOutcome, summarize, timeseries_row
 from odgpf_sumo.sim.scenario import Placement
 
 
@@ -48,8 +48,8 @@ def core_run(placement: Placement, function, config: Config) -> tuple[np.ndarray
     veh, scen, dt = config.vehicle, config.scenario, config.simulation.step_length_s
     path, area = placement.path, placement.road_area
     perception = Perception.of(function, config, CarriagewayEdges.for_run(area, path, config))
+    driver = Driver(perception, config)
     others = obstacle_boxes(placement, config)
-    timed = TimedController.of(config.controller, veh, dt)
     state = BicycleState(path.x0_m, path.y0_m, path.heading_rad, scen.speed_mps)
     max_steps = int(math.ceil(scen.max_time_s / dt)) + 1
     rec = Recorder(max_steps)
@@ -58,23 +58,15 @@ def core_run(placement: Placement, function, config: Config) -> tuple[np.ndarray
     on_road = RoadCheck(0.0, False, False)
     for k in range(max_steps):
         t = round(k * dt, 9)
-        target = target_bearing_deg(state, path, config.controller.lookahead_m)
-        min_gap, n_obstacles, chosen = perception.step(state.x_m, state.y_m, state.yaw_rad, others, target)
-        if timed is not None:
-            chosen = timed.hold(k, chosen, state.yaw_rad)
+        min_gap, n_obstacles, chosen, target = driver.plan(k, state, path, others)
         if k == 0:
             initial_min = perception.detailed(state.x_m, state.y_m, state.yaw_rad, others, target)[2].global_min_deg
         gap_obstacle = min(gap_obstacle, min_gap)
         road = area.check(state.x_m, state.y_m, state.yaw_rad, veh.length_m, veh.width_m) if area else on_road
         collided |= min_gap <= 0.0
-        s, offset = path.to_path_frame(state.x_m, state.y_m)
-        heading = wrap_deg(math.degrees(state.yaw_rad - path.heading_rad))
-        rec.append((
-            t, state.x_m, state.y_m, heading, math.degrees(state.yaw_rate_radps), math.degrees(state.steer_rad),
-            state.speed_mps, lateral_acceleration_mps2(state.speed_mps, state.yaw_rate_radps),
-            heading + chosen, min_gap, n_obstacles, s, offset, math.nan,
-            road.off_road_m, road.on_forbidden_lane, road.wrong_way,
-        ))
+        row, s = timeseries_row(t, state, path, chosen, min_gap, n_obstacles, math.nan,
+                                (road.off_road_m, road.on_forbidden_lane, road.wrong_way))
+        rec.append(row)
         if collided:
             break
         if s >= path.length_m - scen.goal_tolerance_m:
@@ -82,9 +74,7 @@ def core_run(placement: Placement, function, config: Config) -> tuple[np.ndarray
             break
         if k == max_steps - 1:
             break
-        command = (command_for(chosen, state, scen.speed_mps, config.controller, veh) if timed is None
-                   else timed.command(chosen, state, scen.speed_mps))
-        state = step(state, command, veh, dt)
+        state = driver.act(state, chosen)
     reached = at_goal and abs(rec.column("path_offset_m")[-1]) <= placement.lane_width_m
     outcome = RunOutcome(reached, collided, False, time_to_goal if reached else math.nan, initial_min, dt,
                          gap_obstacle, math.inf, 0, None)

@@ -7,15 +7,15 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from odgpf_sumo.core.bicycle import BicycleState, lateral_acceleration_mps2, step
+from odgpf_sumo.core.bicycle import BicycleState
 from odgpf_sumo.core.boundaries import CarriagewayEdges
 from odgpf_sumo.config import AttractiveKind, Config
-from odgpf_sumo.core.controller import TimedController, command_for, target_bearing_deg, wrap_deg
+from odgpf_sumo.core.drive import Driver
 from odgpf_sumo.core.geometry import Boxes
 from odgpf_sumo.core.lidar import Obstacles
 from odgpf_sumo.core.encounters import ROLE_OBSTACLE, ROLE_TRAFFIC, Role, contact_side, encounter_kernel
 from odgpf_sumo.core.road_area import road_check
-from odgpf_sumo.sim.metrics import TIMESERIES_COLUMNS, Contact, Recorder, RunOutcome, summarize
+from odgpf_sumo.sim.metrics import TIMESERIES_COLUMNS, Contact, Recorder, RunOutcome, summarize, timeseries_row
 from odgpf_sumo.sim.obstacles import CutIns, add_obstacles, set_laterals
 from odgpf_sumo.sim.trajectories import TrajectoryLog, Trajectories
 from odgpf_sumo.core.perception import Perception
@@ -89,6 +89,7 @@ def run_episode(sim: Simulation, placement: Placement, kind: AttractiveKind, con
     """
     veh, scen, dt = config.vehicle, config.scenario, config.simulation.step_length_s
     perception = Perception.of(kind, config, CarriagewayEdges.for_run(placement.road_area, placement.path, config))
+    driver = Driver(perception, config)
     path, area = placement.path, placement.road_area
     max_steps = int(math.ceil(scen.max_time_s / dt)) + 1
     rec = Recorder(max_steps)
@@ -104,7 +105,6 @@ def run_episode(sim: Simulation, placement: Placement, kind: AttractiveKind, con
     last_ids, roles = None, np.zeros(0, dtype=np.int64)
     log, cut_ins = TrajectoryLog(placement), CutIns(placement.obstacles)
     moving = log.moving_ids
-    timed = TimedController.of(config.controller, veh, dt)  # None: the plain controller (docs/method.md, step 5)
     view = sim.view  # sumo-gui's view (sumo.gui.GuiView), None with libsumo and headless TraCI
     if view is not None:
         view.begin(perception.name)
@@ -113,10 +113,7 @@ def run_episode(sim: Simulation, placement: Placement, kind: AttractiveKind, con
         vehicle_count += sim.vehicle_count()
         others, ids, ego_pose = sim.surroundings(EGO_ID)
         log.add(others, ids, sim.poses(moving) if moving else None)
-        target = target_bearing_deg(state, path, config.controller.lookahead_m)
-        min_gap, n_obstacles, chosen = perception.step(state.x_m, state.y_m, state.yaw_rad, others, target)
-        if timed is not None:
-            chosen = timed.hold(k, chosen, state.yaw_rad)
+        min_gap, n_obstacles, chosen, target = driver.plan(k, state, path, others)
         if k == 0:
             _, initial_obstacles, initial_field = perception.detailed(state.x_m, state.y_m, state.yaw_rad, others,
                                                                       target)
@@ -143,15 +140,10 @@ def run_episode(sim: Simulation, placement: Placement, kind: AttractiveKind, con
         # our exact outline check decides; SUMO's lane-based check ignores lateral position and reports
         # rear-end "collisions" between side-by-side cars (kept as sumo_reported_collision)
         collided |= min_gap <= 0.0
-        s, offset = path.to_path_frame(state.x_m, state.y_m)
-        heading = wrap_deg(math.degrees(state.yaw_rad - path.heading_rad))
         sumo_error = math.hypot(ego_pose[0] - state.x_m, ego_pose[1] - state.y_m) if ego_pose else math.nan
-        rec.append((
-            t, state.x_m, state.y_m, heading, math.degrees(state.yaw_rate_radps), math.degrees(state.steer_rad),
-            state.speed_mps, lateral_acceleration_mps2(state.speed_mps, state.yaw_rate_radps),
-            heading + chosen, min_gap, n_obstacles, s, offset, sumo_error,
-            off_road, forbidden, wrong_way,
-        ))
+        row, s = timeseries_row(t, state, path, chosen, min_gap, n_obstacles, sumo_error,
+                                (off_road, forbidden, wrong_way))
+        rec.append(row)
         if collided:
             contact = _contact(state, veh, others, ids, roles, nearest)
             break
@@ -160,9 +152,7 @@ def run_episode(sim: Simulation, placement: Placement, kind: AttractiveKind, con
             break
         if k == max_steps - 1:
             break
-        command = (command_for(chosen, state, scen.speed_mps, config.controller, veh) if timed is None
-                   else timed.command(chosen, state, scen.speed_mps))
-        state = step(state, command, veh, dt)
+        state = driver.act(state, chosen)
         if cut_ins:
             cut_ins.step(sim, round((k + 1) * dt, 9))
         sim.move(EGO_ID, state.x_m, state.y_m, state.yaw_rad, veh.length_m)

@@ -25,8 +25,8 @@ from typing import Iterable, Sequence
 import numpy as np
 
 from odgpf_sumo.config import AttractiveKind, Config, VehicleConfig
-from odgpf_sumo.core.bicycle import BicycleState, step
-from odgpf_sumo.core.controller import TimedController, command_for, target_bearing_deg
+from odgpf_sumo.core.bicycle import BicycleState
+from odgpf_sumo.core.drive import Driver
 from odgpf_sumo.core.geometry import Boxes, box_corners
 from odgpf_sumo.core.path import StraightPath
 from odgpf_sumo.core.perception import Perception
@@ -71,10 +71,9 @@ def dry_run_reach(function, config: Config) -> tuple[float, float]:
     moving = bool(np.any(v != 0.0)) or bool(cut)
     if len(obs) == 1 and not moving:  # the paper's case, as it always was
         obstacle = Boxes.of(x0[0], y1[0], 0.0, sizes[0, 0], sizes[0, 1])
-    perception = Perception.of(function, config)
+    driver = Driver(Perception.of(function, config), config)
     state = BicycleState(0.0, 0.0, 0.0, scen.speed_mps)
     low = high = 0.0
-    timed = TimedController.of(config.controller, veh, dt)
     for k in range(int(math.ceil(scen.max_time_s / dt)) + 1):
         if len(obs) > 1 or moving:
             t = k * dt
@@ -85,15 +84,10 @@ def dry_run_reach(function, config: Config) -> tuple[float, float]:
             obstacle = Boxes(x0 + v * t, y, yaw, sizes[:, 0], sizes[:, 1])
         corners = box_corners(Boxes.of(state.x_m, state.y_m, state.yaw_rad, veh.length_m, veh.width_m))[0]
         low, high = min(low, float(corners[:, 1].min())), max(high, float(corners[:, 1].max()))
-        target = target_bearing_deg(state, path, config.controller.lookahead_m)
-        gap, _, chosen = perception.step(state.x_m, state.y_m, state.yaw_rad, obstacle, target)
-        if timed is not None:
-            chosen = timed.hold(k, chosen, state.yaw_rad)
+        gap, _, chosen, _ = driver.plan(k, state, path, obstacle)
         if gap <= 0.0 or state.x_m >= path.length_m - scen.goal_tolerance_m:
             break
-        command = (command_for(chosen, state, scen.speed_mps, config.controller, veh) if timed is None
-                   else timed.command(chosen, state, scen.speed_mps))
-        state = step(state, command, veh, dt)
+        state = driver.act(state, chosen)
     return high - ref, ref - low
 
 

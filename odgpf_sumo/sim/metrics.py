@@ -33,6 +33,23 @@ TEXT_COLUMNS = ("function", "collision_with_id", "collision_with_role", "collisi
 """Summary columns that hold text (empty where there is nothing to say)."""
 
 
+def timeseries_row(t_s: float, state, path, chosen_deg: float, min_gap_m: float, n_obstacles: int,
+                   sumo_error_m: float, road) -> tuple[tuple, float]:
+    """(one TIMESERIES_COLUMNS row, the ego's distance along the path [m]) for the ego at ``state``
+    (core.bicycle.BicycleState) on ``path`` (core.path.StraightPath); ``road``: (off road [m], on a forbidden
+    lane, the wrong way)."""
+    from odgpf_sumo.core.bicycle import lateral_acceleration_mps2
+    from odgpf_sumo.core.controller import wrap_deg
+
+    s, offset = path.to_path_frame(state.x_m, state.y_m)
+    heading = wrap_deg(math.degrees(state.yaw_rad - path.heading_rad))
+    return (
+        t_s, state.x_m, state.y_m, heading, math.degrees(state.yaw_rate_radps), math.degrees(state.steer_rad),
+        state.speed_mps, lateral_acceleration_mps2(state.speed_mps, state.yaw_rate_radps),
+        heading + chosen_deg, min_gap_m, n_obstacles, s, offset, sumo_error_m, *road,
+    ), s
+
+
 class Recorder:
     """Rows of TIMESERIES_COLUMNS in one array allocated up front (no growth per step)."""
 

@@ -1,0 +1,59 @@
+"""The ego's driver for one run, in the pure core: the heading the field picks (held by the controller's
+timing) and the bicycle step that steers to it.
+
+The SUMO episode (sim/episode.py), the placement's dry run (sim/manoeuvre.py) and the calibration's
+pure-core run (sim/core_run.py) all drive the ego through one ``Driver``, so they cannot drift apart:
+each step ``plan`` (target bearing, perception, the timing's hold), then ``act`` (command, bicycle step).
+"""
+
+from __future__ import annotations
+
+from typing import NamedTuple
+
+from odgpf_sumo.config import Config
+from odgpf_sumo.core.bicycle import BicycleState, step
+from odgpf_sumo.core.controller import TimedController, command_for, target_bearing_deg
+from odgpf_sumo.core.geometry import Boxes
+from odgpf_sumo.core.path import StraightPath
+from odgpf_sumo.core.perception import Perception
+
+
+class Plan(NamedTuple):
+    """One step's sensing and choice."""
+
+    min_gap_m: float
+    """The ego's smallest outline gap to the others [m]."""
+    n_obstacles: int
+    """Obstacles the lidar's clustering found [-]."""
+    chosen_deg: float
+    """The heading to steer to, relative to the ego's [deg] (after the timing's hold)."""
+    target_deg: float
+    """The attractive field's target direction, relative to the ego's heading [deg]."""
+
+
+class Driver:
+    """``perception``'s choices turned into the ego's motion with ``config``'s controller, vehicle, speed and step.
+    Holds the timing's state (``TimedController``), so one per run."""
+
+    def __init__(self, perception: Perception, config: Config) -> None:
+        veh, dt = config.vehicle, config.simulation.step_length_s
+        self.perception = perception
+        self.timed = TimedController.of(config.controller, veh, dt)
+        """None: the plain controller (docs/method.md, step 5)."""
+        self._controller, self._vehicle, self._dt_s = config.controller, veh, dt
+        self._speed_mps = config.scenario.speed_mps
+        self._lookahead_m = config.controller.lookahead_m
+
+    def plan(self, k: int, state: BicycleState, path: StraightPath, others: Boxes) -> Plan:
+        """Step ``k``'s target, sensing and chosen heading for the ego at ``state`` among ``others``."""
+        target = target_bearing_deg(state, path, self._lookahead_m)
+        min_gap, n_obstacles, chosen = self.perception.step(state.x_m, state.y_m, state.yaw_rad, others, target)
+        if self.timed is not None:
+            chosen = self.timed.hold(k, chosen, state.yaw_rad)
+        return Plan(min_gap, n_obstacles, chosen, target)
+
+    def act(self, state: BicycleState, chosen_deg: float) -> BicycleState:
+        """The ego's state one step on, steering to ``chosen_deg`` (relative) at the scenario's speed."""
+        command = (command_for(chosen_deg, state, self._speed_mps, self._controller, self._vehicle)
+                   if self.timed is None else self.timed.command(chosen_deg, state, self._speed_mps))
+        return step(state, command, self._vehicle, self._dt_s)
