@@ -23,7 +23,7 @@ from odgpf_sumo.core.drive import Driver
 from odgpf_sumo.core.geometry import Boxes
 from odgpf_sumo.core.perception import Perception
 from odgpf_sumo.core.road_area import RoadCheck
-from odgpf_sumo.sim.metrics import Recorder, RunOutcome, summarize, timeseries_row
+from odgpf_sumo.sim.metrics import Recorder, RunOutcome, run_ends, summarize, timeseries_row
 from odgpf_sumo.sim.scenario import Placement
 
 
@@ -67,12 +67,9 @@ def core_run(placement: Placement, function, config: Config) -> tuple[np.ndarray
         row, s = timeseries_row(t, state, path, chosen, min_gap, n_obstacles, math.nan,
                                 (road.off_road_m, road.on_forbidden_lane, road.wrong_way))
         rec.append(row)
-        if collided:
-            break
-        if s >= path.length_m - scen.goal_tolerance_m:
-            at_goal, time_to_goal = True, t
-            break
-        if k == max_steps - 1:
+        ends, at_goal = run_ends(collided, s, path.length_m - scen.goal_tolerance_m, k, max_steps)
+        if ends:
+            time_to_goal = t if at_goal else math.nan
             break
         state = driver.act(state, chosen)
     reached = at_goal and abs(rec.column("path_offset_m")[-1]) <= placement.lane_width_m

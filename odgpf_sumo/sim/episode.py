@@ -15,7 +15,8 @@ from odgpf_sumo.core.geometry import Boxes
 from odgpf_sumo.core.lidar import Obstacles
 from odgpf_sumo.core.encounters import ROLE_OBSTACLE, ROLE_TRAFFIC, Role, contact_side, encounter_kernel
 from odgpf_sumo.core.road_area import road_check
-from odgpf_sumo.sim.metrics import TIMESERIES_COLUMNS, Contact, Recorder, RunOutcome, summarize, timeseries_row
+from odgpf_sumo.sim.metrics import (TIMESERIES_COLUMNS, Contact, Recorder, RunOutcome, run_ends, summarize,
+                                   timeseries_row)
 from odgpf_sumo.sim.obstacles import CutIns, add_obstacles, set_laterals
 from odgpf_sumo.sim.trajectories import TrajectoryLog, Trajectories
 from odgpf_sumo.core.perception import Perception
@@ -144,13 +145,10 @@ def run_episode(sim: Simulation, placement: Placement, kind: AttractiveKind, con
         row, s = timeseries_row(t, state, path, chosen, min_gap, n_obstacles, sumo_error,
                                 (off_road, forbidden, wrong_way))
         rec.append(row)
-        if collided:
-            contact = _contact(state, veh, others, ids, roles, nearest)
-            break
-        if s >= path.length_m - scen.goal_tolerance_m:
-            at_goal, time_to_goal = True, t
-            break
-        if k == max_steps - 1:
+        ends, at_goal = run_ends(collided, s, path.length_m - scen.goal_tolerance_m, k, max_steps)
+        if ends:
+            contact = _contact(state, veh, others, ids, roles, nearest) if collided else None
+            time_to_goal = t if at_goal else math.nan
             break
         state = driver.act(state, chosen)
         if cut_ins:

@@ -50,6 +50,13 @@ def timeseries_row(t_s: float, state, path, chosen_deg: float, min_gap_m: float,
     ), s
 
 
+def run_ends(collided: bool, s_m: float, goal_line_m: float, k: int, max_steps: int) -> tuple[bool, bool]:
+    """(the run ends after step ``k``, the ego crossed the goal line): a collision, the goal line at
+    ``goal_line_m`` along the path (the path's length less the goal tolerance) or the last step ends it."""
+    at_goal = not collided and s_m >= goal_line_m
+    return collided or at_goal or k == max_steps - 1, at_goal
+
+
 class Recorder:
     """Rows of TIMESERIES_COLUMNS in one array allocated up front (no growth per step)."""
 
