@@ -146,7 +146,8 @@ def run(argv: Sequence[str] | None = None) -> int:
     prepared = place(network, config, functions, fallback=args.scenario is not None)
     placement = prepared.placement
     if placement.auto_chosen:
-        print(f"no lane given: the scenario goes on the best straight stretch, {placement.describe()}")
+        why = "the folder's lane does not hold it (see the warning)" if placement.note else "no lane given"
+        print(f"{why}: the scenario goes on the best straight stretch, {placement.describe()}")
     if placement.fit_warning:
         print(f"warning: {placement.fit_warning}", file=sys.stderr)
     out_dir = args.out if args.out is not None else default_out_dir(network.name, args, prepared.config)
