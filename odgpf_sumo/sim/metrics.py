@@ -7,6 +7,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from odgpf_sumo.core.bicycle import lateral_acceleration_mps2
+from odgpf_sumo.core.controller import wrap_deg
+
 TIMESERIES_COLUMNS = (
     "t_s", "x_m", "y_m", "heading_deg", "yaw_rate_dps", "steer_deg", "speed_mps", "lat_acc_mps2",
     "desired_heading_deg", "min_gap_m", "n_obstacles", "path_s_m", "path_offset_m", "sumo_position_error_m",
@@ -38,9 +41,6 @@ def timeseries_row(t_s: float, state, path, chosen_deg: float, min_gap_m: float,
     """(one TIMESERIES_COLUMNS row, the ego's distance along the path [m]) for the ego at ``state``
     (core.bicycle.BicycleState) on ``path`` (core.path.StraightPath); ``road``: (off road [m], on a forbidden
     lane, the wrong way)."""
-    from odgpf_sumo.core.bicycle import lateral_acceleration_mps2
-    from odgpf_sumo.core.controller import wrap_deg
-
     s, offset = path.to_path_frame(state.x_m, state.y_m)
     heading = wrap_deg(math.degrees(state.yaw_rad - path.heading_rad))
     return (
