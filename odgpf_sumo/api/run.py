@@ -42,8 +42,10 @@ def scenario_header(command: str, prepared: Prepared, repeat: str) -> str:
 
 
 def api_call(name: str, network, **arguments) -> str:
-    """An API call as [provenance] records it: ``odgpf_sumo.run_scenario('net', seed=3)`` (None left out)."""
-    given = "".join(f", {k}={v!r}" for k, v in arguments.items() if v is not None and v is not False)
+    """An API call as [provenance] records it: ``odgpf_sumo.run_scenario('net', seed=3)`` (None and False left
+    out; a Config object as '<Config>', since config.toml holds its contents)."""
+    given = "".join(f", {k}={'<Config>' if isinstance(v, Config) else v!r}" for k, v in arguments.items()
+                    if v is not None and v is not False)
     return f"odgpf_sumo.{name}({str(network)!r}{given})"
 
 
@@ -98,7 +100,7 @@ def run_scenario(network: str | Path, *, functions: Any = None, traffic: int | N
     header = scenario_header(f"odgpf_sumo.run_scenario({str(network)!r})", prepared,
                              f"odgpf-sumo {network} --config <this file>")
     call = api_call("run_scenario", network, functions=functions, traffic=traffic, traffic_file=traffic_file,
-                    seed=seed, config=config if not isinstance(config, Config) else "<Config>", overrides=overrides,
+                    seed=seed, config=config, overrides=overrides,
                     sumo=None if sumo == "libsumo" else sumo, fcd=fcd)
     results = run_prepared(prepared, out_dir, header, sumo=sumo, gui=gui, fcd=fcd, command=call)
     if out_dir is not None:
@@ -201,8 +203,7 @@ def run_batch(network: str | Path, *, seeds: int | Iterable[int], functions: Any
                             retry_failed=retry_failed, figures=figures, task_timeout_s=task_timeout_s,
                             progress=progress, header=header, keep_trajectories=keep_trajectories,
                             command=api_call("run_batch", network, seeds=chosen, functions=functions, traffic=traffic,
-                                             traffic_file=traffic_file, config=config if not isinstance(config, Config)
-                                             else "<Config>", overrides=overrides))
+                                             traffic_file=traffic_file, config=config, overrides=overrides))
     return run_request(request, prepared)
 
 

@@ -128,6 +128,15 @@ def replace_block(doc: Path, block: str, begin: str = BEGIN, end: str = END) -> 
     atomic_write_text(doc, f"{head}{begin}\n{block}{end}{tail}")
 
 
+def write_block(block: str, doc: Path | None, begin: str = BEGIN, end: str = END) -> None:
+    """A report's generated block: into ``doc`` between ``begin`` and ``end`` (``replace_block``), or printed
+    where there is no ``doc``."""
+    if doc:
+        replace_block(doc, block, begin, end)
+    else:
+        print(block, end="")
+
+
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(prog="python -m odgpf_sumo.report.paper_comparison", description=__doc__.splitlines()[0])
     p.add_argument("results", type=Path, help="a run_scenario.py results folder")
@@ -136,11 +145,7 @@ def main(argv: list[str] | None = None) -> int:
     if not (args.results / "summary.csv").is_file():
         print(f"error: no summary.csv in {args.results}", file=sys.stderr)
         return 2
-    block = tables(args.results)
-    if args.doc:
-        replace_block(args.doc, block)
-    else:
-        print(block, end="")
+    write_block(tables(args.results), args.doc)
     return 0
 
 

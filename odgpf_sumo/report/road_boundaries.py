@@ -19,7 +19,7 @@ from pathlib import Path
 import pandas as pd
 
 from odgpf_sumo.atomic import atomic_write_text
-from odgpf_sumo.report.paper_comparison import REFERENCE, replace_block
+from odgpf_sumo.report.paper_comparison import REFERENCE, write_block
 from odgpf_sumo.report.sensitivity import _findings
 
 BEGIN = "<!-- BEGIN GENERATED: python -m odgpf_sumo.report.road_boundaries -->"
@@ -134,11 +134,7 @@ def main(argv: list[str] | None = None) -> int:
     args = p.parse_args(argv)
     parts = [single(t, Path(a), Path(b)) for t, a, b in args.single]
     parts += [batch(t, Path(a), Path(b)) for t, a, b in args.batch]
-    block = "\n".join(parts)
-    if args.doc:
-        replace_block(args.doc, block, BEGIN, END)
-    else:
-        print(block, end="")
+    write_block("\n".join(parts), args.doc, BEGIN, END)
     return 0
 
 

@@ -15,7 +15,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from odgpf_sumo.report.paper_comparison import replace_block
+from odgpf_sumo.report.paper_comparison import write_block
 
 DASH = "–"
 
@@ -73,28 +73,30 @@ def batch_table(comparison: pd.DataFrame) -> str:
     return "\n".join(lines) + "\n"
 
 
+def _details_of(r: pd.DataFrame, near_m: float) -> tuple[str, str, str, str, str]:
+    """``batch_details``' five cells for one function's ok runs ``r``, in its rows' order."""
+    role = r["collision_with_role"].astype(object).where(r["collision_with_role"].notna(), "")
+    gap = r["min_gap_obstacle_m"].astype(float)
+    angle = r["initial_min_angle_deg"].astype(float)
+    left_road = r["left_road"].astype(str).str.lower() == "true"
+    return (f"{(role == 'obstacle').sum()} / {(role == 'traffic').sum()}",
+            f"{gap.mean():.2f} ({gap.min():.2f}); {(gap < near_m).sum()} of {len(r)}",
+            f"{(angle > 0).sum()} / {(angle < 0).sum()}",
+            " / ".join(f"{left_road[side].sum()} of {side.sum()}" for side in (angle > 0, angle < 0)),
+            f"{r['off_road_s'].astype(float).mean():.2f}; {r['wrong_way_s'].astype(float).mean():.2f}")
+
+
 def batch_details(runs: pd.DataFrame, near_m: float = 1.0) -> str:
     """Per function, from runs.csv's ok runs: collisions by role, the gap to the scenario's obstacles
     (mean, smallest, seeds below ``near_m``), the side of the first swerve, how often the ego left the road after
     either, and how long it was off the road and on the wrong way."""
     ok = runs[runs["status"] == "ok"]
     functions = list(dict.fromkeys(ok["function"]))
-    rows = {"collisions with obstacle / traffic": [], "gap to the obstacles, mean (smallest) [m]; seeds below "
-            f"{near_m:g} m": [], "first swerve left / right (initial minimum's sign)": [],
-            "left_road after a swerve left / right": [], "off road [s], mean; wrong way [s], mean": []}
-    for f in functions:
-        r = ok[ok["function"] == f]
-        role = r["collision_with_role"].astype(object).where(r["collision_with_role"].notna(), "")
-        rows["collisions with obstacle / traffic"].append(f"{(role == 'obstacle').sum()} / {(role == 'traffic').sum()}")
-        gap = r["min_gap_obstacle_m"].astype(float)
-        rows[list(rows)[1]].append(f"{gap.mean():.2f} ({gap.min():.2f}); {(gap < near_m).sum()} of {len(r)}")
-        angle = r["initial_min_angle_deg"].astype(float)
-        rows[list(rows)[2]].append(f"{(angle > 0).sum()} / {(angle < 0).sum()}")
-        left_road = r["left_road"].astype(str).str.lower() == "true"
-        rows[list(rows)[3]].append(" / ".join(f"{left_road[side].sum()} of {side.sum()}"
-                                              for side in (angle > 0, angle < 0)))
-        rows[list(rows)[4]].append(f"{r['off_road_s'].astype(float).mean():.2f}; "
-                                   f"{r['wrong_way_s'].astype(float).mean():.2f}")
+    columns = [_details_of(ok[ok["function"] == f], near_m) for f in functions]
+    names = ("collisions with obstacle / traffic", f"gap to the obstacles, mean (smallest) [m]; seeds below {near_m:g} m",
+             "first swerve left / right (initial minimum's sign)", "left_road after a swerve left / right",
+             "off road [s], mean; wrong way [s], mean")
+    rows = {name: [column[i] for column in columns] for i, name in enumerate(names)}
     lines = ["| | " + " | ".join(functions) + " |", "|---|" + "---|" * len(functions)]
     lines += [f"| {name} | " + " | ".join(values) + " |" for name, values in rows.items()]
     return "\n".join(lines) + "\n"
@@ -121,11 +123,7 @@ def main(argv: list[str] | None = None) -> int:
     if bool(args.doc) != bool(args.block):
         print("error: --doc and --block go together", file=sys.stderr)
         return 2
-    block = tables(args.results)
-    if args.doc:
-        replace_block(args.doc, block, f"<!-- BEGIN {args.block} -->", f"<!-- END {args.block} -->")
-    else:
-        print(block, end="")
+    write_block(tables(args.results), args.doc, f"<!-- BEGIN {args.block} -->", f"<!-- END {args.block} -->")
     return 0
 
 

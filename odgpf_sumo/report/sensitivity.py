@@ -18,7 +18,7 @@ from pathlib import Path
 import pandas as pd
 
 from odgpf_sumo.config import AttractiveKind, Config, MinimumRule, load_config
-from odgpf_sumo.report.paper_comparison import REFERENCE, replace_block
+from odgpf_sumo.report.paper_comparison import REFERENCE, write_block
 from odgpf_sumo.atomic import atomic_write_text
 from odgpf_sumo.report.tables import frame_to_csv
 from odgpf_sumo.sim.driver import RunSetup, run_functions
@@ -113,10 +113,7 @@ def main(argv: list[str] | None = None) -> int:
     block = markdown(points, load_config(args.network / "scenario.toml"))
     if args.csv:
         atomic_write_text(args.csv, frame_to_csv(runs))
-    if args.doc:
-        replace_block(args.doc, block, BEGIN, END)
-    else:
-        print(block, end="")
+    write_block(block, args.doc, BEGIN, END)
     return 0
 
 

@@ -10,7 +10,8 @@ farthest reach to either side, measured from the reference obstacle's lane centr
 (the first of the ego's direction), is what the placement needs of room on the carriageway.
 
 Where the obstacles are mirror images of themselves about the path (a lead dead ahead, say), the field's
-two sides tie and only the tie rule makes the dry run pass on one side (``core.minimum``: the left). On
+two sides tie and only the tie rule makes the dry run pass on one side (``core.minimum``, the side of
+``field.tie_side``: the network's overtaking side). On
 an empty road that is the side a run takes; with traffic, whatever it puts within lidar range breaks the
 tie either way, so ``manoeuvre(..., either_side=True)`` asks for the mirrored manoeuvre's room as well
 (docs/method.md, placement).

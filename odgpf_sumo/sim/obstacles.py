@@ -289,14 +289,15 @@ def start_moving(sim, placed: tuple[PlacedObstacle, ...], body) -> tuple[str, ..
 def make_room(sim, placed: tuple[PlacedObstacle, ...], ids: tuple[str, ...]) -> tuple[str, ...]:
     """For each of the obstacles ``ids`` that SUMO has not inserted (a traffic vehicle stood on its spot as the
     warm-up began, e.g. a random trip departing there), remove what keeps it out (``clear_for_insertion`` as a
-    parked car, and the vehicles waiting on its edge ahead of it); the ids removed. The obstacle, still waiting,
-    goes in at the next step."""
+    parked car, and the vehicles waiting on its edge ahead of it); the ids removed (none when all are in).
+    The obstacle, still waiting, goes in at the next step."""
     from odgpf_sumo.sumo.simulation import LaneSpot
 
+    missing = set(sim.missing(ids))
     keep = tuple(ob.vehicle_id for ob in placed)
     removed: tuple[str, ...] = ()
     for ob in placed:
-        if ob.vehicle_id in sim.missing(ids):
+        if ob.vehicle_id in missing:
             removed += sim.clear_for_insertion(LaneSpot(ob.edge_id, ob.lane_index, ob.lane_pos_m), ob.length_m, 0.0,
                                                (*keep, *removed))
             removed += sim.remove_pending(ob.edge_id, (*keep, *removed))

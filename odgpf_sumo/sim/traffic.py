@@ -159,7 +159,7 @@ def warm_up(sim: Simulation, args: list[str], placement: Placement, config: Conf
         sim.add_parked(OBSTACLE_ID, obstacle_spot(placement), config.vehicle)
         added = (OBSTACLE_ID,)
     sim.step()
-    if placement.obstacles and sim.missing(added) and make_room(sim, placement.obstacles, added):
+    if placement.obstacles and make_room(sim, placement.obstacles, added):
         sim.step()  # the traffic that stood where an obstacle goes is gone: it goes in now
     sim.check_inserted(added)
     if sim.time_s < begin_s + tr.warmup_s:
