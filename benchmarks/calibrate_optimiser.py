@@ -19,7 +19,7 @@ import tempfile
 import time
 from pathlib import Path
 
-from odgpf_sumo.choices import LateralAcceleration
+from odgpf_sumo.config.choices import LateralAcceleration
 from odgpf_sumo.studies.calibrate import Optimiser, best, search
 from odgpf_sumo.studies.timing_objective import meets
 

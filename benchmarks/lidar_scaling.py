@@ -28,10 +28,13 @@ if str(ROOT) not in sys.path:
 from odgpf_sumo.config import AttractiveKind, FieldConfig, LidarConfig  # noqa: E402
 from odgpf_sumo.core.geometry import Boxes  # noqa: E402
 from odgpf_sumo.core.lidar import Lidar, Obstacles  # noqa: E402
-from odgpf_sumo.core.reference import (  # noqa: E402
-    attractive_reference, cast_rays_reference, cluster_returns_reference, repulsive_reference,
-)
 from odgpf_sumo.core.potential import candidate_headings_deg, evaluate_field  # noqa: E402
+from odgpf_sumo.core.reference import (  # noqa: E402
+    attractive_reference,
+    cast_rays_reference,
+    cluster_returns_reference,
+    repulsive_reference,
+)
 
 CAR_LENGTH_M, CAR_WIDTH_M = 4.79, 2.16
 

@@ -19,7 +19,7 @@ from importlib import metadata
 from pathlib import Path
 from typing import Any
 
-from odgpf_sumo.tomlio import dict_to_toml, read_toml
+from odgpf_sumo.config.tomlio import dict_to_toml, read_toml
 
 __version__ = "0.3.0"
 """This package's version: the one place it is written (pyproject.toml reads it; CITATION.cff and

@@ -5,8 +5,17 @@ from pathlib import Path
 import pytest
 
 from odgpf_sumo.config import (
-    AttractiveKind, Config, ConfigError, FieldConfig, MinimumRule, VehicleConfig, WidthMargin, config_from_dict,
-    config_to_dict, config_to_toml, load_config,
+    AttractiveKind,
+    Config,
+    ConfigError,
+    FieldConfig,
+    MinimumRule,
+    VehicleConfig,
+    WidthMargin,
+    config_from_dict,
+    config_to_dict,
+    config_to_toml,
+    load_config,
 )
 
 

@@ -5,6 +5,7 @@ import re
 import tomllib
 
 from conftest import ROOT
+
 from odgpf_sumo import version
 
 

@@ -9,8 +9,8 @@ from pathlib import Path
 import pandas as pd
 
 from odgpf_sumo.config import Config
-from odgpf_sumo.errors import UserError
 from odgpf_sumo.core.functions import AttractiveFunction
+from odgpf_sumo.errors import UserError
 from odgpf_sumo.sim.driver import FunctionRun
 from odgpf_sumo.sim.scenario import Placement
 

@@ -20,9 +20,9 @@ import uuid
 from pathlib import Path
 from typing import Callable
 
-from odgpf_sumo.errors import UserError
 from odgpf_sumo.batch.child import WORKER_DIED, ChildDied, SimulationChild
 from odgpf_sumo.batch.tasks import BatchSpec, WarmUp, describe_error, failed_row
+from odgpf_sumo.errors import UserError
 
 Row = dict[str, object]
 

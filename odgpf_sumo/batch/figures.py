@@ -8,11 +8,11 @@ from typing import Mapping, Sequence
 import numpy as np
 import pandas as pd
 
-from odgpf_sumo.report.figures import label, palette
-from odgpf_sumo.report.plotting import pyplot, save
 from odgpf_sumo.batch.compare import COMPARED_METRICS
 from odgpf_sumo.batch.io import STATUS_OK
 from odgpf_sumo.batch.stats import mean_interval
+from odgpf_sumo.report.figures import label, palette
+from odgpf_sumo.report.plotting import pyplot, save
 
 METRIC_LABELS = {
     "min_gap_m": "smallest gap to any vehicle [m]",

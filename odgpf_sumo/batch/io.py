@@ -16,9 +16,9 @@ import math
 from pathlib import Path
 from typing import Iterable, Mapping
 
+from odgpf_sumo.atomic import atomic_write_text
 from odgpf_sumo.errors import UserError
 from odgpf_sumo.sim.metrics import SUMMARY_COLUMNS
-from odgpf_sumo.atomic import atomic_write_text
 
 STATUS_OK = "ok"
 STATUS_FAILED = "failed"

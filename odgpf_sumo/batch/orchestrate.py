@@ -19,16 +19,16 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Callable
 
-from odgpf_sumo.config import Config, config_to_dict, config_to_toml, lane_change_duration_in
-from odgpf_sumo.sim.traffic import START_CLEARANCE_M, START_HORIZON_S
-from odgpf_sumo.tomlio import dict_to_toml
 from odgpf_sumo.atomic import atomic_write_text
-from odgpf_sumo.errors import UserError
-from odgpf_sumo.report.tables import frame_to_csv
-from odgpf_sumo.sumo.traffic import GENERATOR_VERSION
 from odgpf_sumo.batch.compare import comparison_frame
 from odgpf_sumo.batch.io import STATUS_FAILED, Journal, RunsTable
 from odgpf_sumo.batch.tasks import TRAJECTORIES_KEY, BatchSpec
+from odgpf_sumo.config import Config, config_to_dict, config_to_toml, lane_change_duration_in
+from odgpf_sumo.config.tomlio import dict_to_toml
+from odgpf_sumo.errors import UserError
+from odgpf_sumo.report.tables import frame_to_csv
+from odgpf_sumo.sim.traffic import START_CLEARANCE_M, START_HORIZON_S
+from odgpf_sumo.sumo.traffic import GENERATOR_VERSION
 
 RUNS_CSV = "runs.csv"
 COMPARISON_CSV = "comparison.csv"

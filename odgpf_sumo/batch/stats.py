@@ -9,9 +9,8 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import NamedTuple
 from statistics import NormalDist
-from typing import Sequence
+from typing import NamedTuple, Sequence
 
 import numpy as np
 

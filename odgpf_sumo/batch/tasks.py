@@ -24,12 +24,12 @@ from pathlib import Path
 
 import numpy as np
 
+from odgpf_sumo.batch import DEFAULT_TASK_TIMEOUT_S
+from odgpf_sumo.batch.io import METRIC_COLUMNS, STATUS_FAILED, STATUS_OK, run_id
 from odgpf_sumo.config import AttractiveKind
 from odgpf_sumo.core.functions import AttractiveFunction
 from odgpf_sumo.sim.driver import FunctionRun, RunSetup, run_from_state, warm_up_seed
 from odgpf_sumo.sumo.simulation import Simulation
-from odgpf_sumo.batch import DEFAULT_TASK_TIMEOUT_S
-from odgpf_sumo.batch.io import METRIC_COLUMNS, STATUS_FAILED, STATUS_OK, run_id
 
 FAULT_EXIT_STATUS = 17
 """Exit status of a worker that a Fault of mode EXIT kills."""

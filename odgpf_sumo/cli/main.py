@@ -19,11 +19,17 @@ import warnings
 from pathlib import Path
 from typing import Sequence
 
+from odgpf_sumo.api.inputs import (
+    Prepared,
+    apply_additional,
+    apply_overrides,
+    apply_traffic,
+    base_config,
+    choose_functions,
+    place,
+)
 from odgpf_sumo.api.results import claim_folder, clear
 from odgpf_sumo.atomic import check_writable_folder
-from odgpf_sumo.api.inputs import (
-    Prepared, apply_additional, apply_overrides, apply_traffic, base_config, choose_functions, place,
-)
 from odgpf_sumo.cli.parser import SCENARIO_FLAGS, WARMUP_AUTO, build_parser, invocation, program_name
 from odgpf_sumo.cli.watch import animate_after, check_watch_options, run_options
 from odgpf_sumo.config import MAX_SEED, Config

@@ -10,7 +10,6 @@ from pathlib import Path
 from odgpf_sumo import __version__
 from odgpf_sumo.batch import DEFAULT_TASK_TIMEOUT_S
 from odgpf_sumo.config import DEFAULT_LANE_CHANGE_DURATION_S, Config, MinimumRule, SpeedLaw, TieSide
-
 from odgpf_sumo.core.functions import BUILTIN_FUNCTIONS
 from odgpf_sumo.errors import UserError
 

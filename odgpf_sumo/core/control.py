@@ -29,8 +29,14 @@ from odgpf_sumo.core.bicycle import BicycleState, Command, step
 from odgpf_sumo.core.boundaries import CarriagewayEdges
 from odgpf_sumo.core.controller import target_bearing_deg
 from odgpf_sumo.core.drive import Driver, Plan
-from odgpf_sumo.core.functions import (BUILTIN_FUNCTIONS, FunctionError, checked_import, search_root, import_reference,
-                                       source_digest)
+from odgpf_sumo.core.functions import (
+    BUILTIN_FUNCTIONS,
+    FunctionError,
+    checked_import,
+    import_reference,
+    search_root,
+    source_digest,
+)
 from odgpf_sumo.core.geometry import Boxes, min_outline_gap
 from odgpf_sumo.core.lidar import Obstacles
 from odgpf_sumo.core.path import StraightPath

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import math
 
-from odgpf_sumo.core.bicycle import BicycleState, Command, steer_for_yaw_rate
 from odgpf_sumo.config import ControllerConfig, VehicleConfig
+from odgpf_sumo.core.bicycle import BicycleState, Command, steer_for_yaw_rate
 from odgpf_sumo.core.path import StraightPath
 
 

@@ -38,7 +38,12 @@ from odgpf_sumo.core.geometry import Boxes
 from odgpf_sumo.core.jit import composite, fixed_types
 from odgpf_sumo.core.lidar import LidarSensor, Obstacles
 from odgpf_sumo.core.potential import (
-    Field, FieldArgs, builtin, candidate_headings_deg, field_from_attractive, field_kernel,
+    Field,
+    FieldArgs,
+    builtin,
+    candidate_headings_deg,
+    field_from_attractive,
+    field_kernel,
 )
 
 

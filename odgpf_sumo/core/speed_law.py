@@ -20,8 +20,8 @@ from typing import Callable
 
 import numpy as np
 
-from odgpf_sumo.choices import SpeedLaw
 from odgpf_sumo.config import Config
+from odgpf_sumo.config.choices import SpeedLaw
 from odgpf_sumo.core.bicycle import BicycleState
 from odgpf_sumo.core.geometry import Boxes
 

@@ -9,11 +9,11 @@ from typing import Sequence
 import numpy as np
 
 from odgpf_sumo.config import Config, LateralAcceleration
-from odgpf_sumo.sim.episode import EpisodeResult
 from odgpf_sumo.core.geometry import Boxes, box_corners
-from odgpf_sumo.sim.metrics import TIMESERIES_COLUMNS
 from odgpf_sumo.core.path import StraightPath
 from odgpf_sumo.report.plotting import pyplot, save
+from odgpf_sumo.sim.episode import EpisodeResult
+from odgpf_sumo.sim.metrics import TIMESERIES_COLUMNS
 
 COLORS = {"linear": "tab:blue", "parabola": "tab:orange", "exponential": "tab:green", "modified": "tab:red"}
 LABELS = {"linear": "linear", "parabola": "parabola", "exponential": "exponential", "modified": "linear + exponential"}

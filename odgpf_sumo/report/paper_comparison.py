@@ -18,8 +18,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from odgpf_sumo.config import load_config
 from odgpf_sumo.atomic import atomic_write_text
+from odgpf_sumo.config import load_config
 
 REFERENCE = resources.files("odgpf_sumo.report") / "paper_reference.toml"
 """The paper's reported numbers, shipped in the package (a Path or a package resource: both have read_text)."""
@@ -81,7 +81,7 @@ def readings_table(series: pd.DataFrame, summary: pd.DataFrame, ref: dict, max_l
     v, names = ref["section_v"], list(per)
     lines = ["", "### Lateral acceleration under each reading of Eq. 4 (paper Fig. 11)", "",
              "Peak \\|a_c\\| [m/s²] at [s], and % of linear's peak; the configured reading "
-             f"(`[metrics] lateral_acceleration`) is the other tables' a_c.", "",
+             "(`[metrics] lateral_acceleration`) is the other tables' a_c.", "",
              "| function | paper | " + " | ".join(READING_LABELS[n] for n in names) + " |",
              "|---|---|" + "---|" * len(names)]
     paper = {"exponential": f"{v['exponential_peak_lat_acc_mps2']:.2f} at {v['exponential_peak_lat_acc_time_s']:.2f}, "
@@ -93,8 +93,8 @@ def readings_table(series: pd.DataFrame, summary: pd.DataFrame, ref: dict, max_l
         lines.append(f"| {fn} | {paper.get(fn, '–')} | " + " | ".join(cells) + " |")
     highest = [d["peak_lat_acc_mps2"].idxmax() for d in per.values()]
     margins = [max_lat_acc_mps2 / d["peak_lat_acc_mps2"].max() for d in per.values()]
-    lines += [f"| highest peak | exponential | " + " | ".join(highest) + " |",
-              f"| smallest rollover margin a_c,max / peak | > 1 | " + " | ".join(f"{m:.2f}" for m in margins) + " |"]
+    lines += ["| highest peak | exponential | " + " | ".join(highest) + " |",
+              "| smallest rollover margin a_c,max / peak | > 1 | " + " | ".join(f"{m:.2f}" for m in margins) + " |"]
     if "exponential" in per[names[0]].index and "slip_rate_dps" in series.columns:
         g = series[series["function"] == "exponential"]
         i = int(np.argmax(np.abs(g["heading_deg"].to_numpy())))

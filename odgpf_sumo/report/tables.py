@@ -11,10 +11,10 @@ import pandas as pd
 
 from odgpf_sumo.atomic import atomic_write_text
 from odgpf_sumo.config import Config, config_to_toml
-from odgpf_sumo.version import with_provenance
 from odgpf_sumo.sim.episode import EpisodeResult
 from odgpf_sumo.sim.metrics import FLAG_COLUMNS, SUMMARY_COLUMNS, TIMESERIES_COLUMNS
 from odgpf_sumo.sim.trajectories import COLUMNS as TRAJECTORY_COLUMNS
+from odgpf_sumo.version import with_provenance
 
 
 def frame_to_csv(frame: pd.DataFrame) -> str:

@@ -21,8 +21,8 @@ from odgpf_sumo.core.bicycle import BicycleState, slip_angle_rad
 from odgpf_sumo.core.boundaries import CarriagewayEdges
 from odgpf_sumo.core.control import driver_for
 from odgpf_sumo.core.drive import Driver
-from odgpf_sumo.core.geometry import Boxes
 from odgpf_sumo.core.encounters import Role
+from odgpf_sumo.core.geometry import Boxes
 from odgpf_sumo.core.road_area import RoadCheck
 from odgpf_sumo.core.ttc import ttc_kernel
 from odgpf_sumo.sim.metrics import Recorder, RunOutcome, StillTimer, run_ends, summarize, timeseries_row

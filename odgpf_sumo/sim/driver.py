@@ -14,13 +14,12 @@ from pathlib import Path
 from typing import Sequence
 
 from odgpf_sumo.config import AttractiveKind, Config, lane_change_duration_in
-from odgpf_sumo.core.functions import as_function
 from odgpf_sumo.sim.episode import EpisodeResult, place_ego, place_vehicles, run_episode
 from odgpf_sumo.sim.obstacles import start_moving
 from odgpf_sumo.sim.scenario import Placement
 from odgpf_sumo.sim.traffic import DEMAND_MARGIN_S, clear_start, traffic_ahead_at_start, warm_up, warmup_begin_s
 from odgpf_sumo.sumo.launch import fcd_args, sumo_args
-from odgpf_sumo.sumo.simulation import OBSTACLE_ID, Simulation
+from odgpf_sumo.sumo.simulation import Simulation
 from odgpf_sumo.sumo.traffic import Demand
 
 SCENARIO_VEHICLES = 2

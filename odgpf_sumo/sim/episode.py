@@ -7,23 +7,31 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
+from odgpf_sumo.config import AttractiveKind, Config
 from odgpf_sumo.core.bicycle import BicycleState, slip_angle_rad
 from odgpf_sumo.core.boundaries import CarriagewayEdges
-from odgpf_sumo.config import AttractiveKind, Config
 from odgpf_sumo.core.control import driver_for
 from odgpf_sumo.core.drive import Driver
+from odgpf_sumo.core.encounters import ROLE_OBSTACLE, Role, contact_side, encounter_kernel, role_codes
 from odgpf_sumo.core.geometry import Boxes
 from odgpf_sumo.core.lidar import Obstacles
-from odgpf_sumo.core.encounters import ROLE_OBSTACLE, Role, contact_side, encounter_kernel, role_codes
+from odgpf_sumo.core.potential import Field
 from odgpf_sumo.core.road_area import road_check
 from odgpf_sumo.core.ttc import ttc_kernel
-from odgpf_sumo.sim.metrics import (TIMESERIES_COLUMNS, Contact, Recorder, RunOutcome, StillTimer, run_ends,
-                                   summarize, timeseries_row)
 from odgpf_sumo.sim.collision import classify_run
+from odgpf_sumo.sim.metrics import (
+    TIMESERIES_COLUMNS,
+    Contact,
+    Recorder,
+    RunOutcome,
+    StillTimer,
+    run_ends,
+    summarize,
+    timeseries_row,
+)
 from odgpf_sumo.sim.obstacles import CutIns, add_obstacles, set_laterals
-from odgpf_sumo.sim.trajectories import TrajectoryLog, Trajectories
-from odgpf_sumo.core.potential import Field
 from odgpf_sumo.sim.scenario import Placement
+from odgpf_sumo.sim.trajectories import Trajectories, TrajectoryLog
 from odgpf_sumo.sumo.simulation import EGO_ID, OBSTACLE_ID, LaneSpot, Simulation
 
 CONTEXT_MARGIN_M = 20.0

@@ -26,11 +26,11 @@ from typing import Iterable, Sequence
 import numpy as np
 
 from odgpf_sumo.config import AttractiveKind, Config, VehicleConfig
+from odgpf_sumo.config.obstacles import Direction, ObstacleConfig, Side
 from odgpf_sumo.core.bicycle import BicycleState
 from odgpf_sumo.core.control import driver_for
 from odgpf_sumo.core.geometry import Boxes, box_corners
 from odgpf_sumo.core.path import StraightPath
-from odgpf_sumo.obstacles import Direction, ObstacleConfig, Side
 
 ONCOMING_LANE_M = 3.5
 """The dry run puts an oncoming lane's centre, and a cut-in's start lane, this far beside the path's [m]."""

@@ -8,12 +8,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from odgpf_sumo.choices import LateralAcceleration
 from odgpf_sumo.config import MetricsConfig
+from odgpf_sumo.config.choices import LateralAcceleration
 from odgpf_sumo.core.bicycle import lateral_accelerations
 from odgpf_sumo.core.controller import wrap_deg
-from odgpf_sumo.core.speed_law import STOPPED_SPEED_MPS
 from odgpf_sumo.core.encounters import ContactSide, Role
+from odgpf_sumo.core.speed_law import STOPPED_SPEED_MPS
 
 TIMESERIES_COLUMNS = (
     "t_s", "x_m", "y_m", "heading_deg", "yaw_rate_dps", "steer_deg", "speed_mps", "lat_acc_mps2",

@@ -18,12 +18,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from odgpf_sumo.config.obstacles import Direction, ObstacleConfig, Side
 from odgpf_sumo.core.geometry import Boxes, boxes_overlap
 from odgpf_sumo.core.path import StraightPath
 from odgpf_sumo.core.road import Lane, RoadNetwork
 from odgpf_sumo.core.road_area import RoadArea
 from odgpf_sumo.errors import ScenarioError
-from odgpf_sumo.obstacles import Direction, ObstacleConfig, Side
 from odgpf_sumo.sumo.simulation import OBSTACLE_ID
 
 ON_ROAD_TOLERANCE_M = 0.05

@@ -12,12 +12,12 @@ from pathlib import Path
 from typing import Sequence
 
 from odgpf_sumo.config import Config, ScenarioConfig, VehicleConfig
+from odgpf_sumo.config.obstacles import Direction, ObstacleConfig
+from odgpf_sumo.core.geometry import Boxes
 from odgpf_sumo.core.path import StraightPath
 from odgpf_sumo.core.road import Lane, RoadNetwork
 from odgpf_sumo.core.road_area import RoadArea, lateral_room
 from odgpf_sumo.errors import ScenarioError
-from odgpf_sumo.core.geometry import Boxes
-from odgpf_sumo.obstacles import Direction, ObstacleConfig
 from odgpf_sumo.sim.manoeuvre import Manoeuvre, manoeuvre
 from odgpf_sumo.sim.obstacles import check_clear_of, place_obstacles
 

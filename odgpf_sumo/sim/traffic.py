@@ -31,8 +31,8 @@ from dataclasses import replace
 from pathlib import Path
 
 from odgpf_sumo.config import Config
+from odgpf_sumo.config.obstacles import Direction
 from odgpf_sumo.core.geometry import Boxes
-from odgpf_sumo.obstacles import Direction
 from odgpf_sumo.sim.scenario import Placement
 from odgpf_sumo.sumo.simulation import OBSTACLE_ID, Nearby, Simulation
 from odgpf_sumo.sumo.traffic import Demand, file_demand, random_demand

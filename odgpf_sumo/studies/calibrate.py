@@ -38,9 +38,9 @@ import pandas as pd
 
 from odgpf_sumo.atomic import atomic_write_text
 from odgpf_sumo.config import AttractiveKind, Config, LateralAcceleration, load_config
-from odgpf_sumo.studies.timing_objective import Evaluation, evaluate, meets
 from odgpf_sumo.sim.core_run import core_run
 from odgpf_sumo.sim.metrics import TIMESERIES_COLUMNS
+from odgpf_sumo.studies.timing_objective import evaluate, meets
 
 
 @dataclass(frozen=True)

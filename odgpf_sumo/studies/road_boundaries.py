@@ -18,7 +18,6 @@ from pathlib import Path
 
 import pandas as pd
 
-from odgpf_sumo.atomic import atomic_write_text
 from odgpf_sumo.report.paper_comparison import REFERENCE, write_block
 from odgpf_sumo.studies.sensitivity import findings
 

@@ -20,10 +20,10 @@ import sys
 from pathlib import Path
 from typing import NamedTuple
 
-from odgpf_sumo.choices import LateralAcceleration
+from odgpf_sumo.config.choices import LateralAcceleration
+from odgpf_sumo.report.paper_comparison import READING_LABELS, write_block
 from odgpf_sumo.studies.calibrate import base_config, log_seconds, read_log, with_params
 from odgpf_sumo.studies.calibration_report import GROUPS, conflicts, figure, group_misses, markdown, pareto_front
-from odgpf_sumo.report.paper_comparison import READING_LABELS, write_block
 from odgpf_sumo.studies.timing_objective import MET, meets
 
 BEGIN = "<!-- BEGIN GENERATED: python -m odgpf_sumo.studies.timing_readings -->"

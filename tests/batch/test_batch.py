@@ -9,8 +9,8 @@ import time
 from pathlib import Path
 
 import pytest
-
 from conftest import BATCH_ARGS, NETWORK_DIR, ROOT
+
 from odgpf_sumo.batch.io import RUN_COLUMNS
 from odgpf_sumo.cli.main import main
 from odgpf_sumo.config import load_config

@@ -3,9 +3,9 @@
 import csv
 
 import pytest
-
 from conftest import BATCH_ARGS, NETWORK_DIR
 from fault_hook import with_fault
+
 from odgpf_sumo.batch.tasks import Fault, FaultMode
 from odgpf_sumo.cli.main import main
 

@@ -7,8 +7,8 @@ import ipaddress
 import time
 
 import pytest
-
 from conftest import NETWORK_DIR
+
 from odgpf_sumo.cli.main import main
 
 TLS_ARGS = ["--traffic", "20", "--batch", "1", "--functions", "linear", "--no-figures", "--goal-distance", "25"]

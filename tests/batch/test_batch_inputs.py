@@ -4,8 +4,8 @@ nothing written (issue 13)."""
 from __future__ import annotations
 
 import pytest
-
 from conftest import NETWORK_DIR
+
 from odgpf_sumo.cli.main import main
 
 pytestmark = pytest.mark.sumo

@@ -5,8 +5,7 @@ import math
 import pytest
 
 from odgpf_sumo.batch import stats
-from odgpf_sumo.batch.stats import (mean_interval, paired_difference, student_t_cdf, student_t_quantile,
-                                    wilson_interval)
+from odgpf_sumo.batch.stats import mean_interval, paired_difference, student_t_cdf, student_t_quantile, wilson_interval
 
 
 @pytest.mark.parametrize("t, df, expected", [

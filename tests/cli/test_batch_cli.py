@@ -1,8 +1,8 @@
 """Bad traffic and batch options: one 'error:' line, exit status 2, nothing written."""
 
 import pytest
-
 from conftest import NETWORK_DIR
+
 from odgpf_sumo.cli.main import main
 
 

@@ -23,8 +23,7 @@ import sys
 from pathlib import Path
 
 import pytest
-from hypothesis import HealthCheck, given, settings
-from hypothesis import strategies as st
+from hypothesis import HealthCheck, given, settings, strategies as st
 
 from odgpf_sumo.cli.main import main
 
@@ -338,7 +337,7 @@ def test_results_files_respect_the_umask_overwrite_and_provenance(net, work):
     text = (out / "config.toml").read_text()
     assert "[provenance]" in text and "network_sha256 = " in text and "numpy = " in text
     # the command is main()'s own argv, not the host's (here pytest's) command line
-    from odgpf_sumo.tomlio import read_toml
+    from odgpf_sumo.config.tomlio import read_toml
 
     command = read_toml(out / "config.toml")["provenance"]["command"]
     import shlex

@@ -5,8 +5,8 @@ from __future__ import annotations
 import tomllib
 
 import pytest
-
 from conftest import NETWORK_DIR
+
 from odgpf_sumo.cli.main import main
 
 VTYPES = '<additional>\n    <vType id="slow" maxSpeed="5"/>\n</additional>\n'

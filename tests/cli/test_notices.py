@@ -5,8 +5,8 @@ import re
 import warnings
 
 import pytest
-
 from conftest import NETWORK_DIR
+
 from odgpf_sumo.cli.main import Notices, main
 from odgpf_sumo.version import ProvenanceWarning
 

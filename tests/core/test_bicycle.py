@@ -2,11 +2,18 @@ import math
 
 import pytest
 
-from odgpf_sumo.core.bicycle import (
-    BicycleState, Command, LateralAccelerations, lateral_acceleration_mps2, lateral_accelerations, slip_angle_rad,
-    steer_for_yaw_rate, step, yaw_rate_radps,
-)
 from odgpf_sumo.config import LateralAcceleration, VehicleConfig
+from odgpf_sumo.core.bicycle import (
+    BicycleState,
+    Command,
+    LateralAccelerations,
+    lateral_acceleration_mps2,
+    lateral_accelerations,
+    slip_angle_rad,
+    steer_for_yaw_rate,
+    step,
+    yaw_rate_radps,
+)
 
 VEH = VehicleConfig()
 

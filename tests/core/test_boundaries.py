@@ -10,7 +10,12 @@ import pytest
 
 from odgpf_sumo.config import AttractiveKind, Config, ConfigError, ControllerConfig, ScenarioConfig, config_from_dict
 from odgpf_sumo.core.boundaries import (
-    BoundaryTerm, CarriagewayEdges, boundary_repulsion_into, edge_pieces, ray_to_edge, reach_m,
+    BoundaryTerm,
+    CarriagewayEdges,
+    boundary_repulsion_into,
+    edge_pieces,
+    ray_to_edge,
+    reach_m,
 )
 from odgpf_sumo.core.geometry import Boxes
 from odgpf_sumo.core.path import StraightPath

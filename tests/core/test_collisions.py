@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from odgpf_sumo.core.collisions import (CollisionType, Initiator, Motion, Scene, classify, lane_frame)
+from odgpf_sumo.core.collisions import CollisionType, Initiator, Motion, Scene, classify, lane_frame
 from odgpf_sumo.core.encounters import Role
 
 DT = 0.05

@@ -13,8 +13,14 @@ import pytest
 
 from odgpf_sumo.config import AttractiveKind, Config
 from odgpf_sumo.core.bicycle import BicycleState, Command
-from odgpf_sumo.core.control import (ControllerDriver, ControllerError, Observation, UserController, driver_for,
-                                     resolve_controllers)
+from odgpf_sumo.core.control import (
+    ControllerDriver,
+    ControllerError,
+    Observation,
+    UserController,
+    driver_for,
+    resolve_controllers,
+)
 from odgpf_sumo.core.drive import Driver
 from odgpf_sumo.core.geometry import Boxes
 from odgpf_sumo.core.path import StraightPath

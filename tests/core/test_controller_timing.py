@@ -8,7 +8,7 @@ import math
 import pytest
 
 from odgpf_sumo.config import ConfigError, VehicleConfig, config_from_dict
-from odgpf_sumo.controller_config import ControllerConfig
+from odgpf_sumo.config.controller import ControllerConfig
 from odgpf_sumo.core.bicycle import BicycleState
 from odgpf_sumo.core.controller import TimedController, command_for
 

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from odgpf_sumo.config import AttractiveKind, Config
-from odgpf_sumo.core.functions import BUILTIN_FUNCTIONS, FunctionError, PROBE_DEG, resolve_functions
+from odgpf_sumo.core.functions import BUILTIN_FUNCTIONS, PROBE_DEG, FunctionError, resolve_functions
 from odgpf_sumo.core.geometry import Boxes
 from odgpf_sumo.core.perception import Perception
 from odgpf_sumo.errors import UserError

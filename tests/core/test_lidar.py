@@ -2,8 +2,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
-from hypothesis import strategies as st
+from hypothesis import given, settings, strategies as st
 
 from odgpf_sumo.config import LidarConfig
 from odgpf_sumo.core.geometry import Boxes

@@ -12,8 +12,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
-from hypothesis import strategies as st
+from hypothesis import given, settings, strategies as st
 
 from odgpf_sumo.core.geometry import Boxes
 from odgpf_sumo.core.lidar import BeamTable, Lidar, beam_angles_deg, cast_rays_table, cluster_returns

@@ -1,16 +1,12 @@
-import math
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
-from hypothesis import strategies as st
+from hypothesis import given, settings, strategies as st
 
 from odgpf_sumo.config import AttractiveKind, FieldConfig, MinimumRule, WidthMargin
 from odgpf_sumo.core.geometry import Boxes
 from odgpf_sumo.core.lidar import Obstacles, beam_angles_deg, cluster_returns
-from odgpf_sumo.core.potential import (
-    SQRT_E, attractive, candidate_headings_deg, evaluate_field, repulsive,
-)
+from odgpf_sumo.core.potential import SQRT_E, attractive, candidate_headings_deg, evaluate_field, repulsive
 from odgpf_sumo.core.reference import cast_rays, half_width_deg
 
 CFG = FieldConfig()

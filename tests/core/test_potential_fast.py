@@ -12,11 +12,17 @@ import pytest
 
 from odgpf_sumo.config import AttractiveKind, FieldConfig, MinimumRule, WidthMargin
 from odgpf_sumo.core.lidar import Obstacles
-from odgpf_sumo.core.potential import (
-    BUILTIN_ATTRACTIVE, NEGLIGIBLE_REPULSION, attractive, builtin, builtin_attractive,
-    candidate_headings_deg, evaluate_field, repulsive,
-)
 from odgpf_sumo.core.minimum import _refine  # the private helper under test
+from odgpf_sumo.core.potential import (
+    BUILTIN_ATTRACTIVE,
+    NEGLIGIBLE_REPULSION,
+    attractive,
+    builtin,
+    builtin_attractive,
+    candidate_headings_deg,
+    evaluate_field,
+    repulsive,
+)
 from odgpf_sumo.core.reference import attractive_reference, choose_reference, repulsive_reference
 
 ATT_RTOL = 1e-12

@@ -13,8 +13,13 @@ from odgpf_sumo.config import Config, SpeedLaw
 from odgpf_sumo.core.bicycle import BicycleState
 from odgpf_sumo.core.geometry import Boxes
 from odgpf_sumo.core.lidar import Lidar
-from odgpf_sumo.core.speed_law import (SpeedControl, corridor_leader, free_distance_m, idm_accel_mps2,
-                                       stopping_speed_limit_mps)
+from odgpf_sumo.core.speed_law import (
+    SpeedControl,
+    corridor_leader,
+    free_distance_m,
+    idm_accel_mps2,
+    stopping_speed_limit_mps,
+)
 from odgpf_sumo.sim.metrics import EndReason, RunOutcome, StillTimer, speed_columns
 
 IDM = dict(time_gap_s=1.5, min_gap_m=2.0, max_accel_mps2=0.73, comfort_decel_mps2=1.67, exponent=4.0)

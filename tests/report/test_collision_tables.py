@@ -6,12 +6,7 @@ import math
 
 import pandas as pd
 
-from odgpf_sumo.report.collision_tables import (
-    main,
-    other_table,
-    rates_table,
-    type_table,
-)
+from odgpf_sumo.report.collision_tables import main, other_table, rates_table, type_table
 
 
 def _run(function, seed, collided=False, kind="", initiator="", lane_change="", reacted="", status="ok", **kw):

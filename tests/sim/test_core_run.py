@@ -10,7 +10,7 @@ import pandas as pd
 import pytest
 
 from odgpf_sumo.config import AttractiveKind, load_config
-from odgpf_sumo.controller_config import ControllerConfig
+from odgpf_sumo.config.controller import ControllerConfig
 from odgpf_sumo.report.tables import frame_to_csv, timeseries_frame
 from odgpf_sumo.sim.core_run import core_run
 from odgpf_sumo.sim.driver import RunSetup, run_functions

@@ -7,10 +7,10 @@ import numpy as np
 import pytest
 
 from odgpf_sumo.config import AttractiveKind, load_config
+from odgpf_sumo.core.geometry import Boxes, min_outline_gap
 from odgpf_sumo.sim.driver import SCENARIO_VEHICLES, RunSetup, run_from_state, run_functions, warm_up_seed
 from odgpf_sumo.sim.episode import obstacle_spot, place_ego, place_vehicles
 from odgpf_sumo.sim.scenario import place_scenario
-from odgpf_sumo.core.geometry import Boxes, min_outline_gap
 from odgpf_sumo.sim.traffic import START_CLEARANCE_M, build_demand, clear_start, start_box, start_zone
 from odgpf_sumo.sumo import frames
 from odgpf_sumo.sumo.launch import sumo_args

@@ -1,15 +1,15 @@
 """The scenario in a real SUMO simulation."""
 
 import math
+from dataclasses import replace
 
 import pytest
 
 from odgpf_sumo.config import AttractiveKind, load_config
-from odgpf_sumo.sim.metrics import TIMESERIES_COLUMNS
 from odgpf_sumo.sim.driver import RunSetup, run_functions
+from odgpf_sumo.sim.metrics import TIMESERIES_COLUMNS
 from odgpf_sumo.sim.scenario import place_scenario
 from odgpf_sumo.sumo.network import find_network, read_road_network
-from dataclasses import replace
 
 pytestmark = pytest.mark.sumo
 

@@ -79,7 +79,7 @@ def test_the_stretch_with_room_wins_over_a_longer_one_without():
 
 
 def test_mirror_symmetric_layouts():
-    from odgpf_sumo.obstacles import Direction, ObstacleConfig
+    from odgpf_sumo.config.obstacles import Direction, ObstacleConfig
     from odgpf_sumo.sim.manoeuvre import mirror_symmetric
 
     body = VehicleConfig()

@@ -8,8 +8,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-
 from conftest import ROOT
+
 from odgpf_sumo.config import AttractiveKind, load_config
 from odgpf_sumo.sim.driver import RunSetup, run_from_state, run_functions, warm_up_seed
 from odgpf_sumo.sim.scenario import place_scenario

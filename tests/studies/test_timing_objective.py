@@ -11,7 +11,7 @@ import pytest
 
 from odgpf_sumo.studies.calibrate import Optimiser, read_log, search
 from odgpf_sumo.studies.calibration_report import conflicts, pareto_front
-from odgpf_sumo.studies.timing_objective import FEATURES, MISSING_TERM, constraints, evaluate, feature_values
+from odgpf_sumo.studies.timing_objective import FEATURES, MISSING_TERM, constraints, evaluate
 
 T = np.round(np.arange(0.0, 10.0, 0.05), 9)
 FUNCTIONS = ("linear", "parabola", "exponential", "modified")

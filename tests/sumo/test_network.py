@@ -7,8 +7,8 @@ import pytest
 
 from odgpf_sumo.config import ScenarioConfig, VehicleConfig, load_config
 from odgpf_sumo.errors import NetworkError, ScenarioError
-from odgpf_sumo.sumo.launch import sumo_binary
 from odgpf_sumo.sim.scenario import place_scenario
+from odgpf_sumo.sumo.launch import sumo_binary
 from odgpf_sumo.sumo.network import find_network, read_network, read_road_network
 
 NAME = "square_crossroad"

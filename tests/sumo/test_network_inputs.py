@@ -15,7 +15,12 @@ from odgpf_sumo.config import AttractiveKind, Config
 from odgpf_sumo.errors import ConfigError, NetworkError
 from odgpf_sumo.sumo.launch import sumo_args, sumo_binary
 from odgpf_sumo.sumo.network import (
-    bundled_networks, check_sumo_loads, find_network, is_lefthand, read_network, read_road_network,
+    bundled_networks,
+    check_sumo_loads,
+    find_network,
+    is_lefthand,
+    read_network,
+    read_road_network,
     resolve_network,
 )
 from odgpf_sumo.sumo.traffic import Demand, earliest_departure_s, file_demand

@@ -1,15 +1,15 @@
 """Traffic demand: departure times from route files, seeded random trips, Little's law, focused trips."""
 
 import math
+import xml.etree.ElementTree as ET
 from dataclasses import replace
 from pathlib import Path
-import xml.etree.ElementTree as ET
 
 import pytest
 
 from odgpf_sumo.errors import ConfigError
-from odgpf_sumo.sumo.network import read_network
 from odgpf_sumo.sumo import traffic
+from odgpf_sumo.sumo.network import read_network
 from odgpf_sumo.sumo.traffic import Demand, earliest_departure_s, random_demand, random_trips
 
 COLOGNE = Path(__file__).resolve().parents[2] / "networks" / "cologne8"

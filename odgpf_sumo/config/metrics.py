@@ -9,10 +9,10 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from odgpf_sumo.bounds import check_bounds, positive
-from odgpf_sumo.choices import LateralAcceleration
+from odgpf_sumo.config.bounds import check_bounds, positive
+from odgpf_sumo.config.choices import LateralAcceleration
+from odgpf_sumo.config.tomlio import enum_member
 from odgpf_sumo.errors import ConfigError
-from odgpf_sumo.tomlio import enum_member
 
 
 @dataclass(frozen=True)

@@ -9,9 +9,9 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from odgpf_sumo.choices import SpeedLaw
+from odgpf_sumo.config.choices import SpeedLaw
+from odgpf_sumo.config.tomlio import enum_member
 from odgpf_sumo.errors import ConfigError
-from odgpf_sumo.tomlio import enum_member
 
 
 def _check(name: str, value: float, positive: bool) -> None:

@@ -10,20 +10,22 @@ from __future__ import annotations
 import dataclasses
 import enum
 import math
-from dataclasses import dataclass, fields, replace
-from dataclasses import field as dc_field
+from dataclasses import dataclass, field as dc_field, fields, replace
 from pathlib import Path
 from typing import Any
 
-from odgpf_sumo.controller_config import ControllerConfig  # noqa: F401  (re-exported: its own module)
-from odgpf_sumo.metrics_config import MetricsConfig  # noqa: F401  (re-exported: its own module)
-from odgpf_sumo.bounds import check_bounds, check_steps
-from odgpf_sumo.bounds import finite as _finite, non_negative as _non_negative, positive as _positive
-from odgpf_sumo.choices import (AttractiveKind, LateralAcceleration, MinimumRule, SpeedLaw, TieSide,  # noqa: F401  (re-exported)
-                                WidthMargin)
+from odgpf_sumo.config.bounds import check_bounds, check_steps, finite, non_negative, positive
+from odgpf_sumo.config.choices import AttractiveKind, LateralAcceleration, MinimumRule, SpeedLaw, TieSide, WidthMargin  # noqa: F401  (re-exported)
+from odgpf_sumo.config.controller import ControllerConfig  # noqa: F401  (re-exported: its own module)
+from odgpf_sumo.config.metrics import MetricsConfig  # noqa: F401  (re-exported: its own module)
+from odgpf_sumo.config.obstacles import (
+    ObstacleConfig,
+    check_scenario_obstacles,
+    merge_obstacles,
+    obstacles_after_scenario,
+)
+from odgpf_sumo.config.tomlio import dict_to_toml, enum_member, read_toml, section_from_dict
 from odgpf_sumo.errors import ConfigError
-from odgpf_sumo.obstacles import ObstacleConfig, check_scenario_obstacles, merge_obstacles, obstacles_after_scenario
-from odgpf_sumo.tomlio import dict_to_toml, enum_member, read_toml, section_from_dict
 
 
 @dataclass(frozen=True)
@@ -57,7 +59,7 @@ class VehicleConfig:
 
     def __post_init__(self) -> None:
         for f in fields(self):
-            _positive(f"vehicle.{f.name}", getattr(self, f.name))
+            positive(f"vehicle.{f.name}", getattr(self, f.name))
         if self.cog_to_rear_axle_m >= self.wheelbase_m:
             raise ConfigError("vehicle.cog_to_rear_axle_m must be smaller than vehicle.wheelbase_m")
         if self.max_steer_deg >= 90:
@@ -92,12 +94,12 @@ class LidarConfig:
     """Neighbouring returns whose ranges differ by more than this start a new obstacle [m]."""
 
     def __post_init__(self) -> None:
-        _positive("lidar.fov_deg", self.fov_deg)
-        _positive("lidar.resolution_deg", self.resolution_deg)
-        _positive("lidar.range_m", self.range_m)
-        _finite("lidar.mount_x_m", self.mount_x_m)
-        _finite("lidar.mount_y_m", self.mount_y_m)
-        _positive("lidar.cluster_gap_m", self.cluster_gap_m)
+        positive("lidar.fov_deg", self.fov_deg)
+        positive("lidar.resolution_deg", self.resolution_deg)
+        positive("lidar.range_m", self.range_m)
+        finite("lidar.mount_x_m", self.mount_x_m)
+        finite("lidar.mount_y_m", self.mount_y_m)
+        positive("lidar.cluster_gap_m", self.cluster_gap_m)
         if self.fov_deg > 360:
             raise ConfigError("lidar.fov_deg must be at most 360")
         if self.resolution_deg > self.fov_deg:
@@ -137,13 +139,13 @@ class FieldConfig:
         object.__setattr__(self, "minimum_rule", enum_member("field.minimum_rule", MinimumRule, self.minimum_rule))
         object.__setattr__(self, "tie_side", enum_member("field.tie_side", TieSide, self.tie_side))
         for name in ("gamma_linear", "gamma_parabola", "gamma_modified_linear"):
-            _positive(f"field.{name}", getattr(self, name))
+            positive(f"field.{name}", getattr(self, name))
         for name in ("gamma_exponential", "gamma_modified_exponential"):
-            _positive(f"field.{name}", getattr(self, name))
+            positive(f"field.{name}", getattr(self, name))
             if getattr(self, name) <= 1:
                 raise ConfigError(f"field.{name} must be greater than 1")
-        _positive("field.window_deg", self.window_deg)
-        _positive("field.resolution_deg", self.resolution_deg)
+        positive("field.window_deg", self.window_deg)
+        positive("field.resolution_deg", self.resolution_deg)
         if self.window_deg > 180:
             raise ConfigError("field.window_deg must be at most 180")
         check_bounds("field", self)
@@ -151,7 +153,7 @@ class FieldConfig:
 
 @dataclass(frozen=True)
 class ScenarioConfig:
-    """Where the scenario sits in the network, and its obstacles (TOML: ``[[obstacles]]``, odgpf_sumo/obstacles.py).
+    """Where the scenario sits in the network, and its obstacles (TOML: ``[[obstacles]]``, odgpf_sumo/config/obstacles.py).
 
     The first same-direction obstacle stands on the centre of ``lane``; the ego's straight path runs
     parallel to it, that obstacle's ``offset_m`` to its right; the others stand at their offsets from the path.
@@ -186,12 +188,12 @@ class ScenarioConfig:
             raise ConfigError("scenario.lane must be a string")
         if not isinstance(self.require_fit, bool):
             raise ConfigError("scenario.require_fit must be true or false")
-        _finite("scenario.ego_start_m", self.ego_start_m)
-        _positive("scenario.goal_distance_m", self.goal_distance_m)
-        _positive("scenario.speed_mps", self.speed_mps)
-        _non_negative("scenario.goal_tolerance_m", self.goal_tolerance_m)
-        _positive("scenario.max_time_s", self.max_time_s)
-        _positive("scenario.stopped_end_s", self.stopped_end_s)
+        finite("scenario.ego_start_m", self.ego_start_m)
+        positive("scenario.goal_distance_m", self.goal_distance_m)
+        positive("scenario.speed_mps", self.speed_mps)
+        non_negative("scenario.goal_tolerance_m", self.goal_tolerance_m)
+        positive("scenario.max_time_s", self.max_time_s)
+        positive("scenario.stopped_end_s", self.stopped_end_s)
         check_bounds("scenario", self)
         check_scenario_obstacles(self)  # sets obstacles, clears the shorthand
 
@@ -218,9 +220,9 @@ class SimulationConfig:
     sublane model is on, else 0 (``lane_change_duration_in``; docs/batch.md#the-sublane-model)."""
 
     def __post_init__(self) -> None:
-        _positive("simulation.step_length_s", self.step_length_s)
-        _non_negative("simulation.lateral_resolution_m", self.lateral_resolution_m)
-        _finite("simulation.lane_change_duration_s", self.lane_change_duration_s)
+        positive("simulation.step_length_s", self.step_length_s)
+        non_negative("simulation.lateral_resolution_m", self.lateral_resolution_m)
+        finite("simulation.lane_change_duration_s", self.lane_change_duration_s)
         check_bounds("simulation", self)
         if self.lane_change_duration_s > 0 and self.lateral_resolution_m > 0:
             raise ConfigError("simulation.lane_change_duration_s (--lane-change-duration) and "
@@ -275,13 +277,13 @@ class TrafficConfig:
             raise ConfigError(f"traffic.route_files: one path per string, without commas, got {self.route_files!r}")
         if self.vehicles and self.route_files:
             raise ConfigError("traffic.vehicles and traffic.route_files exclude each other")
-        _finite("traffic.begin_s", self.begin_s)
-        _non_negative("traffic.warmup_s", self.warmup_s)
+        finite("traffic.begin_s", self.begin_s)
+        non_negative("traffic.warmup_s", self.warmup_s)
         if self.warmup_until_traffic and not self.warmup_s <= self.warmup_max_s < math.inf:
             raise ConfigError(f"traffic.warmup_max_s must be finite, at least warmup_s, got {self.warmup_max_s!r}")
-        _positive("traffic.warmup_step_s", self.warmup_step_s)
-        _non_negative("traffic.clear_behind_m", self.clear_behind_m)
-        _non_negative("traffic.clear_ahead_m", self.clear_ahead_m)
+        positive("traffic.warmup_step_s", self.warmup_step_s)
+        non_negative("traffic.clear_behind_m", self.clear_behind_m)
+        non_negative("traffic.clear_ahead_m", self.clear_ahead_m)
         check_bounds("traffic", self)
 
     @property

@@ -96,7 +96,7 @@ class ObstacleConfig:
 
 
 def _member(name: str, kind: type[enum.Enum], value: Any) -> Any:
-    from odgpf_sumo.tomlio import enum_member
+    from odgpf_sumo.config.tomlio import enum_member
 
     return enum_member(f"obstacle {name}", kind, value)
 
