@@ -187,7 +187,7 @@ def measure_level(bench: Bench, name: str, args: list[str], vehicles: int, repea
             sumo_total += s_us * steps
             steps_total += steps
             n_obstacles.append(result.timeseries[:, TIMESERIES_COLUMNS.index("n_obstacles")].mean())
-            outcomes.append((kind.value, result.summary["reached_goal"], result.summary["collided"]))
+            outcomes.append((kind.value, result.summary.reached_goal, result.summary.collided))
         per_rep.append((bare_total / steps_total, cosim_total / steps_total, sumo_total / steps_total, steps_total,
                         replay_total / steps_total))
     bare = [r[0] for r in per_rep]

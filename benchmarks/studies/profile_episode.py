@@ -52,7 +52,7 @@ def main(argv=None) -> int:
                 profile.enable()
                 result = run_episode(sim, placement, kind, config, state)
                 profile.disable()
-                steps += int(result.summary["steps"])
+                steps += int(result.summary.steps)
     finally:
         sim.close()
     stats = pstats.Stats(profile)

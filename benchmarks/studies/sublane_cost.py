@@ -128,7 +128,7 @@ def main() -> int:
                     bare = bare_cpu_per_step(sim, setups[name], seed, states[name], args.bare_steps)
                     if seed == args.first_seed and r == 0:
                         continue  # the very first runs load numba's kernels and warm the caches
-                    run_cpu[name].append(cpu / run.result.summary["steps"])
+                    run_cpu[name].append(cpu / run.result.summary.steps)
                     sumo_cpu[name].append(sim.step_s / sim.steps)
                     bare_cpu[name].append(bare)
         record = {

@@ -54,7 +54,8 @@ class Results:
 
         found = [w for r in self.runs for w in run_warnings(r.result.summary)]
         if self.in_traffic:
-            found += traffic_warnings([{**r.result.summary, "ahead_at_start": r.ahead_at_start} for r in self.runs])
+            found += traffic_warnings([{**r.result.summary.as_row(), "ahead_at_start": r.ahead_at_start}
+                                       for r in self.runs])
         return found
 
     def save(self, folder: str | Path, *, figures: bool = True) -> list[Path]:

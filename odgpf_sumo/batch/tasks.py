@@ -135,13 +135,13 @@ def _plain(value: object) -> object:
 
 
 def ok_row(spec: BatchSpec, seed: int, run: FunctionRun) -> dict[str, object]:
-    summary = run.result.summary
     row: dict[str, object] = {
         "run_id": run_id(seed, run.result.function), "seed": seed, "function": run.result.function,
         "traffic": spec.setup.demand.label, "mean_vehicles": float(run.mean_vehicles),
         "status": STATUS_OK, "error": "",
     }
-    row.update({column: _plain(summary[column]) for column in METRIC_COLUMNS})
+    metrics = run.result.summary.as_row()
+    row.update({column: _plain(metrics[column]) for column in METRIC_COLUMNS})
     row["removed_at_start"] = run.removed_at_start
     row["ahead_at_start"] = run.ahead_at_start
     row["warmup_s"] = None if math.isnan(run.warmup_s) else float(run.warmup_s)

@@ -237,9 +237,9 @@ def _run_single(args: argparse.Namespace, prog: str, prepared: Prepared, out_dir
                                                      + (f"{r.ahead_at_start} ahead of the ego before the obstacle, "
                                                         if r.ahead_at_start else "") +
                                                      f"warm-up {r.warmup_s:g} s")
-        print(f"{r.function:>12}: reached_goal={s['reached_goal']} collided={s['collided']} "
-              f"min_gap={s['min_gap_m']:.2f} m  peak |a_c|={s['max_abs_lat_acc_mps2']:.2f} m/s^2  "
-              f"initial minimum {s['initial_min_angle_deg']:+.2f} deg{traffic}")
+        print(f"{r.function:>12}: reached_goal={s.reached_goal} collided={s.collided} "
+              f"min_gap={s.min_gap_m:.2f} m  peak |a_c|={s.max_abs_lat_acc_mps2:.2f} m/s^2  "
+              f"initial minimum {s.initial_min_angle_deg:+.2f} deg{traffic}")
     for line in results.warnings:
         print(f"warning: {line}", file=sys.stderr)
     print(f"results: {out_dir}")

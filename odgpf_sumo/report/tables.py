@@ -24,7 +24,7 @@ def frame_to_csv(frame: pd.DataFrame) -> str:
 
 
 def summary_frame(results: Sequence[EpisodeResult]) -> pd.DataFrame:
-    return pd.DataFrame([r.summary for r in results], columns=list(SUMMARY_COLUMNS))
+    return pd.DataFrame([r.summary.as_row() for r in results], columns=list(SUMMARY_COLUMNS))
 
 
 def timeseries_frame(results: Iterable[EpisodeResult]) -> pd.DataFrame:

@@ -7,37 +7,38 @@ from __future__ import annotations
 from typing import Iterable, Mapping
 
 from odgpf_sumo.core.collisions import CollisionType
+from odgpf_sumo.sim.metrics import Summary
 
 
-def run_warnings(summary: Mapping[str, object]) -> list[str]:
+def run_warnings(summary: Summary) -> list[str]:
     """One line per way in which a run left its road or missed its goal's lane (empty: a valid run)."""
-    name = summary["function"]
+    name = summary.function
     found = []
-    if float(summary.get("off_road_s") or 0) > 0:
-        found.append(f"{name}: the ego's outline was off the drivable road for {float(summary['off_road_s']):.2f} s "
-                     f"(up to {float(summary['max_off_road_m']):.2f} m outside it)")
-    if float(summary.get("forbidden_lane_s") or 0) > 0:
+    if summary.off_road_s > 0:
+        found.append(f"{name}: the ego's outline was off the drivable road for {summary.off_road_s:.2f} s "
+                     f"(up to {summary.max_off_road_m:.2f} m outside it)")
+    if summary.forbidden_lane_s > 0:
         found.append(f"{name}: the ego's centre was on a lane closed to passenger cars (sidewalk, bike, bus, rail) "
-                     f"for {float(summary['forbidden_lane_s']):.2f} s")
-    if float(summary.get("wrong_way_s") or 0) > 0:
-        found.append(f"{name}: the ego drove against the traffic of its lane for {float(summary['wrong_way_s']):.2f} s")
-    if _flag(summary.get("collided")) and summary.get("collision_type"):
-        found.append(f"{name}: collided with {summary.get('collision_with_role')} {summary.get('collision_with_id')}: "
+                     f"for {summary.forbidden_lane_s:.2f} s")
+    if summary.wrong_way_s > 0:
+        found.append(f"{name}: the ego drove against the traffic of its lane for {summary.wrong_way_s:.2f} s")
+    if summary.collided and summary.collision_type:
+        found.append(f"{name}: collided with {summary.collision_with_role} {summary.collision_with_id}: "
                      f"{_collision_text(summary)}")
     return found
 
 
 def _flag(value: object) -> bool:
-    """A boolean cell as the summary (numpy or Python bool), the journal (JSON) or a CSV ("True") holds it."""
+    """A boolean cell as the journal (JSON) or a CSV ("True") holds it, or a numpy or Python bool."""
     return str(value) == "True"
 
 
-def _collision_text(row: Mapping[str, object]) -> str:
+def _collision_text(summary: Summary) -> str:
     """'<type>, initiated by <initiator>' and what the other did in its last second."""
-    text = f"{row['collision_type']}, initiated by {row.get('collision_initiator')}"
-    if row.get("collision_type") != CollisionType.PARKED_OBSTACLE.value:
-        text += "; the other " + ("changed lane" if _flag(row.get("other_lane_change")) else "kept its lane")
-        text += " and " + ("reacted (braked or steered away)" if _flag(row.get("other_reacted")) else
+    text = f"{summary.collision_type}, initiated by {summary.collision_initiator}"
+    if summary.collision_type != CollisionType.PARKED_OBSTACLE.value:
+        text += "; the other " + ("changed lane" if summary.other_lane_change else "kept its lane")
+        text += " and " + ("reacted (braked or steered away)" if summary.other_reacted else
                            "did not react") + " in the last second"
     return text
 

@@ -25,7 +25,7 @@ from odgpf_sumo.core.encounters import Role
 from odgpf_sumo.core.geometry import Boxes
 from odgpf_sumo.core.road_area import RoadCheck
 from odgpf_sumo.core.ttc import ttc_kernel
-from odgpf_sumo.sim.metrics import Recorder, RunOutcome, StillTimer, run_ends, summarize, timeseries_row
+from odgpf_sumo.sim.metrics import Recorder, RunOutcome, StillTimer, Summary, run_ends, summarize, timeseries_row
 from odgpf_sumo.sim.scenario import Placement
 
 
@@ -42,7 +42,7 @@ def obstacle_boxes(placement: Placement, config: Config) -> Boxes:
                    for a in ("x_m", "y_m", "yaw_rad", "length_m", "width_m")))
 
 
-def core_run(placement: Placement, function, config: Config) -> tuple[np.ndarray, dict[str, object]]:
+def core_run(placement: Placement, function, config: Config) -> tuple[np.ndarray, Summary]:
     """(timeseries rows of metrics.TIMESERIES_COLUMNS, summary row) of ``function`` on ``placement``.
 
     ``sumo_position_error_m`` is NaN (there is no SUMO); the traffic columns are empty. ``ttc_s`` is the

@@ -25,6 +25,7 @@ from odgpf_sumo.sim.metrics import (
     Recorder,
     RunOutcome,
     StillTimer,
+    Summary,
     run_ends,
     summarize,
     timeseries_row,
@@ -44,7 +45,7 @@ class EpisodeResult:
     """Everything one run produced."""
 
     function: str
-    summary: dict[str, object]
+    summary: Summary
     timeseries: np.ndarray
     """Rows of metrics.TIMESERIES_COLUMNS."""
     initial_field: Field | None

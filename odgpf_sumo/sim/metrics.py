@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import enum
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 
 import numpy as np
 
@@ -35,19 +35,6 @@ LAT_ACC_COLUMNS = {r: f"lat_acc_{r.value}_mps2" for r in LateralAcceleration}
 
 FLAG_COLUMNS = ("n_obstacles", "on_forbidden_lane", "wrong_way")
 """Timeseries columns written as integers."""
-
-SUMMARY_COLUMNS = (
-    "function", "reached_goal", "collided", "min_gap_m", "max_abs_lat_acc_mps2", "max_abs_lat_acc_time_s",
-    "max_abs_yaw_rate_dps",
-    "max_abs_heading_deg", "max_lateral_deviation_m", "time_to_goal_s", "initial_min_angle_deg",
-    "rollover_margin", "left_road", "off_road_s", "max_off_road_m", "forbidden_lane_s", "wrong_way_s",
-    "min_ttc_s", "min_ttc_with_role", "ttc_below_s", "near_miss",
-    "min_gap_obstacle_m", "min_gap_traffic_m", "traffic_in_range_s", "collision_with_id", "collision_with_role",
-    "collision_kind", "collision_type", "collision_initiator", "other_lane_change", "other_reacted",
-    "sumo_reported_collision", "max_sumo_position_error_m", "steps",
-    "end_reason", "min_speed_mps", "peak_decel_mps2", "max_abs_jerk_mps3", "stopped_s",
-)
-"""summary.csv's columns; README's Outputs section says what each means."""
 
 TEXT_COLUMNS = ("function", "collision_with_id", "collision_with_role", "collision_kind", "collision_type",
                 "collision_initiator", "min_ttc_with_role", "end_reason")
@@ -186,8 +173,67 @@ def _max_abs(values: np.ndarray) -> float:
     return float(np.max(np.abs(values))) if values.size else math.nan
 
 
-def summarize(function: str, rec: Recorder, outcome: RunOutcome, max_lat_acc_mps2: float) -> dict[str, object]:
-    """One summary row (SUMMARY_COLUMNS) from a run's records."""
+@dataclass(frozen=True)
+class Summary:
+    """One run's summary: summary.csv's row (and runs.csv's metrics), a field per column, in the columns' order
+    (SUMMARY_COLUMNS is read from these fields). README's Outputs section says what each means. The values keep
+    the types the run produced them in (numpy bools and floats among them): ``as_row()`` is what summary.csv
+    and runs.csv write."""
+
+    function: str
+    reached_goal: bool
+    collided: bool
+    min_gap_m: float
+    max_abs_lat_acc_mps2: float
+    max_abs_lat_acc_time_s: float
+    max_abs_yaw_rate_dps: float
+    max_abs_heading_deg: float
+    max_lateral_deviation_m: float
+    time_to_goal_s: float
+    initial_min_angle_deg: float
+    rollover_margin: float
+    left_road: bool
+    off_road_s: float
+    max_off_road_m: float
+    forbidden_lane_s: float
+    wrong_way_s: float
+    min_ttc_s: float
+    min_ttc_with_role: str
+    """Role.value of the vehicle that held min_ttc_s; empty when it stayed inf."""
+    ttc_below_s: float
+    near_miss: bool
+    min_gap_obstacle_m: float
+    min_gap_traffic_m: float
+    traffic_in_range_s: float
+    collision_with_id: str
+    collision_with_role: str
+    collision_kind: str
+    collision_type: str
+    collision_initiator: str
+    other_lane_change: bool | None
+    """None (an empty cell) without a collision."""
+    other_reacted: bool | None
+    sumo_reported_collision: bool
+    max_sumo_position_error_m: float
+    steps: int
+    end_reason: str
+    """EndReason.value."""
+    min_speed_mps: float
+    peak_decel_mps2: float
+    max_abs_jerk_mps3: float
+    stopped_s: float
+
+    def as_row(self) -> dict[str, object]:
+        """{column: value} in SUMMARY_COLUMNS' order: the row summary.csv and runs.csv write."""
+        return {name: getattr(self, name) for name in SUMMARY_COLUMNS}
+
+
+SUMMARY_COLUMNS = tuple(f.name for f in fields(Summary))
+"""summary.csv's columns: Summary's fields, in order."""
+
+
+def summarize(function: str, rec: Recorder, outcome: RunOutcome, max_lat_acc_mps2: float) -> Summary:
+    """One run's Summary from its records."""
     gaps = rec.column("min_gap_m")
     lat = rec.column("lat_acc_mps2")
     peak_lat = _max_abs(lat)
@@ -195,49 +241,49 @@ def summarize(function: str, rec: Recorder, outcome: RunOutcome, max_lat_acc_mps
     finite_errors = errors[np.isfinite(errors)]
     dt = outcome.step_s
     off = rec.column("off_road_m")
-    road = {
-        "off_road_s": float(np.count_nonzero(off > 0.0)) * dt,
-        "max_off_road_m": float(off.max()) if off.size else 0.0,
-        "forbidden_lane_s": float(np.count_nonzero(rec.column("on_forbidden_lane") > 0.5)) * dt,
-        "wrong_way_s": float(np.count_nonzero(rec.column("wrong_way") > 0.5)) * dt,
-    }
+    off_road_s = float(np.count_nonzero(off > 0.0)) * dt
+    forbidden_lane_s = float(np.count_nonzero(rec.column("on_forbidden_lane") > 0.5)) * dt
+    wrong_way_s = float(np.count_nonzero(rec.column("wrong_way") > 0.5)) * dt
     contact = outcome.contact
     ttc = rec.column("ttc_s")
     min_ttc = float(ttc.min()) if ttc.size else math.inf
     below = min_ttc < outcome.ttc_threshold_s
-    return {
-        "function": function,
-        "reached_goal": outcome.reached_goal,
-        "collided": outcome.collided,
-        "min_gap_m": float(np.min(gaps)) if gaps.size else math.inf,
-        "max_abs_lat_acc_mps2": peak_lat,
-        "max_abs_lat_acc_time_s": float(rec.column("t_s")[int(np.argmax(np.abs(lat)))]) if lat.size else math.nan,
-        "max_abs_yaw_rate_dps": _max_abs(rec.column("yaw_rate_dps")),
-        "max_abs_heading_deg": _max_abs(rec.column("heading_deg")),
-        "max_lateral_deviation_m": _max_abs(rec.column("path_offset_m")),
-        "time_to_goal_s": outcome.time_to_goal_s,
-        "initial_min_angle_deg": outcome.initial_min_angle_deg,
-        "rollover_margin": max_lat_acc_mps2 / peak_lat if peak_lat > 0 else math.inf,
-        "left_road": road["off_road_s"] > 0 or road["forbidden_lane_s"] > 0 or road["wrong_way_s"] > 0,
-        **road,
-        "min_ttc_s": min_ttc,
-        "min_ttc_with_role": (outcome.min_ttc_role.value if outcome.min_ttc_role is not None and math.isfinite(min_ttc)
-                              else ""),
-        "ttc_below_s": float(np.count_nonzero(ttc < outcome.ttc_threshold_s)) * dt,
-        "near_miss": bool(below and not outcome.collided),
-        "min_gap_obstacle_m": outcome.min_gap_obstacle_m,
-        "min_gap_traffic_m": outcome.min_gap_traffic_m,
-        "traffic_in_range_s": outcome.traffic_in_range_steps * dt,
-        "collision_with_id": contact.vehicle_id if contact else "",
-        "collision_with_role": contact.role.value if contact else "",
-        "collision_kind": contact.kind.value if contact else "",
+    return Summary(
+        function=function,
+        reached_goal=outcome.reached_goal,
+        collided=outcome.collided,
+        min_gap_m=float(np.min(gaps)) if gaps.size else math.inf,
+        max_abs_lat_acc_mps2=peak_lat,
+        max_abs_lat_acc_time_s=float(rec.column("t_s")[int(np.argmax(np.abs(lat)))]) if lat.size else math.nan,
+        max_abs_yaw_rate_dps=_max_abs(rec.column("yaw_rate_dps")),
+        max_abs_heading_deg=_max_abs(rec.column("heading_deg")),
+        max_lateral_deviation_m=_max_abs(rec.column("path_offset_m")),
+        time_to_goal_s=outcome.time_to_goal_s,
+        initial_min_angle_deg=outcome.initial_min_angle_deg,
+        rollover_margin=max_lat_acc_mps2 / peak_lat if peak_lat > 0 else math.inf,
+        left_road=off_road_s > 0 or forbidden_lane_s > 0 or wrong_way_s > 0,
+        off_road_s=off_road_s,
+        max_off_road_m=float(off.max()) if off.size else 0.0,
+        forbidden_lane_s=forbidden_lane_s,
+        wrong_way_s=wrong_way_s,
+        min_ttc_s=min_ttc,
+        min_ttc_with_role=(outcome.min_ttc_role.value if outcome.min_ttc_role is not None and math.isfinite(min_ttc)
+                           else ""),
+        ttc_below_s=float(np.count_nonzero(ttc < outcome.ttc_threshold_s)) * dt,
+        near_miss=bool(below and not outcome.collided),
+        min_gap_obstacle_m=outcome.min_gap_obstacle_m,
+        min_gap_traffic_m=outcome.min_gap_traffic_m,
+        traffic_in_range_s=outcome.traffic_in_range_steps * dt,
+        collision_with_id=contact.vehicle_id if contact else "",
+        collision_with_role=contact.role.value if contact else "",
+        collision_kind=contact.kind.value if contact else "",
         **_collision_columns(contact.collision if contact else None),
-        "sumo_reported_collision": outcome.sumo_reported_collision,
-        "max_sumo_position_error_m": float(finite_errors.max()) if finite_errors.size else math.nan,
-        "steps": len(rec),
-        "end_reason": outcome.end_reason.value,
+        sumo_reported_collision=outcome.sumo_reported_collision,
+        max_sumo_position_error_m=float(finite_errors.max()) if finite_errors.size else math.nan,
+        steps=len(rec),
+        end_reason=outcome.end_reason.value,
         **speed_columns(rec.column("speed_mps"), dt),
-    }
+    )
 
 
 def speed_columns(speed_mps: np.ndarray, dt_s: float) -> dict[str, float]:

@@ -134,7 +134,7 @@ def run_setting(placement, config: Config) -> tuple[pd.DataFrame, pd.DataFrame]:
     for kind in AttractiveKind:
         ts, summary = core_run(placement, kind, config)
         series.append(pd.DataFrame(ts, columns=TIMESERIES_COLUMNS).assign(function=kind.value))
-        rows.append(summary)
+        rows.append(summary.as_row())
     return pd.concat(series, ignore_index=True), pd.DataFrame(rows)
 
 

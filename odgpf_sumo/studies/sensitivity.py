@@ -68,7 +68,7 @@ def sweep(network_dir: Path) -> tuple[pd.DataFrame, pd.DataFrame]:
             fit = [results.placement.fit_warning] if results.placement.fit_warning else []
             for line in fit + results.warnings:  # as the command line prints them, naming the point
                 print(f"warning: {label} = {value}: {line}", file=sys.stderr)
-            summaries = [r.result.summary for r in results.runs]
+            summaries = [r.result.summary.as_row() for r in results.runs]
             rows = pd.DataFrame(summaries)
             rows.insert(0, "value", value)
             rows.insert(0, "parameter", label)

@@ -49,10 +49,10 @@ def test_core_run_gives_the_sumo_runs_series(setup, controller, tmp_path):
             i = TIMESERIES_COLUMNS.index(name)
             np.testing.assert_allclose(series[:, i], result.timeseries[:, i], rtol=0, atol=1e-9, err_msg=name)
         for name in SUMMARY:
-            assert summary[name] == pytest.approx(result.summary[name], abs=1e-9), name
+            assert getattr(summary, name) == pytest.approx(getattr(result.summary, name), abs=1e-9), name
         for name in ("collided", "reached_goal", "left_road", "time_to_goal_s", "steps", "near_miss",
                      "min_ttc_with_role"):
-            assert summary[name] == result.summary[name], name
+            assert getattr(summary, name) == getattr(result.summary, name), name
     if controller is not None:  # the keys act: a different path from the default's
         default = core_run(placement, AttractiveKind.LINEAR, load_config(net_file.parent / "scenario.toml"))[0]
         assert default.shape != results[0].timeseries.shape or not np.allclose(default, results[0].timeseries)

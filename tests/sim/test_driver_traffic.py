@@ -235,5 +235,5 @@ def test_a_car_on_the_obstacles_spot_as_the_warm_up_begins_makes_way(tmp_path):
   </vehicle></routes>\n""")
     results = run_scenario(network, functions=["linear"], traffic_file=routes, overrides=overrides, figures=False)
     (run,) = results.runs
-    assert run.result.summary["min_gap_obstacle_m"] > 0.5 and run.ahead_at_start == 0
+    assert run.result.summary.min_gap_obstacle_m > 0.5 and run.ahead_at_start == 0
     assert run.mean_vehicles == pytest.approx(0.0)  # the squatter is gone; nothing else drives

@@ -32,10 +32,10 @@ def test_every_function_avoids_and_reaches_the_goal(results):
     assert [r.function for r in results] == ["linear", "parabola", "exponential", "modified"]
     for r in results:
         s = r.summary
-        assert s["reached_goal"] and not s["collided"], r.function
-        assert s["min_gap_m"] > 0.3
+        assert s.reached_goal and not s.collided, r.function
+        assert s.min_gap_m > 0.3
         # 70 m at 5 m/s, a little more along a curved path
-        assert 14.0 <= s["time_to_goal_s"] <= 15.0
+        assert 14.0 <= s.time_to_goal_s <= 15.0
 
 
 def test_sumo_shows_the_ego_where_the_controller_put_it(results):
@@ -59,8 +59,8 @@ def test_descending_to_the_nearest_minimum_makes_the_linear_function_crash(setup
     net_file, placement, cfg = setup
     cfg = replace(cfg, field=replace(cfg.field, minimum_rule="nearest_local"))
     (linear,) = [r.result for r in run_functions(RunSetup(net_file, placement, cfg), [AttractiveKind.LINEAR])]
-    assert linear.summary["collided"] and not linear.summary["reached_goal"]
-    assert linear.summary["min_gap_m"] == 0.0
+    assert linear.summary.collided and not linear.summary.reached_goal
+    assert linear.summary.min_gap_m == 0.0
     # it never left its path before the crash
     offsets = linear.timeseries[:, TIMESERIES_COLUMNS.index("path_offset_m")]
     assert max(abs(offsets)) < 0.05

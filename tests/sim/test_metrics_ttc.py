@@ -24,22 +24,22 @@ def _summary(ttcs, collided=False, role="traffic", threshold=1.5):
 
 def test_a_near_miss_and_the_time_below_the_threshold():
     s = _summary([math.inf, 3.0, 1.4, 0.9, 1.2, 2.0, math.inf])
-    assert s["min_ttc_s"] == 0.9 and s["min_ttc_with_role"] == "traffic"
-    assert s["ttc_below_s"] == pytest.approx(3 * 0.05)
-    assert s["near_miss"] is True
+    assert s.min_ttc_s == 0.9 and s.min_ttc_with_role == "traffic"
+    assert s.ttc_below_s == pytest.approx(3 * 0.05)
+    assert s.near_miss is True
 
 
 def test_a_collision_is_not_a_near_miss_and_nothing_in_sight_has_no_role():
     s = _summary([2.0, 0.4, 0.0], collided=True, role="obstacle")
-    assert s["min_ttc_s"] == 0.0 and s["min_ttc_with_role"] == "obstacle" and s["near_miss"] is False
+    assert s.min_ttc_s == 0.0 and s.min_ttc_with_role == "obstacle" and s.near_miss is False
     s = _summary([math.inf, math.inf], role="")
-    assert s["min_ttc_s"] == math.inf and s["min_ttc_with_role"] == "" and s["ttc_below_s"] == 0.0
-    assert s["near_miss"] is False
+    assert s.min_ttc_s == math.inf and s.min_ttc_with_role == "" and s.ttc_below_s == 0.0
+    assert s.near_miss is False
 
 
 def test_the_threshold_decides():
-    assert _summary([1.2], threshold=1.0)["near_miss"] is False
-    assert _summary([1.2], threshold=1.5)["near_miss"] is True
+    assert _summary([1.2], threshold=1.0).near_miss is False
+    assert _summary([1.2], threshold=1.5).near_miss is True
 
 
 def test_metrics_keys_are_checked():

@@ -26,32 +26,32 @@ def summary(network_dir):
 
 def test_table_i_within_half_a_degree(summary):
     for name, paper in TABLE_I_DEG.items():
-        assert summary[name]["initial_min_angle_deg"] == pytest.approx(paper, abs=0.5), name
+        assert summary[name].initial_min_angle_deg == pytest.approx(paper, abs=0.5), name
 
 
 def test_all_four_avoid_to_the_same_side(summary):
     # the obstacle is 0.5 m to the left: every minimum is a right turn (negative, counter-clockwise +)
-    assert all(s["initial_min_angle_deg"] < 0 for s in summary.values())
+    assert all(s.initial_min_angle_deg < 0 for s in summary.values())
 
 
 def test_exponential_has_the_highest_peak_lateral_acceleration(summary):
-    peak = {k: s["max_abs_lat_acc_mps2"] for k, s in summary.items()}
+    peak = {k: s.max_abs_lat_acc_mps2 for k, s in summary.items()}
     assert max(peak, key=peak.get) == "exponential"
 
 
 def test_linear_keeps_the_smallest_gap(summary):
-    gap = {k: s["min_gap_m"] for k, s in summary.items()}
+    gap = {k: s.min_gap_m for k, s in summary.items()}
     assert min(gap, key=gap.get) == "linear"
     assert gap["linear"] > 0
 
 
 def test_exponential_deviates_most_and_modified_less(summary):
-    dev = {k: s["max_lateral_deviation_m"] for k, s in summary.items()}
+    dev = {k: s.max_lateral_deviation_m for k, s in summary.items()}
     assert max(dev, key=dev.get) == "exponential"
     assert dev["modified"] < dev["exponential"]
 
 
 def test_no_function_reaches_the_rollover_limit(summary):
     for name, s in summary.items():
-        assert s["rollover_margin"] > 1.0, name
-        assert not s["collided"] and s["reached_goal"], name
+        assert s.rollover_margin > 1.0, name
+        assert not s.collided and s.reached_goal, name

@@ -36,19 +36,19 @@ def test_on_the_two_lane_block_the_edges_keep_every_function_on_its_carriageway(
     carriageway = placed.road_area.carriageway(placed.path.heading_rad)
     for r in results:
         s = r.summary
-        assert not s["left_road"] and s["off_road_s"] == 0.0 and s["wrong_way_s"] == 0.0, r.function
-        assert not s["collided"] and s["min_gap_m"] > 0.2 and s["reached_goal"], r.function
+        assert not s.left_road and s.off_road_s == 0.0 and s.wrong_way_s == 0.0, r.function
+        assert not s.collided and s.min_gap_m > 0.2 and s.reached_goal, r.function
         x, y = _column(r, "x_m"), _column(r, "y_m")
         yaw = placed.path.heading_rad + np.radians(_column(r, "heading_deg"))
         worst = max(carriageway.check(a, b, c, cfg.vehicle.length_m, cfg.vehicle.width_m).off_road_m
                     for a, b, c in zip(x, y, yaw))
         assert worst == 0.0, r.function  # every outline point on an eastbound car lane, every step
         # at t = 0 the edges are beyond D_b = 3 m along every heading: Table I's angle is the paper's
-        assert s["initial_min_angle_deg"] == pytest.approx(
+        assert s.initial_min_angle_deg == pytest.approx(
             {"linear": -19.88, "parabola": -21.68, "exponential": -25.65, "modified": -22.49}[r.function], abs=0.01)
 
 
 def test_without_them_every_function_leaves_the_two_lane_block(network_dir):
     _, _, results = _narrow_runs(network_dir, False)
     for r in results:
-        assert r.summary["left_road"] and r.summary["max_off_road_m"] > 1.0, r.function
+        assert r.summary.left_road and r.summary.max_off_road_m > 1.0, r.function

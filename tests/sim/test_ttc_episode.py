@@ -31,8 +31,8 @@ def test_the_parked_obstacle_straight_ahead(network_dir):
     # at t = 0 the ego heads straight at the parked car 20 m ahead (centres): 20 - 4.79 m at 5 m/s
     assert r.timeseries[0, TTC] == pytest.approx((20.0 - LENGTH_M) / 5.0, abs=1e-6)
     s = r.summary
-    assert 0.0 < s["min_ttc_s"] <= r.timeseries[0, TTC] and s["min_ttc_with_role"] == "obstacle"
-    assert not s["collided"] and s["near_miss"] == (s["min_ttc_s"] < 1.5)
+    assert 0.0 < s.min_ttc_s <= r.timeseries[0, TTC] and s.min_ttc_with_role == "obstacle"
+    assert not s.collided and s.near_miss == (s.min_ttc_s < 1.5)
     # once the ego has turned away and passed, nothing is on a collision course
     assert math.isinf(r.timeseries[-1, TTC])
 
@@ -44,4 +44,4 @@ def test_the_slow_lead_closes_at_the_speed_difference(network_dir):
     gap = r.timeseries[0, TIMESERIES_COLUMNS.index("min_gap_m")]
     assert gap == pytest.approx(20.1 - LENGTH_M, abs=1e-6)
     assert r.timeseries[0, TTC] == pytest.approx(gap / 3.0, abs=1e-6)
-    assert r.summary["min_ttc_with_role"] == "obstacle"
+    assert r.summary.min_ttc_with_role == "obstacle"

@@ -41,14 +41,14 @@ def test_the_paper_run_stays_on_same_direction_passenger_lanes(paper):
     placement, cfg, results = paper
     carriageway = placement.road_area.carriageway(placement.path.heading_rad)
     for r in results:
-        assert not r.summary["left_road"], r.function
-        assert r.summary["off_road_s"] == r.summary["wrong_way_s"] == r.summary["forbidden_lane_s"] == 0.0
+        assert not r.summary.left_road, r.function
+        assert r.summary.off_road_s == r.summary.wrong_way_s == r.summary.forbidden_lane_s == 0.0
         x, y = _column(r, "x_m"), _column(r, "y_m")
         yaw = placement.path.heading_rad + np.radians(_column(r, "heading_deg"))
         worst = max(carriageway.check(a, b, c, cfg.vehicle.length_m, cfg.vehicle.width_m).off_road_m
                     for a, b, c in zip(x, y, yaw))
         assert worst == 0.0, r.function  # every outline point on an eastbound car lane, every step
-        assert r.summary["reached_goal"]
+        assert r.summary.reached_goal
 
 
 def test_the_same_run_on_a_two_lane_block_leaves_the_road_and_says_so(paper, network_dir):
@@ -59,10 +59,10 @@ def test_the_same_run_on_a_two_lane_block_leaves_the_road_and_says_so(paper, net
     assert "cannot hold the manoeuvre" in placed.fit_warning
     (run,) = run_functions(RunSetup(net_file, placed, narrow), [AttractiveKind.EXPONENTIAL])
     s = run.result.summary
-    assert s["left_road"] and s["off_road_s"] > 0 and s["max_off_road_m"] > 1.0
+    assert s.left_road and s.off_road_s > 0 and s.max_off_road_m > 1.0
     off = _column(run.result, "off_road_m")
-    assert s["off_road_s"] == pytest.approx(np.count_nonzero(off > 0) * cfg.simulation.step_length_s)
-    assert s["max_off_road_m"] == pytest.approx(off.max())
+    assert s.off_road_s == pytest.approx(np.count_nonzero(off > 0) * cfg.simulation.step_length_s)
+    assert s.max_off_road_m == pytest.approx(off.max())
 
 
 def test_the_goal_counts_only_within_a_lane_width_of_the_path(paper, network_dir):
@@ -77,7 +77,7 @@ def test_the_goal_counts_only_within_a_lane_width_of_the_path(paper, network_dir
     s, offset = run.result.summary, _column(run.result, "path_offset_m")
     assert _column(run.result, "path_s_m")[-1] >= 24.0  # it did get to the goal line
     assert abs(offset[-1]) > placed.lane_width_m == pytest.approx(3.2)
-    assert not s["reached_goal"] and math.isnan(s["time_to_goal_s"])
+    assert not s.reached_goal and math.isnan(s.time_to_goal_s)
 
 
 def test_a_blind_ego_hits_the_obstacle_with_its_front(paper, network_dir):
@@ -86,10 +86,10 @@ def test_a_blind_ego_hits_the_obstacle_with_its_front(paper, network_dir):
     blind = replace(cfg, lidar=replace(cfg.lidar, range_m=1.0))
     (run,) = run_functions(RunSetup(find_network(network_dir), placement, blind), [AttractiveKind.LINEAR])
     s = run.result.summary
-    assert s["collided"] and s["min_gap_obstacle_m"] == 0.0 and math.isinf(s["min_gap_traffic_m"])
-    assert (s["collision_with_id"], s["collision_with_role"], s["collision_kind"]) == ("obstacle", "obstacle",
+    assert s.collided and s.min_gap_obstacle_m == 0.0 and math.isinf(s.min_gap_traffic_m)
+    assert (s.collision_with_id, s.collision_with_role, s.collision_kind) == ("obstacle", "obstacle",
                                                                                        "ego_front")
-    assert (s["collision_type"], s["collision_initiator"], s["other_lane_change"], s["other_reacted"]) == (
+    assert (s.collision_type, s.collision_initiator, s.other_lane_change, s.other_reacted) == (
         "parked_obstacle", "ego", False, False)
     from odgpf_sumo.report.validity import collision_warnings, run_warnings
 
@@ -102,8 +102,8 @@ def test_gaps_split_into_obstacle_and_traffic(paper):
     _, _, results = paper
     for r in results:
         s = r.summary
-        assert s["min_gap_m"] == s["min_gap_obstacle_m"] and s["traffic_in_range_s"] == 0.0
-        assert s["collision_with_id"] == s["collision_kind"] == ""
+        assert s.min_gap_m == s.min_gap_obstacle_m and s.traffic_in_range_s == 0.0
+        assert s.collision_with_id == s.collision_kind == ""
 
 
 # --- a network that nobody tuned for: a sidewalk, a bike lane, one lane back, left-hand too -----------
@@ -151,10 +151,10 @@ def test_placement_passes_into_the_car_lane_not_the_bike_lane(tmp_path, lefthand
     if lefthand:
         # ... onto the oncoming lane, which is road: its centre stayed on its own side, so it is neither off
         # the road nor the wrong way (the placement's warning said the stretch lacks room)
-        assert not s["left_road"] and s["wrong_way_s"] == 0.0
+        assert not s.left_road and s.wrong_way_s == 0.0
     else:
         # ... onto the bike lane and the sidewalk, which are not road for a car
-        assert s["left_road"] and s["off_road_s"] > 0 and s["max_off_road_m"] == pytest.approx(encroach, abs=1e-9)
+        assert s.left_road and s.off_road_s > 0 and s.max_off_road_m == pytest.approx(encroach, abs=1e-9)
 
 
 def test_cli_warns_and_require_fit_refuses(tmp_path):
@@ -224,9 +224,9 @@ def test_a_lead_dead_ahead_is_passed_on_the_networks_overtaking_side(tmp_path, l
         "[[obstacles]]\ndistance_m = 20.0\noffset_m = 0.0\nspeed_mps = 2.0\n")
     out = tmp_path / "out"
     results = run_scenario(folder, functions=["linear"], out=out, figures=False)
-    first_swerve = results.runs[0].result.summary["initial_min_angle_deg"]
+    first_swerve = results.runs[0].result.summary.initial_min_angle_deg
     assert (first_swerve < -5.0) if lefthand else (first_swerve > 5.0)
     assert results.config.field.tie_side is (TieSide.RIGHT if lefthand else TieSide.LEFT)
     assert f'tie_side = "{"right" if lefthand else "left"}"' in (out / "config.toml").read_text()
     given = run_scenario(folder, functions=["linear"], overrides={"field": {"tie_side": "left"}})
-    assert given.runs[0].result.summary["initial_min_angle_deg"] == pytest.approx(abs(first_swerve), abs=1e-9)
+    assert given.runs[0].result.summary.initial_min_angle_deg == pytest.approx(abs(first_swerve), abs=1e-9)

@@ -109,7 +109,7 @@ def test_a_longer_warm_up_is_deterministic_and_reported_by_every_run(network_dir
     for a, b in zip(first, again):
         assert a.result.summary == b.result.summary
         assert np.array_equal(a.result.timeseries, b.result.timeseries, equal_nan=True)
-    assert min(r.result.summary["traffic_in_range_s"] for r in first) > 0.0  # the wait brought traffic near
+    assert min(r.result.summary.traffic_in_range_s for r in first) > 0.0  # the wait brought traffic near
 
 
 _WARM_UP_SCRIPT = """

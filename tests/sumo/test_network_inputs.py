@@ -268,7 +268,7 @@ def test_a_run_in_a_sumocfg_s_traffic_beginning_off_the_step_grid(built, tmp_pat
     assert str(found.additional_files[0]) in setup.sumo_args(0, 0.05)
     (run,) = run_functions(setup, [AttractiveKind.LINEAR], seed=0)
     assert run.function == "linear" and run.result.timeseries.shape[0] > 0
-    assert run.removed_at_start == 0 and run.result.summary["reached_goal"]
+    assert run.removed_at_start == 0 and run.result.summary.reached_goal
     # the slow car (8 m/s, from 57600.2 s, its vType from the additional file) drives through the whole run
     assert run.mean_vehicles == pytest.approx(1.0)
 
@@ -286,7 +286,7 @@ def test_additional_files_load_on_the_empty_road_too(built, tmp_path):
     args = setup.sumo_args(0, 0.05)
     assert args[args.index("-a") + 1] == str(tmp_path / "types.add.xml")
     (run,) = run_functions(setup, [AttractiveKind.LINEAR], seed=0)
-    assert run.result.summary["reached_goal"] and run.mean_vehicles == pytest.approx(0.0)
+    assert run.result.summary.reached_goal and run.mean_vehicles == pytest.approx(0.0)
     assert "-a" not in RunSetup(net_file, placement, config).sumo_args(0, 0.05)
 
 
