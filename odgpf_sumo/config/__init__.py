@@ -14,7 +14,18 @@ from dataclasses import dataclass, field as dc_field, fields, replace
 from pathlib import Path
 from typing import Any
 
-from odgpf_sumo.config.bounds import check_bounds, check_steps, finite, non_negative, positive
+from odgpf_sumo.config.bounds import (
+    MAX_BODY_M,
+    MAX_LENGTH_M,
+    MAX_RATE,
+    MAX_TIME_S,
+    MAX_VEHICLES,
+    Sign,
+    at_most,
+    bounded,
+    check_fields,
+    check_steps,
+)
 from odgpf_sumo.config.choices import AttractiveKind, LateralAcceleration, MinimumRule, SpeedLaw, TieSide, WidthMargin  # noqa: F401  (re-exported)
 from odgpf_sumo.config.controller import ControllerConfig  # noqa: F401  (re-exported: its own module)
 from odgpf_sumo.config.metrics import MetricsConfig  # noqa: F401  (re-exported: its own module)
@@ -36,35 +47,31 @@ class VehicleConfig:
     the box the paper's lidar saw. The centre of gravity is the box centre.
     """
 
-    wheelbase_m: float = 3.632
+    wheelbase_m: float = bounded(3.632, Sign.POSITIVE, high=MAX_BODY_M)
     """Wheelbase L [m] (paper, Eq. 1)."""
-    cog_to_rear_axle_m: float = 1.816
+    cog_to_rear_axle_m: float = bounded(1.816, Sign.POSITIVE, high=MAX_BODY_M)
     """Distance l_r from the rear axle to the centre of gravity [m] (paper, Eq. 2)."""
-    track_width_m: float = 2.027
+    track_width_m: float = bounded(2.027, Sign.POSITIVE, high=MAX_BODY_M)
     """Track width T [m] (paper, Eqs. 3, 5, 10)."""
-    cog_height_m: float = 0.635
+    cog_height_m: float = bounded(0.635, Sign.POSITIVE, high=MAX_BODY_M)
     """Centre-of-gravity height H [m]; Eq. 5 with a_c,max = 15.657 m/s^2 gives 0.635 m."""
-    length_m: float = 4.79
+    length_m: float = bounded(4.79, Sign.POSITIVE, high=MAX_BODY_M)
     """Body length [m]."""
-    width_m: float = 2.16
+    width_m: float = bounded(2.16, Sign.POSITIVE, high=MAX_BODY_M)
     """Body width [m]."""
-    max_steer_deg: float = 35.0
+    max_steer_deg: float = bounded(35.0, Sign.POSITIVE, high=90.0, high_open=True)
     """Road-wheel steering limit [deg]."""
-    max_steer_rate_dps: float = 60.0
+    max_steer_rate_dps: float = bounded(60.0, Sign.POSITIVE, high=MAX_RATE)
     """Road-wheel steering rate limit [deg/s]."""
-    max_accel_mps2: float = 3.0
+    max_accel_mps2: float = bounded(3.0, Sign.POSITIVE, high=MAX_RATE)
     """Acceleration limit [m/s^2]."""
-    max_decel_mps2: float = 6.0
+    max_decel_mps2: float = bounded(6.0, Sign.POSITIVE, high=MAX_RATE)
     """Braking limit [m/s^2]."""
 
     def __post_init__(self) -> None:
-        for f in fields(self):
-            positive(f"vehicle.{f.name}", getattr(self, f.name))
+        check_fields(self, "vehicle.")
         if self.cog_to_rear_axle_m >= self.wheelbase_m:
             raise ConfigError("vehicle.cog_to_rear_axle_m must be smaller than vehicle.wheelbase_m")
-        if self.max_steer_deg >= 90:
-            raise ConfigError("vehicle.max_steer_deg must be below 90")
-        check_bounds("vehicle", self)
 
     @property
     def max_lat_acc_mps2(self) -> float:
@@ -80,50 +87,42 @@ GRAVITY_MPS2 = 9.81
 class LidarConfig:
     """The emulated 2D lidar."""
 
-    fov_deg: float = 360.0
+    fov_deg: float = bounded(360.0, Sign.POSITIVE, high=360.0)
     """Field of view [deg], centred on the vehicle's heading."""
-    resolution_deg: float = 0.5
+    resolution_deg: float = bounded(0.5, Sign.POSITIVE, low=0.01, high=360.0)
     """Angle between neighbouring beams [deg]."""
-    range_m: float = 70.0
+    range_m: float = bounded(70.0, Sign.POSITIVE, high=MAX_RATE)
     """Maximum detection distance d_max [m] (Eq. 11)."""
-    mount_x_m: float = 0.0
+    mount_x_m: float = bounded(0.0, low=-MAX_BODY_M, high=MAX_BODY_M)
     """Mount point ahead of the vehicle centre [m]."""
-    mount_y_m: float = 0.0
+    mount_y_m: float = bounded(0.0, low=-MAX_BODY_M, high=MAX_BODY_M)
     """Mount point left of the vehicle centre [m]."""
-    cluster_gap_m: float = 1.0
+    cluster_gap_m: float = bounded(1.0, Sign.POSITIVE, high=MAX_RATE)
     """Neighbouring returns whose ranges differ by more than this start a new obstacle [m]."""
 
     def __post_init__(self) -> None:
-        positive("lidar.fov_deg", self.fov_deg)
-        positive("lidar.resolution_deg", self.resolution_deg)
-        positive("lidar.range_m", self.range_m)
-        finite("lidar.mount_x_m", self.mount_x_m)
-        finite("lidar.mount_y_m", self.mount_y_m)
-        positive("lidar.cluster_gap_m", self.cluster_gap_m)
-        if self.fov_deg > 360:
-            raise ConfigError("lidar.fov_deg must be at most 360")
+        check_fields(self, "lidar.")
         if self.resolution_deg > self.fov_deg:
             raise ConfigError("lidar.resolution_deg must not exceed lidar.fov_deg")
-        check_bounds("lidar", self)
 
 
 @dataclass(frozen=True)
 class FieldConfig:
     """ODG-PF constants (Eqs. 6-12) and the candidate headings."""
 
-    gamma_linear: float = 1.8
+    gamma_linear: float = bounded(1.8, Sign.POSITIVE, high=1e6)
     """gamma_l of Eq. 6 [1/deg]."""
-    gamma_parabola: float = 0.03
+    gamma_parabola: float = bounded(0.03, Sign.POSITIVE, high=1e6)
     """gamma_p of Eq. 7 [1/deg^2]."""
-    gamma_exponential: float = 1.08
+    gamma_exponential: float = bounded(1.08, Sign.POSITIVE, low=1.0, low_open=True, high=10.0)
     """gamma_e of Eq. 8, the base of an exponent in degrees."""
-    gamma_modified_linear: float = 0.8
+    gamma_modified_linear: float = bounded(0.8, Sign.POSITIVE, high=1e6)
     """gamma_cl of Eq. 9 [1/deg]."""
-    gamma_modified_exponential: float = 1.07
+    gamma_modified_exponential: float = bounded(1.07, Sign.POSITIVE, low=1.0, low_open=True, high=10.0)
     """gamma_ce of Eq. 9, the base of an exponent in degrees."""
-    window_deg: float = 60.0
+    window_deg: float = bounded(60.0, Sign.POSITIVE, high=180.0)
     """Candidate headings span +-window around the current heading [deg]."""
-    resolution_deg: float = 0.1
+    resolution_deg: float = bounded(0.1, Sign.POSITIVE, low=0.001, high=180.0)
     """Spacing of the candidate headings [deg]; the minimum is refined below it."""
     width_margin: WidthMargin = WidthMargin.FULL_TRACK
     """What Eq. 10 adds to the obstacle's half extent (see WidthMargin); TOML: 'full_track' or 'half_track'."""
@@ -138,17 +137,7 @@ class FieldConfig:
         object.__setattr__(self, "width_margin", enum_member("field.width_margin", WidthMargin, self.width_margin))
         object.__setattr__(self, "minimum_rule", enum_member("field.minimum_rule", MinimumRule, self.minimum_rule))
         object.__setattr__(self, "tie_side", enum_member("field.tie_side", TieSide, self.tie_side))
-        for name in ("gamma_linear", "gamma_parabola", "gamma_modified_linear"):
-            positive(f"field.{name}", getattr(self, name))
-        for name in ("gamma_exponential", "gamma_modified_exponential"):
-            positive(f"field.{name}", getattr(self, name))
-            if getattr(self, name) <= 1:
-                raise ConfigError(f"field.{name} must be greater than 1")
-        positive("field.window_deg", self.window_deg)
-        positive("field.resolution_deg", self.resolution_deg)
-        if self.window_deg > 180:
-            raise ConfigError("field.window_deg must be at most 180")
-        check_bounds("field", self)
+        check_fields(self, "field.")
 
 
 @dataclass(frozen=True)
@@ -162,21 +151,21 @@ class ScenarioConfig:
 
     lane: str = ""
     """SUMO lane id that holds the obstacle; '' picks one automatically."""
-    ego_start_m: float = -1.0
+    ego_start_m: float = bounded(-1.0, low=-MAX_LENGTH_M, high=MAX_LENGTH_M)
     """Ego centre's position along the lane [m]; negative picks one automatically."""
     obstacles: tuple[ObstacleConfig, ...] = ()
     """The obstacles; none given: the paper's parked car. The shorthand below gives one parked obstacle."""
     obstacle_distance_m: float | None = None  # its centre ahead of the ego centre [m]
     obstacle_offset_m: float | None = None  # its centre left of the ego's path [m]
-    goal_distance_m: float = 70.0
+    goal_distance_m: float = bounded(70.0, Sign.POSITIVE, high=MAX_LENGTH_M)
     """Goal straight ahead of the ego's start [m]."""
-    speed_mps: float = 5.0
+    speed_mps: float = bounded(5.0, Sign.POSITIVE, high=100.0)
     """The ego's target and initial speed [m/s]."""
-    goal_tolerance_m: float = 0.0
+    goal_tolerance_m: float = bounded(0.0, Sign.NON_NEGATIVE, high=MAX_LENGTH_M)
     """The goal is reached when the ego centre is this close to the goal line [m]."""
-    max_time_s: float = 60.0
+    max_time_s: float = bounded(60.0, Sign.POSITIVE, high=MAX_TIME_S)
     """A run that has not reached the goal by then stops [s]."""
-    stopped_end_s: float = 5.0
+    stopped_end_s: float = bounded(5.0, Sign.POSITIVE, high=MAX_TIME_S)
     """A run whose ego stands still (core.speed_law.STOPPED_SPEED_MPS) this long ends as stopped (end_reason);
     only a speed law other than the paper's constant one can stop it [s]."""
     require_fit: bool = False
@@ -188,13 +177,9 @@ class ScenarioConfig:
             raise ConfigError("scenario.lane must be a string")
         if not isinstance(self.require_fit, bool):
             raise ConfigError("scenario.require_fit must be true or false")
-        finite("scenario.ego_start_m", self.ego_start_m)
-        positive("scenario.goal_distance_m", self.goal_distance_m)
-        positive("scenario.speed_mps", self.speed_mps)
-        non_negative("scenario.goal_tolerance_m", self.goal_tolerance_m)
-        positive("scenario.max_time_s", self.max_time_s)
-        positive("scenario.stopped_end_s", self.stopped_end_s)
-        check_bounds("scenario", self)
+        check_fields(self, "scenario.")
+        if any(c in self.lane for c in "\n\r\0"):
+            raise ConfigError(f"scenario.lane must be one line, got {self.lane!r}")
         check_scenario_obstacles(self)  # sets obstacles, clears the shorthand
 
 
@@ -206,30 +191,25 @@ MAX_SEED = 2**31 - 1
 class SimulationConfig:
     """How SUMO runs."""
 
-    step_length_s: float = 0.05
+    step_length_s: float = bounded(0.05, Sign.POSITIVE, low=0.001, high=1.0)  # SUMO counts in ms
     """SUMO step and integration step [s]."""
-    seed: int = 0
+    seed: int = bounded(0, low=0, high=MAX_SEED, integer=True)
     """SUMO's random seed and the traffic seed."""
     additional_files: tuple[str, ...] = ()
     """SUMO additional files loaded with the network (``--additional``), absolute paths."""
-    lateral_resolution_m: float = 0.0
+    lateral_resolution_m: float = bounded(0.0, Sign.NON_NEGATIVE, high=100.0)
     """SUMO's sublane model (``--lateral-resolution``), stripes this wide [m]; 0: off (docs/batch.md)."""
-    lane_change_duration_s: float = -1.0
+    lane_change_duration_s: float = bounded(-1.0, high=600.0)
     """SUMO's continuous lane change of the lane-based model (``--lanechange.duration``): a lane change takes
     this long [s]; 0: instantaneous; negative: DEFAULT_LANE_CHANGE_DURATION_S in runs with traffic unless the
     sublane model is on, else 0 (``lane_change_duration_in``; docs/batch.md#the-sublane-model)."""
 
     def __post_init__(self) -> None:
-        positive("simulation.step_length_s", self.step_length_s)
-        non_negative("simulation.lateral_resolution_m", self.lateral_resolution_m)
-        finite("simulation.lane_change_duration_s", self.lane_change_duration_s)
-        check_bounds("simulation", self)
+        check_fields(self, "simulation.")
         if self.lane_change_duration_s > 0 and self.lateral_resolution_m > 0:
             raise ConfigError("simulation.lane_change_duration_s (--lane-change-duration) and "
                               "simulation.lateral_resolution_m (--lateral-resolution) exclude each other: SUMO's "
                               "continuous lane change is for its lane-based model; give one of them")
-        if not isinstance(self.seed, int) or isinstance(self.seed, bool) or not 0 <= self.seed <= MAX_SEED:
-            raise ConfigError(f"simulation.seed must be an integer from 0 to {MAX_SEED}, got {self.seed!r}")
         object.__setattr__(self, "additional_files", _strings("simulation.additional_files", self.additional_files))
 
 
@@ -249,42 +229,37 @@ def lane_change_duration_in(simulation: SimulationConfig, traffic: bool) -> floa
 class TrafficConfig:
     """Surrounding traffic, its warm-up, the ego's clear start (sim/traffic.py); no vehicles nor route_files: none."""
 
-    vehicles: int = 0
+    vehicles: int = bounded(0, Sign.NON_NEGATIVE, high=MAX_VEHICLES, integer=True)
     """Random traffic: about this many vehicles in the network, from SUMO's randomTrips [-]."""
     route_files: tuple[str, ...] = ()
     """A given demand (SUMO routes or trips, one path per entry) instead of random traffic; () for none. The key
     before it, ``route_file`` (one string, the files comma-joined), still loads (``config_from_dict``)."""
-    begin_s: float = -1.0
+    begin_s: float = bounded(-1.0, low=-365 * MAX_TIME_S, high=365 * MAX_TIME_S)
     """Simulation begin [s]; negative: 0 for random traffic, the earliest departure of route_files."""
-    warmup_s: float = 300.0
+    warmup_s: float = bounded(300.0, Sign.NON_NEGATIVE, high=MAX_TIME_S)
     """Traffic runs at least this long around the parked obstacle before the ego starts [s] (docs/batch.md)."""
     warmup_until_traffic: bool = True
     """Then on until traffic is on the ego's stretch or in lidar range of its start (--warmup auto)."""
     warmup_max_s: float = 3600.0
     """The longest warm-up while it waits for traffic [s]."""
-    warmup_step_s: float = 1.0
+    warmup_step_s: float = bounded(1.0, Sign.POSITIVE, low=0.001, high=60.0)
     """SUMO's step during the warm-up [s] (SUMO's default); the runs use simulation.step_length_s."""
-    clear_behind_m: float = 15.0
+    clear_behind_m: float = bounded(15.0, Sign.NON_NEGATIVE, high=1000.0)
     """The start zone reaches this far behind the ego's box [m] (a follower's braking room)."""
-    clear_ahead_m: float = 2.0
+    clear_ahead_m: float = bounded(2.0, Sign.NON_NEGATIVE, high=1000.0)
     """The start zone reaches this far ahead of the ego's box [m]."""
 
     def __post_init__(self) -> None:
-        if not isinstance(self.vehicles, int) or isinstance(self.vehicles, bool) or self.vehicles < 0:
-            raise ConfigError(f"traffic.vehicles must be a non-negative integer, got {self.vehicles!r}")
+        check_fields(self, "traffic.")
         object.__setattr__(self, "route_files", _strings("traffic.route_files", self.route_files))
         if any("," in p for p in self.route_files):  # SUMO's -r joins them with commas
             raise ConfigError(f"traffic.route_files: one path per string, without commas, got {self.route_files!r}")
         if self.vehicles and self.route_files:
             raise ConfigError("traffic.vehicles and traffic.route_files exclude each other")
-        finite("traffic.begin_s", self.begin_s)
-        non_negative("traffic.warmup_s", self.warmup_s)
-        if self.warmup_until_traffic and not self.warmup_s <= self.warmup_max_s < math.inf:
-            raise ConfigError(f"traffic.warmup_max_s must be finite, at least warmup_s, got {self.warmup_max_s!r}")
-        positive("traffic.warmup_step_s", self.warmup_step_s)
-        non_negative("traffic.clear_behind_m", self.clear_behind_m)
-        non_negative("traffic.clear_ahead_m", self.clear_ahead_m)
-        check_bounds("traffic", self)
+        if self.warmup_until_traffic:  # the longest warm-up counts only while it waits for traffic
+            if not self.warmup_s <= self.warmup_max_s < math.inf:
+                raise ConfigError(f"traffic.warmup_max_s must be finite, at least warmup_s, got {self.warmup_max_s!r}")
+            at_most("traffic.warmup_max_s", self.warmup_max_s, MAX_TIME_S)
 
     @property
     def enabled(self) -> bool:

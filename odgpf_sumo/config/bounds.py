@@ -1,79 +1,112 @@
 """The sane bounds of the configuration's numbers (README, "Bad input"): a value beyond them is a
 ConfigError before anything runs, never an allocation of gigabytes, an overflow or a stall.
 
-``BOUNDS`` maps ``section.key`` to (lowest, highest) on top of each section's own sign checks
-(config.py); ``check_bounds`` applies a section's.
+Each field declares its bounds once, where it is defined: ``bounded(default, ...)`` puts a ``Bounds`` in
+the dataclass field's metadata, and ``check_fields`` (the one validator) walks a section's fields and checks
+each value against its own: its sign (positive, non-negative or just finite), then its range. What depends
+on two fields at once (the wheelbase and the rear axle, a run's number of steps) stays in the section.
 """
 
 from __future__ import annotations
 
+import dataclasses
+import enum
 import math
-from typing import Any
+from typing import Any, NamedTuple
 
 from odgpf_sumo.errors import ConfigError
 
 MAX_LENGTH_M = 100_000.0
-"""Distances along the road (goal, lookahead, positions) are at most 100 km [m]."""
+"""Distances along the road (goal, lookahead, positions, obstacles) are at most 100 km [m]."""
 MAX_TIME_S = 86_400.0
 """Times (warm-up, a run's length) are at most one day [s]."""
 MAX_STEPS = 2_000_000
 """A run has at most this many steps (scenario.max_time_s / simulation.step_length_s)."""
 MAX_VEHICLES = 100_000
 """Random traffic of at most this many vehicles."""
+MAX_BODY_M = 100.0
+"""A vehicle's dimensions are at most this [m]."""
+MAX_RATE = 10_000.0
+"""Rates and accelerations (deg/s, m/s^2, m/s^3) and the lidar's reach [m] are at most this."""
 
-_BODY = {k: (None, 100.0) for k in ("wheelbase_m", "cog_to_rear_axle_m", "track_width_m", "cog_height_m",
-                                    "length_m", "width_m")}
-BOUNDS: dict[str, dict[str, tuple[float | None, float]]] = {
-    "vehicle": {**_BODY, "max_steer_rate_dps": (None, 10_000.0), "max_accel_mps2": (None, 10_000.0),
-                "max_decel_mps2": (None, 10_000.0)},
-    "lidar": {"resolution_deg": (0.01, 360.0), "range_m": (None, 10_000.0), "cluster_gap_m": (None, 10_000.0),
-              "mount_x_m": (-100.0, 100.0), "mount_y_m": (-100.0, 100.0)},
-    "field": {"resolution_deg": (0.001, 180.0), "gamma_linear": (None, 1e6), "gamma_parabola": (None, 1e6),
-              "gamma_modified_linear": (None, 1e6), "gamma_exponential": (None, 10.0),
-              "gamma_modified_exponential": (None, 10.0)},
-    "scenario": {"ego_start_m": (-MAX_LENGTH_M, MAX_LENGTH_M), "goal_distance_m": (None, MAX_LENGTH_M),
-                 "speed_mps": (None, 100.0), "goal_tolerance_m": (None, MAX_LENGTH_M),
-                 "max_time_s": (None, MAX_TIME_S), "stopped_end_s": (None, MAX_TIME_S)},
-    "simulation": {"step_length_s": (0.001, 1.0), "lateral_resolution_m": (None, 100.0),  # SUMO counts in ms
-                   "lane_change_duration_s": (None, 600.0)},
-    "traffic": {"vehicles": (None, MAX_VEHICLES), "begin_s": (-365 * MAX_TIME_S, 365 * MAX_TIME_S),
-                "warmup_s": (None, MAX_TIME_S), "warmup_step_s": (0.001, 60.0),
-                "clear_behind_m": (None, 1000.0), "clear_ahead_m": (None, 1000.0)},
-    "metrics": {"ttc_threshold_s": (None, 3600.0), "ttc_horizon_s": (None, 3600.0)},
-}
+BOUNDS_KEY = "bounds"
+"""The field metadata key that holds a field's Bounds."""
 
 
-def positive(name: str, value: float) -> None:
-    """ConfigError unless ``value`` is a finite number above zero."""
-    if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
-        raise ConfigError(f"{name} must be a positive number, got {value!r}")
+class Sign(enum.Enum):
+    """What a value must be before its range is checked (every one a finite number)."""
+
+    POSITIVE = "positive"
+    NON_NEGATIVE = "non-negative"
+    FINITE = "finite"
 
 
-def non_negative(name: str, value: float) -> None:
-    if not (isinstance(value, (int, float)) and math.isfinite(value) and value >= 0):
-        raise ConfigError(f"{name} must be a non-negative number, got {value!r}")
+class Bounds(NamedTuple):
+    """One field's bounds: its sign, then ``low`` / ``high`` (None: none), each closed unless ``*_open``;
+    ``integer``: an int, not a float; ``optional``: None (absent) passes."""
+
+    sign: Sign = Sign.FINITE
+    low: float | None = None
+    high: float | None = None
+    low_open: bool = False
+    high_open: bool = False
+    integer: bool = False
+    optional: bool = False
 
 
-def finite(name: str, value: float) -> None:
-    if not (isinstance(value, (int, float)) and math.isfinite(value)):
-        raise ConfigError(f"{name} must be a finite number, got {value!r}")
+def bounded(default: Any, sign: Sign = Sign.FINITE, *, low: float | None = None, high: float | None = None,
+            low_open: bool = False, high_open: bool = False, integer: bool = False,
+            optional: bool = False) -> Any:
+    """A dataclass field with ``default`` whose value ``check_fields`` holds to these bounds (see Bounds)."""
+    return dataclasses.field(default=default, metadata={
+        BOUNDS_KEY: Bounds(sign, low, high, low_open, high_open, integer, optional)})
 
 
-def at_most(name: str, value: float, high: float, low: float | None = None) -> None:
-    """ConfigError unless ``value`` is at most ``high`` (and at least ``low``)."""
-    if value > high or (low is not None and value < low):
-        span = f"from {low:g} to {high:g}" if low is not None else f"at most {high:g}"
+def _text(value: float) -> str:
+    return str(value) if isinstance(value, int) else f"{value:g}"
+
+
+def check_value(name: str, value: Any, bounds: Bounds) -> None:
+    """ConfigError (its message naming ``name``) unless ``value`` keeps ``bounds``."""
+    if value is None and bounds.optional:
+        return
+    number = isinstance(value, int) if bounds.integer else isinstance(value, (int, float)) and math.isfinite(value)
+    if (isinstance(value, bool) or not number or (bounds.sign is Sign.POSITIVE and value <= 0)
+            or (bounds.sign is Sign.NON_NEGATIVE and value < 0)):
+        what = "integer" if bounds.integer else "number"
+        article = "an" if bounds.sign is Sign.FINITE and bounds.integer else "a"
+        kind = "" if bounds.sign is Sign.FINITE and bounds.integer else f"{bounds.sign.value} "
+        raise ConfigError(f"{name} must be {article} {kind}{what}, got {value!r}")
+    low, high = bounds.low, bounds.high
+    if low is not None and bounds.low_open and value <= low:
+        raise ConfigError(f"{name} must be greater than {_text(low)}, got {value!r}")
+    if high is not None and bounds.high_open and value >= high:
+        raise ConfigError(f"{name} must be below {_text(high)}, got {value!r}")
+    closed_low = low is not None and not bounds.low_open
+    if (high is not None and not bounds.high_open and value > high) or (closed_low and value < low):
+        span = f"from {_text(low)} to {_text(high)}" if closed_low and high is not None else (
+            f"at most {_text(high)}" if high is not None else f"at least {_text(low)}")
         raise ConfigError(f"{name} must be {span}, got {value!r}")
 
 
-def check_bounds(section: str, values: Any) -> None:
-    """Apply ``BOUNDS[section]`` to the dataclass ``values`` (its own sign checks come first)."""
-    for key, (low, high) in BOUNDS.get(section, {}).items():
-        at_most(f"{section}.{key}", getattr(values, key), high, low)
-    if section == "traffic" and values.warmup_until_traffic:
-        at_most("traffic.warmup_max_s", values.warmup_max_s, MAX_TIME_S)
-    if section == "scenario" and any(c in values.lane for c in "\n\r\0"):
-        raise ConfigError(f"scenario.lane must be one line, got {values.lane!r}")
+def check_fields(section: Any, prefix: str) -> None:
+    """The one validator: every field of the dataclass ``section`` that declares Bounds (``bounded``),
+    in the fields' order; a message names the field as ``prefix`` + its name (e.g. ``vehicle.``)."""
+    for f in dataclasses.fields(section):
+        bounds = f.metadata.get(BOUNDS_KEY)
+        if bounds is not None:
+            check_value(prefix + f.name, getattr(section, f.name), bounds)
+
+
+def field_bounds(section: type, name: str) -> Bounds:
+    """The Bounds the dataclass ``section`` declares for its field ``name``."""
+    return next(f.metadata[BOUNDS_KEY] for f in dataclasses.fields(section) if f.name == name)
+
+
+def at_most(name: str, value: float, high: float) -> None:
+    """ConfigError unless ``value`` is at most ``high`` (for a bound that holds only in some settings)."""
+    if value > high:
+        raise ConfigError(f"{name} must be at most {_text(high)}, got {value!r}")
 
 
 def check_steps(max_time_s: float, step_length_s: float) -> None:

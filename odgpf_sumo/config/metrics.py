@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from odgpf_sumo.config.bounds import check_bounds, positive
+from odgpf_sumo.config.bounds import Sign, bounded, check_fields
 from odgpf_sumo.config.choices import LateralAcceleration
 from odgpf_sumo.config.tomlio import enum_member
 from odgpf_sumo.errors import ConfigError
@@ -19,10 +19,10 @@ from odgpf_sumo.errors import ConfigError
 class MetricsConfig:
     """How a run's measures are computed from what happened (they change no motion)."""
 
-    ttc_threshold_s: float = 1.5
+    ttc_threshold_s: float = bounded(1.5, Sign.POSITIVE, high=3600.0)
     """A time to collision below this is a conflict: ``ttc_below_s`` counts it, ``near_miss`` is a run whose
     minimum TTC fell below it without a collision [s]."""
-    ttc_horizon_s: float = 10.0
+    ttc_horizon_s: float = bounded(10.0, Sign.POSITIVE, high=3600.0)
     """How far ahead the time to collision looks: a contact later than this (or none) is ``ttc_s`` = inf
     [s]; at least ``ttc_threshold_s``."""
     lateral_acceleration: LateralAcceleration = LateralAcceleration.YAW
@@ -30,11 +30,9 @@ class MetricsConfig:
     ``rollover_margin``); timeseries.csv carries all four either way (docs/method.md, "Eq. 4")."""
 
     def __post_init__(self) -> None:
-        for name in ("ttc_threshold_s", "ttc_horizon_s"):
-            positive(f"metrics.{name}", getattr(self, name))
+        check_fields(self, "metrics.")
         object.__setattr__(self, "lateral_acceleration",
                            enum_member("metrics.lateral_acceleration", LateralAcceleration, self.lateral_acceleration))
-        check_bounds("metrics", self)
         if self.ttc_horizon_s < self.ttc_threshold_s:
             raise ConfigError(f"metrics.ttc_horizon_s ({self.ttc_horizon_s}) must be at least "
                               f"metrics.ttc_threshold_s ({self.ttc_threshold_s})")

@@ -9,10 +9,10 @@ shorthand for one parked obstacle; ``merge_obstacles`` turns either form into th
 from __future__ import annotations
 
 import enum
-import math
 from dataclasses import dataclass
 from typing import Any
 
+from odgpf_sumo.config.bounds import MAX_LENGTH_M, Sign, bounded, check_fields, check_value, field_bounds
 from odgpf_sumo.errors import ConfigError
 
 
@@ -28,62 +28,41 @@ class Side(enum.Enum):
     RIGHT = "right"
 
 
-MAX_ABS = 100_000.0
-"""Every obstacle number (m, m/s, s) is at most this in size (the sane bounds of config.py)."""
-
-
-def _check(name: str, value: Any, low: float, strict: bool) -> None:
-    ok = isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
-    if not ok or value < low or (strict and value == low):
-        what = "a finite number" if low == -math.inf else ("a positive number" if strict else "a non-negative number")
-        raise ConfigError(f"{name} must be {what}, got {value!r}")
-    if abs(value) > MAX_ABS:
-        raise ConfigError(f"{name} must be at most {MAX_ABS:g} in size, got {value!r}")
-
-
 @dataclass(frozen=True)
 class ObstacleConfig:
     """One obstacle of the scenario (``[[obstacles]]``)."""
 
-    distance_m: float = 20.0
+    distance_m: float = bounded(20.0, Sign.POSITIVE, high=MAX_LENGTH_M)
     """Its centre ahead of the ego's start centre, along the path [m] (oncoming ones too)."""
-    offset_m: float = 0.0
+    offset_m: float = bounded(0.0, low=-MAX_LENGTH_M, high=MAX_LENGTH_M)
     """Its centre left of the path [m], signed; an oncoming one's: left of its lane's centre, seen from the ego.
     With ``cut_in_at_s``: where it ends after cutting in."""
-    speed_mps: float = 0.0
+    speed_mps: float = bounded(0.0, Sign.NON_NEGATIVE, high=MAX_LENGTH_M)
     """Along its lane [m/s]; 0: parked."""
-    length_m: float | None = None
+    length_m: float | None = bounded(None, Sign.POSITIVE, high=MAX_LENGTH_M, optional=True)
     """Body length [m]; absent: the [vehicle] body's."""
-    width_m: float | None = None
+    width_m: float | None = bounded(None, Sign.POSITIVE, high=MAX_LENGTH_M, optional=True)
     """Body width [m]; absent: the [vehicle] body's."""
     lane_change: bool = False
     """Whether SUMO may change its lane by itself (moving obstacles only)."""
     direction: Direction = Direction.SAME
     """``same`` or ``oncoming`` (on the nearest lane of the opposite direction)."""
-    cut_in_at_s: float | None = None
+    cut_in_at_s: float | None = bounded(None, Sign.NON_NEGATIVE, high=MAX_LENGTH_M, optional=True)
     """At this time after the ego's start it changes from the neighbouring lane (``cut_in_from``) to
     ``offset_m`` from the path [s]; absent: it never changes lane by itself."""
     cut_in_from: Side = Side.LEFT
     """With ``cut_in_at_s``: the side of the neighbouring lane it starts on (``left`` or ``right``)."""
-    cut_in_duration_s: float = 3.0
+    cut_in_duration_s: float = bounded(3.0, Sign.POSITIVE, high=MAX_LENGTH_M)
     """How long its lateral move takes [s]."""
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "direction", _member("direction", Direction, self.direction))
         object.__setattr__(self, "cut_in_from", _member("cut_in_from", Side, self.cut_in_from))
-        _check("obstacle distance_m", self.distance_m, 0.0, True)
-        _check("obstacle offset_m", self.offset_m, -math.inf, False)
-        _check("obstacle speed_mps", self.speed_mps, 0.0, False)
-        for name in ("length_m", "width_m"):
-            if getattr(self, name) is not None:
-                _check(f"obstacle {name}", getattr(self, name), 0.0, True)
-        _check("obstacle cut_in_duration_s", self.cut_in_duration_s, 0.0, True)
+        check_fields(self, "obstacle ")  # every number (m, m/s, s) at most MAX_LENGTH_M in size
         if not isinstance(self.lane_change, bool):
             raise ConfigError("obstacle lane_change must be true or false")
-        if self.cut_in_at_s is not None:
-            _check("obstacle cut_in_at_s", self.cut_in_at_s, 0.0, False)
-            if self.direction is Direction.ONCOMING:
-                raise ConfigError("an oncoming obstacle cannot cut in (cut_in_at_s)")
+        if self.cut_in_at_s is not None and self.direction is Direction.ONCOMING:
+            raise ConfigError("an oncoming obstacle cannot cut in (cut_in_at_s)")
 
     @property
     def parked(self) -> bool:
@@ -140,8 +119,8 @@ def merge_obstacles(data: dict[str, Any], base: tuple[ObstacleConfig, ...]) -> d
             raise ConfigError("[[obstacles]] must be one or more tables")
         scenario["obstacles"] = list(table)
     else:
-        for k, v in short.items():
-            _check(f"scenario.{k}", v, 0.0 if k == SHORTHAND[0] else -math.inf, k == SHORTHAND[0])
+        for k, v in short.items():  # the obstacle's own bounds, under the shorthand's name
+            check_value(f"scenario.{k}", v, field_bounds(ObstacleConfig, k.removeprefix("obstacle_")))
         scenario["obstacles"] = [shorthand_obstacle(short.get(SHORTHAND[0]), short.get(SHORTHAND[1]), base)]
     data["scenario"] = scenario
     return data
