@@ -7,7 +7,7 @@ import tempfile
 from contextlib import contextmanager
 from dataclasses import replace
 from pathlib import Path
-from typing import Any, Iterable, Iterator, Mapping
+from typing import Any, Iterable, Iterator, Mapping, NamedTuple
 
 from odgpf_sumo.api.inputs import Prepared, prepare
 from odgpf_sumo.api.results import BatchResults, Results
@@ -133,9 +133,42 @@ def batch_seeds(seeds: int | Iterable[int], config: Config, name: str = "seeds")
         if values != list(range(values[0], values[-1] + 1)) or values[0] < 0:
             raise UserError(f"{name} must be consecutive non-negative seeds, e.g. range(0, 20)")
         found = range(values[0], values[-1] + 1)
-    if found[-1] > MAX_SEED:
-        raise UserError(f"the last seed {found[-1]} exceeds SUMO's largest seed {MAX_SEED}")
     return found
+
+
+class BatchOptionNames(NamedTuple):
+    """How a caller spells the batch's options in check_batch_options' messages."""
+
+    batch: str
+    traffic: str
+    workers: str
+    scheduler: str
+    dask_security: str
+    last_seed: str
+
+
+API_NAMES = BatchOptionNames("a batch", "traffic=N or traffic_file=ROUTES", "workers", "scheduler", "dask_security",
+                             "the last seed")
+"""run_batch's keywords."""
+CLI_NAMES = BatchOptionNames("--batch", "--traffic N or --traffic-file ROUTES", "--workers", "--scheduler",
+                             "--dask-security", "--seed + --batch - 1 =")
+"""The command line's flags."""
+
+
+def check_batch_options(config: Config, seeds: range, *, workers: int | None = None, scheduler: str | None = None,
+                        dask_security: str | Path | None = None, names: BatchOptionNames = API_NAMES) -> None:
+    """The batch options' rules, for run_batch and the command line alike (before anything runs): UserError
+    with the same message for both, each option named as ``names`` spells it."""
+    if not config.traffic.enabled:
+        raise UserError(f"{names.batch} needs surrounding traffic: {names.traffic}")
+    if workers is not None and scheduler is not None:
+        raise UserError(f"{names.workers} and {names.scheduler} exclude each other (Dask decides the workers)")
+    if scheduler is not None and not scheduler.strip():
+        raise UserError(f"{names.scheduler} is empty")
+    if dask_security is not None and scheduler is None:
+        raise UserError(f"{names.dask_security} needs {names.scheduler} (a tls:// Dask cluster)")
+    if seeds[-1] > MAX_SEED:
+        raise UserError(f"{names.last_seed} {seeds[-1]} exceeds SUMO's largest seed {MAX_SEED}")
 
 
 def batch_request(prepared: Prepared, seeds: range, out: Path, *, workers: int | None = None,
@@ -148,14 +181,7 @@ def batch_request(prepared: Prepared, seeds: range, out: Path, *, workers: int |
     from odgpf_sumo.batch.tasks import BatchSpec
     from odgpf_sumo.sim.traffic import CACHE_DIR
 
-    if not prepared.config.traffic.enabled:
-        raise UserError("a batch needs surrounding traffic: traffic=N or traffic_file=ROUTES")
-    if workers is not None and scheduler is not None:
-        raise UserError("workers and scheduler exclude each other (Dask decides the workers)")
-    if scheduler is not None and not scheduler.strip():
-        raise UserError("scheduler is empty")
-    if dask_security is not None and scheduler is None:
-        raise UserError("dask_security needs scheduler (a tls:// Dask cluster)")
+    check_batch_options(prepared.config, seeds, workers=workers, scheduler=scheduler, dask_security=dask_security)
     setup = prepared.run_setup(out.resolve() / CACHE_DIR)
     spec = BatchSpec(setup, None, task_timeout_s or DEFAULT_TASK_TIMEOUT_S, functions=prepared.functions,
                      keep_trajectories=keep_trajectories)

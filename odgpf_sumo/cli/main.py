@@ -29,10 +29,11 @@ from odgpf_sumo.api.inputs import (
     place,
 )
 from odgpf_sumo.api.results import claim_folder, clear
+from odgpf_sumo.api.run import CLI_NAMES, check_batch_options
 from odgpf_sumo.atomic import check_writable_folder
 from odgpf_sumo.cli.parser import SCENARIO_FLAGS, WARMUP_AUTO, build_parser, invocation, program_name
 from odgpf_sumo.cli.watch import animate_after, check_watch_options, run_options
-from odgpf_sumo.config import MAX_SEED, Config
+from odgpf_sumo.config import Config
 from odgpf_sumo.errors import ConfigError, UserError
 from odgpf_sumo.sumo.network import bundled_networks, resolve_network
 
@@ -121,8 +122,9 @@ def effective_config(args: argparse.Namespace, network) -> tuple[Config, Path]:
     return apply_additional(config, network, config_dir, args.additional, name="--additional"), config_dir
 
 
-def check_batch_options(args: argparse.Namespace, config: Config) -> None:
-    """The batch options' own rules, checked before anything runs."""
+def check_batch_flags(args: argparse.Namespace, config: Config) -> None:
+    """The batch flags' rules, checked before anything runs: without --batch none of them; with it, the API's
+    (api.run.check_batch_options)."""
     if args.batch is None:
         for flag, value in (("--workers", args.workers), ("--scheduler", args.scheduler),
                             ("--dask-security", args.dask_security),
@@ -131,17 +133,9 @@ def check_batch_options(args: argparse.Namespace, config: Config) -> None:
             if value is not None:
                 raise UserError(f"{flag} needs --batch K")
         return
-    if not config.traffic.enabled:
-        raise UserError("--batch needs surrounding traffic: --traffic N or --traffic-file ROUTES")
-    if args.workers is not None and args.scheduler is not None:
-        raise UserError("--workers and --scheduler exclude each other (Dask decides the workers)")
-    if args.scheduler is not None and not args.scheduler.strip():
-        raise UserError("--scheduler is empty")
-    if args.dask_security is not None and args.scheduler is None:
-        raise UserError("--dask-security needs --scheduler tls://HOST:PORT")
-    last = config.simulation.seed + args.batch - 1
-    if last > MAX_SEED:
-        raise UserError(f"--seed + --batch - 1 = {last} exceeds SUMO's largest seed {MAX_SEED}")
+    first = config.simulation.seed
+    check_batch_options(config, range(first, first + args.batch), workers=args.workers, scheduler=args.scheduler,
+                        dask_security=args.dask_security, names=CLI_NAMES)  # the API's rules, in flags
 
 
 def default_out_dir(name: str, args: argparse.Namespace | None = None, config: Config | None = None) -> Path:
@@ -200,7 +194,7 @@ def run(argv: Sequence[str] | None = None, notices: Notices | None = None) -> in
         raise UserError("--controller is empty")
     config, functions = choose_functions(config, args.functions, for_workers=args.batch is not None,
                                          controllers=args.controller)
-    check_batch_options(args, config)
+    check_batch_flags(args, config)
     check_watch_options(args)
     prepared = place(network, config, functions, fallback=args.scenario is not None)
     placement = prepared.placement
