@@ -87,14 +87,13 @@ def test_a_blind_ego_hits_the_obstacle_with_its_front(paper, network_dir):
     (run,) = run_functions(RunSetup(find_network(network_dir), placement, blind), [AttractiveKind.LINEAR])
     s = run.result.summary
     assert s.collided and s.min_gap_obstacle_m == 0.0 and math.isinf(s.min_gap_traffic_m)
-    assert (s.collision_with_id, s.collision_with_role, s.collision_kind) == ("obstacle", "obstacle",
-                                                                                       "ego_front")
+    assert (s.collision_with_id, s.collision_with_role, s.collision_kind) == ("obstacle", "obstacle", "ego_front")
     assert (s.collision_type, s.collision_initiator, s.other_lane_change, s.other_reacted) == (
         "parked_obstacle", "ego", False, False)
     from odgpf_sumo.report.validity import collision_warnings, run_warnings
 
     assert run_warnings(s) == ["linear: collided with obstacle obstacle: parked_obstacle, initiated by ego"]
-    assert collision_warnings([s, {**s, "collided": False}]) == [
+    assert collision_warnings([s.as_row(), {**s.as_row(), "collided": False}]) == [
         "linear: 1 of 2 runs collided: 1 parked_obstacle by ego"]
 
 
