@@ -7,7 +7,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from odgpf_sumo.core.geometry import Boxes, boxes_overlap
+from odgpf_sumo.core.geometry import Boxes, boxes_overlap, min_outline_gap
 from odgpf_sumo.errors import ScenarioError
 from odgpf_sumo.sumo import frames
 
@@ -46,8 +46,6 @@ class Clearing:
 
     def remove_near(self, box: Boxes, clearance_m: float, keep: tuple[str, ...]) -> tuple[str, ...]:
         """Remove every vehicle but ``keep`` whose outline is within ``clearance_m`` of ``box``'s (one box) [m]."""
-        from odgpf_sumo.core.geometry import min_outline_gap
-
         v = self._conn.vehicle
         ids = sorted(set(v.getIDList()) - set(keep))
         removed = []
@@ -67,8 +65,6 @@ class Clearing:
         within ``horizon_s``, sampled every ``step_s``, both holding their headings and speeds (``box`` driving
         ``speed_mps`` along its yaw, each vehicle SUMO's speed along its angle); their ids, in sorted id order.
         Measured in ``box``'s moving frame: the vehicle's box at its relative displacement at each sample."""
-        from odgpf_sumo.core.geometry import min_outline_gap
-
         v = self._conn.vehicle
         x, y, yaw = float(box.x_m[0]), float(box.y_m[0]), float(box.yaw_rad[0])
         t = np.arange(0.0, horizon_s + 0.5 * step_s, step_s)

@@ -17,6 +17,7 @@ import contextlib
 import io
 import os
 import subprocess
+import sys
 import tempfile
 from enum import Enum
 from typing import Sequence
@@ -62,7 +63,7 @@ def check_backend(backend: Backend) -> None:
 def start(backend: Backend, args: Sequence[str]):
     """Start SUMO with ``args`` and return the connection object (the libsumo module, or a TraCI connection)."""
     if backend is Backend.LIBSUMO:
-        import libsumo
+        import libsumo  # noqa: PLC0415  (the chosen backend only: libsumo costs ~0.26 s CPU to import)
 
         with libsumo_refusal("start"):
             libsumo.start([sumo_binary(), *args])
@@ -76,8 +77,6 @@ def libsumo_refusal(what: str):
     """Around libsumo's start or load: SUMO's own stderr (its ``Error: ...`` lines, printed before libsumo
     raises) is held in a file; a refusal becomes SumoStartError with SUMO's reason, and what SUMO said
     otherwise (warnings) goes on to stderr. Once per start or load, never per step."""
-    import sys
-
     try:
         sys.stderr.flush()
         saved = os.dup(2)
@@ -112,9 +111,10 @@ def libsumo_refusal(what: str):
 
 
 def _start_traci(binary: str, args: list[str]):
-    import traci
-    import traci.constants
-    from sumolib.miscutils import getFreeSocketPort
+    # the chosen backend only: a libsumo run does not pay traci's import (~0.17 s CPU)
+    import traci  # noqa: PLC0415  (the chosen backend only)
+    import traci.constants  # noqa: PLC0415  (the chosen backend only)
+    from sumolib.miscutils import getFreeSocketPort  # noqa: PLC0415  (with traci, the chosen backend only)
 
     errors = tempfile.TemporaryFile(mode="w+b")
     port = getFreeSocketPort()

@@ -11,6 +11,8 @@ import shutil
 from pathlib import Path
 from typing import Sequence
 
+import sumo  # the eclipse-sumo wheel: SUMO's binaries and tools/
+
 KEEP_ROUTE_ANY_POSITION = 2
 """moveToXY's keepRoute=2: place the vehicle exactly, on or off the road."""
 
@@ -20,21 +22,14 @@ STOP_ON_LANE = 0
 
 def sumo_binary(name: str = "sumo") -> str:
     """Path of a SUMO binary (sumo, netconvert, duarouter, ...) from the eclipse-sumo wheel, else PATH."""
-    try:
-        import sumo  # the eclipse-sumo wheel
-
-        candidate = Path(sumo.SUMO_HOME) / "bin" / name
-        if candidate.exists():
-            return str(candidate)
-    except ImportError:  # pragma: no cover - eclipse-sumo is a dependency
-        pass
+    candidate = sumo_home() / "bin" / name
+    if candidate.exists():
+        return str(candidate)
     return shutil.which(name) or name
 
 
 def sumo_home() -> Path:
     """SUMO_HOME of the installed eclipse-sumo wheel (holds ``tools/``)."""
-    import sumo
-
     return Path(sumo.SUMO_HOME)
 
 

@@ -7,12 +7,19 @@ A network argument (``resolve_network``) names a folder, a ``.net.xml`` or
 
 from __future__ import annotations
 
+import gzip
 import re
+import subprocess
+import xml.etree.ElementTree as ET
 from dataclasses import dataclass
+from importlib import resources
 from pathlib import Path
+
+import sumolib
 
 from odgpf_sumo.core.road import Lane, RoadNetwork
 from odgpf_sumo.errors import NetworkError
+from odgpf_sumo.sumo.launch import sumo_binary
 
 NET_SUFFIXES = (".net.xml", ".net.xml.gz")
 """The file names that are networks."""
@@ -77,8 +84,6 @@ def bundled_networks() -> dict[str, Path]:
 
 
 def _bundled_root() -> Path | None:
-    from importlib import resources
-
     try:
         root = Path(str(resources.files("odgpf_sumo.networks")))
         if root.is_dir():
@@ -133,8 +138,6 @@ SUMOCFG_OPTIONS = {
 
 
 def _sumocfg_input(cfg: Path) -> NetworkInput:
-    import xml.etree.ElementTree as ET
-
     try:
         root = ET.parse(cfg).getroot()
     except (OSError, ET.ParseError) as exc:
@@ -188,8 +191,6 @@ def _sumo_time_s(value: str, cfg: Path) -> float:
 def read_network(net_file: Path, with_internal: bool = False):
     """Parse a network with sumolib (junction-internal lanes too with ``with_internal``); a broken file
     is a NetworkError."""
-    import sumolib
-
     try:
         net = sumolib.net.readNet(str(net_file), withInternal=with_internal)
     except Exception as exc:  # sumolib raises SAXParseException, KeyError, ValueError, ...
@@ -208,9 +209,6 @@ def read_road_network(net_file: Path) -> RoadNetwork:
 def is_lefthand(net_file: Path) -> bool:
     """Whether the network drives on the left: the ``lefthand`` attribute of its ``<net>`` element
     (sumolib does not keep it)."""
-    import gzip
-    import xml.etree.ElementTree as ET
-
     opener = gzip.open if str(net_file).endswith(".gz") else open
     try:
         with opener(net_file, "rb") as f:
@@ -267,10 +265,6 @@ def check_sumo_starts(args: list[str], what: object) -> None:
     """Start the ``sumo`` binary with ``args`` (SUMO's options, without the binary; their ``--begin``, if
     any, is also the end, and every route is loaded at once) and let it quit at once; a refusal becomes a
     one-line NetworkError "SUMO cannot load ``what``: SUMO's reason"."""
-    import subprocess
-
-    from odgpf_sumo.sumo.launch import sumo_binary
-
     begin = args[args.index("--begin") + 1] if "--begin" in args else "0"
     quiet = {"--end": begin, "--route-steps": "0", "--no-step-log": "true", "--no-warnings": "true"}
     extra = [part for option, value in quiet.items() if option not in args for part in (option, value)]

@@ -21,6 +21,7 @@ from odgpf_sumo.core.geometry import Boxes
 from odgpf_sumo.sumo import frames
 from odgpf_sumo.sumo.clearing import Clearing
 from odgpf_sumo.sumo.connection import Backend, libsumo_refusal, start
+from odgpf_sumo.sumo.gui import GuiOptions, GuiView
 from odgpf_sumo.sumo.launch import KEEP_ROUTE_ANY_POSITION, STOP_ON_LANE
 
 EGO_ID = "ego"
@@ -94,8 +95,6 @@ class Simulation(Clearing):
         self.backend = Backend(backend)
         self._gui = gui
         if self.backend is Backend.GUI and gui is None:
-            from odgpf_sumo.sumo.gui import GuiOptions
-
             self._gui = GuiOptions()
         self.view = None
         """The GUI's ``GuiView`` once sumo-gui runs, else None."""
@@ -117,8 +116,6 @@ class Simulation(Clearing):
         if self._conn is None:
             self._conn = start(self.backend, args)
             if self.backend is Backend.GUI:
-                from odgpf_sumo.sumo.gui import GuiView
-
                 self.view = GuiView(self._conn, self._gui, EGO_ID)
         elif self.backend is Backend.LIBSUMO:
             with libsumo_refusal("load"):

@@ -32,8 +32,10 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Sequence
 
+from odgpf_sumo.atomic import atomic_write_bytes
 from odgpf_sumo.errors import ConfigError, NetworkError
 from odgpf_sumo.sumo.launch import sumo_home
+from odgpf_sumo.sumo.network import read_network
 
 GENERATOR_VERSION = 1
 """Bump when the generated demand changes for the same inputs (invalidates caches)."""
@@ -252,8 +254,6 @@ def random_demand(net_file: Path, vehicles: int, begin_s: float, end_s: float, c
 
     The period comes from the unfocused calibration sample even with a ``focus``.
     """
-    from odgpf_sumo.sumo.network import read_network
-
     if vehicles <= 0:
         raise ConfigError("a random demand needs at least one vehicle")
     if end_s <= begin_s:
@@ -316,8 +316,6 @@ def _earliest_in(route_file: Path) -> float:
 def random_trips(demand: Demand, seed: int, end_s: float | None = None) -> Path:
     """The trip file of ``seed``'s random traffic (up to ``end_s``, default the demand's end), generated and
     cached on first use."""
-    from odgpf_sumo.atomic import atomic_write_bytes
-
     end_s = demand.end_s if end_s is None else float(end_s)
     parts = [GENERATOR_VERSION, _file_digest(demand.net_file), demand.vehicles, demand.period_s,
              demand.begin_s, end_s, demand.min_distance_m, TRIP_ATTRIBUTES]
@@ -334,8 +332,6 @@ def random_trips(demand: Demand, seed: int, end_s: float | None = None) -> Path:
         raw = Path(tmp) / "raw.trips.xml"
         weights = []
         if demand.focus is not None:
-            from odgpf_sumo.sumo.network import read_network
-
             prefix = Path(tmp) / "focus"
             demand.focus.write_weight_files(read_network(demand.net_file), prefix)
             weights = ["--weights-prefix", str(prefix)]
