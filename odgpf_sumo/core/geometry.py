@@ -83,7 +83,8 @@ def boxes_overlap(one: Boxes, others: Boxes) -> np.ndarray:
 
 
 @kernel
-def _corners_to_box(cu: float, cv: float, exu: float, exv: float, eyu: float, eyv: float, hx: float, hy: float) -> float:
+def _corners_to_box(cu: float, cv: float, exu: float, exv: float, eyu: float, eyv: float,
+                    hx: float, hy: float) -> float:
     """Smallest distance from the corners (cu, cv) +- (exu, exv) +- (eyu, eyv) to the box |u|<=hx, |v|<=hy [m]."""
     best = math.inf
     for corner in range(4):

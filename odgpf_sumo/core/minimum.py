@@ -3,7 +3,8 @@
 The global minimum is the lowest value of the grid; ``nearest_local`` walks downhill from the current
 heading instead. Values within the tie tolerance of each other (``TIE_RTOL``) are a tie, broken by
 ``_prefer``: the heading closer to the target, then the one on the ``tie_left`` side (the left where True,
-the overtaking side of right-hand traffic; the right where False, that of left-hand traffic). Either way the grid's heading is then
+the overtaking side of right-hand traffic; the right where False, that of left-hand traffic).
+Either way the grid's heading is then
 refined below the grid by a parabola through it and its neighbours (``_refine``). ``core.reference``'s
 ``choose_reference`` is the same rule written out in numpy.
 """
@@ -91,7 +92,8 @@ def choose(theta, total, target_deg, nearest_local, tie_left):
     """(the heading the rule picks, the global minimum) [deg] of the field ``total`` over ``theta``.
 
     The global minimum is the grid's lowest heading, where several tie (within ``_tie_tolerance``) the one
-    closer to ``target_deg``, then the one on the ``tie_left`` side (``_prefer``); ``nearest_local`` walks downhill from the
+    closer to ``target_deg``, then the one on the ``tie_left`` side (``_prefer``);
+    ``nearest_local`` walks downhill from the
     heading nearest 0 (``_nearest_local_index``). Both are refined below the grid (``_refine``)."""
     lowest = 0
     for i in range(total.shape[0]):

@@ -94,7 +94,8 @@ def _cull(origin_xy: np.ndarray, boxes: Boxes, range_m: float) -> Boxes:
     return boxes.select(dist - radius <= range_m)
 
 
-def cast_rays_reference(origin_xy, heading_rad: float, angles_deg: np.ndarray, boxes: Boxes, range_m: float) -> np.ndarray:
+def cast_rays_reference(origin_xy, heading_rad: float, angles_deg: np.ndarray,
+                        boxes: Boxes, range_m: float) -> np.ndarray:
     """Range of every beam to the nearest box [m], capped at ``range_m``.
 
     Slab intersection of all beams with all boxes at once, in each box's own frame.

@@ -269,7 +269,8 @@ def lateral_room_kernel(segments, joints, junction_xy, junction_start, x, y, hea
     return room[0], room[1]
 
 
-def lateral_room(area: RoadArea, x_m: float, y_m: float, heading_rad: float, limit_m: float = 20.0) -> tuple[float, float]:
+def lateral_room(area: RoadArea, x_m: float, y_m: float, heading_rad: float,
+                 limit_m: float = 20.0) -> tuple[float, float]:
     """(left, right) room [m] from (x, y) across ``heading_rad`` on ``area`` (to ROOM_STEP_M; 0 if off it)."""
     off, _, _ = _point_state(float(x_m), float(y_m), float(heading_rad), area.segments, area.joints,
                              area.junction_xy, area.junction_start)
