@@ -26,10 +26,13 @@ from odgpf_sumo.config import Config, load_config
 from odgpf_sumo.core.bicycle import BicycleState
 from odgpf_sumo.core.controller import target_bearing_deg
 from odgpf_sumo.core.encounters import Role
+from odgpf_sumo.core.functions import resolve_functions
 from odgpf_sumo.core.geometry import Boxes
+from odgpf_sumo.core.perception import Perception
 from odgpf_sumo.errors import UserError
 from odgpf_sumo.report.figures import palette
 from odgpf_sumo.report.trajectories import Track, frame_times, tracks
+from odgpf_sumo.sumo.network import read_road_network
 from odgpf_sumo.version import recorded_provenance, sha256_of
 
 VIEW_MARGIN_M = 8.0
@@ -94,7 +97,7 @@ def _equal_limits(fig, ax, bounds) -> None:
 
 
 def _draw_road(ax, road, bounds) -> None:
-    from matplotlib.collections import PolyCollection
+    from matplotlib.collections import PolyCollection  # noqa: PLC0415  (matplotlib: loaded when drawing)
 
     x0, x1, y0, y1 = bounds
     polys = []
@@ -111,7 +114,7 @@ def _draw_road(ax, road, bounds) -> None:
 
 
 def _panels(fig, tracks_: list[Track], road, config: Config) -> list[_Panel]:
-    from matplotlib.patches import Polygon
+    from matplotlib.patches import Polygon  # noqa: PLC0415  (matplotlib: loaded when drawing)
 
     colors = palette(t.function for t in tracks_)
     grid = fig.add_gridspec(len(tracks_), 2, width_ratios=(4.2, 1.0), left=0.01, right=0.99,
@@ -155,9 +158,6 @@ class _Sensing:
     """The core's perception for one function, re-run on a stored pose."""
 
     def __init__(self, function: str, config: Config) -> None:
-        from odgpf_sumo.core.functions import resolve_functions
-        from odgpf_sumo.core.perception import Perception
-
         self.perception = Perception.of(resolve_functions([function])[0], config)
         self.config = config
 
@@ -219,12 +219,10 @@ def _update(panel: _Panel, sensing: _Sensing, i: int, history: list) -> None:
 def frames(results_dir: Path, function: str | None = None, fps: float | None = None, width_in: float = WIDTH_IN,
            dpi: int = DPI):
     """(frame times [s], a generator of RGB frames as uint8 arrays (h, w, 3))."""
-    import matplotlib
+    import matplotlib  # noqa: PLC0415  (matplotlib: loaded when drawing)
 
     matplotlib.use("Agg", force=False)
-    import matplotlib.pyplot as plt
-
-    from odgpf_sumo.sumo.network import read_road_network
+    import matplotlib.pyplot as plt  # noqa: PLC0415  (after choosing the Agg backend)
 
     results_dir = Path(results_dir)
     if not (results_dir / "config.toml").is_file():
@@ -300,7 +298,7 @@ def render(results_dir: Path, out: Path | None = None, function: str | None = No
         raise UserError(f"{out}: the animation's file must end in .gif or .mp4")
     if suffix == ".mp4":
         try:
-            import imageio_ffmpeg  # noqa: F401
+            import imageio_ffmpeg  # noqa: F401, PLC0415  (the optional [video] extra: checked before drawing)
         except ImportError:
             raise UserError("MP4 needs imageio-ffmpeg: pip install 'odgpf-sumo[video]' (or write a .gif)") from None
     times, generated = frames(results_dir, function, fps, width_in, dpi)
@@ -312,7 +310,7 @@ def render(results_dir: Path, out: Path | None = None, function: str | None = No
 
 
 def _write_gif(out: Path, generated, fps: float) -> None:
-    from PIL import Image
+    from PIL import Image  # noqa: PLC0415  (Pillow, matplotlib's dependency: loaded when writing a GIF)
 
     images, palette_image = [], None
     for rgb in generated:
@@ -330,7 +328,7 @@ def _write_gif(out: Path, generated, fps: float) -> None:
 
 
 def _write_mp4(out: Path, generated, fps: float) -> None:
-    import imageio_ffmpeg
+    import imageio_ffmpeg  # noqa: PLC0415  (the optional [video] extra)
 
     writer = None
     tmp = out.with_name(out.stem + ".part.mp4")

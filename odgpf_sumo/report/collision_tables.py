@@ -225,7 +225,8 @@ def tables(results: Path) -> str:
 
 def main(argv: list[str] | None = None) -> int:
     return block_main(argv, "python -m odgpf_sumo.report.collision_tables", __doc__.splitlines()[0],
-                      "a batch's results folder (runs.csv, comparison.csv)", ('runs.csv', 'comparison.csv'), False, tables)
+                      "a batch's results folder (runs.csv, comparison.csv)", ('runs.csv', 'comparison.csv'),
+                      False, tables)
 
 
 if __name__ == "__main__":

@@ -20,6 +20,7 @@ import pandas as pd
 
 from odgpf_sumo.atomic import atomic_write_text
 from odgpf_sumo.config import load_config
+from odgpf_sumo.sim.metrics import LAT_ACC_COLUMNS
 
 REFERENCE = resources.files("odgpf_sumo.report") / "paper_reference.toml"
 """The paper's reported numbers, shipped in the package (a Path or a package resource: both have read_text)."""
@@ -67,8 +68,6 @@ READING_LABELS = {"yaw": "v·ψ̇ (`yaw`)", "cg": "v·(ψ̇+β̇) (`cg`)", "eq4_
 def by_reading(series: pd.DataFrame) -> dict[str, pd.DataFrame]:
     """``derive`` under each reading of Eq. 4 whose column the timeseries has (older runs have none), by
     reading value; the windows and heading columns are the same in each."""
-    from odgpf_sumo.sim.metrics import LAT_ACC_COLUMNS
-
     return {r.value: derive(series, col).set_index("function") for r, col in LAT_ACC_COLUMNS.items()
             if col in series.columns}
 
@@ -126,7 +125,8 @@ def tables(results_dir: Path, reference: Path = REFERENCE) -> str:
             lines.append(f"| {name} | {paper:.2f} | {ours:.2f} | {ours - paper:+.2f} |")
     lines += ["", "### Peaks, gaps and deviation (paper Figs. 8–11)", "",
               "| function | peak heading [deg] at [s] | peak \\|a_c\\| [m/s²] at [s] | \\|a_c\\| % of linear | "
-              "min gap [m] | max deviation [m] | avoidance [s] | counter-turn peak [deg], above half of it [s] | time to goal [s] |",
+              "min gap [m] | max deviation [m] | avoidance [s] | "
+              "counter-turn peak [deg], above half of it [s] | time to goal [s] |",
               "|---|---|---|---|---|---|---|---|---|"]
     for name in d.index:
         r = d.loc[name]
@@ -134,7 +134,8 @@ def tables(results_dir: Path, reference: Path = REFERENCE) -> str:
             f"| {name} | {_f(r.peak_heading_deg, 1)} at {_f(r.peak_heading_time_s)} | "
             f"{_f(r.peak_lat_acc_mps2)} at {_f(r.peak_lat_acc_time_s)} | {_f(r.lat_acc_percent_of_linear, 1)} | "
             f"{_f(s.loc[name, 'min_gap_m'])} | {_f(s.loc[name, 'max_lateral_deviation_m'])} | "
-            f"{_f(r.avoid_from_s)}–{_f(r.avoid_to_s)} | {_f(r.counter_peak_deg, 1)}, {_f(r.counter_from_s)}–{_f(r.counter_to_s)} | "
+            f"{_f(r.avoid_from_s)}–{_f(r.avoid_to_s)} | "
+            f"{_f(r.counter_peak_deg, 1)}, {_f(r.counter_from_s)}–{_f(r.counter_to_s)} | "
             f"{_f(s.loc[name, 'time_to_goal_s'])} |")
     gap_order = " < ".join(s["min_gap_m"].sort_values().index)
     lines += ["", "### The paper's statements beside ours", "",
@@ -143,9 +144,11 @@ def tables(results_dir: Path, reference: Path = REFERENCE) -> str:
         e = d.loc["exponential"]
         lines += [
             f"| exponential peak heading | ~{v['exponential_peak_heading_deg']:.0f}° at "
-            f"{v['exponential_peak_heading_time_s']:.2f} s | {abs(e.peak_heading_deg):.1f}° at {e.peak_heading_time_s:.2f} s |",
+            f"{v['exponential_peak_heading_time_s']:.2f} s | "
+            f"{abs(e.peak_heading_deg):.1f}° at {e.peak_heading_time_s:.2f} s |",
             f"| exponential peak lateral acceleration | {v['exponential_peak_lat_acc_mps2']:.2f} m/s² at "
-            f"{v['exponential_peak_lat_acc_time_s']:.2f} s | {e.peak_lat_acc_mps2:.2f} m/s² at {e.peak_lat_acc_time_s:.2f} s |",
+            f"{v['exponential_peak_lat_acc_time_s']:.2f} s | "
+            f"{e.peak_lat_acc_mps2:.2f} m/s² at {e.peak_lat_acc_time_s:.2f} s |",
             f"| exponential \\|a_c\\| vs linear | {v['exponential_lat_acc_percent_of_linear']:.2f} % | "
             f"{e.lat_acc_percent_of_linear:.1f} % |",
         ]
@@ -209,7 +212,8 @@ def block_main(argv: list[str] | None, prog: str, description: str, results_help
 
 
 def main(argv: list[str] | None = None) -> int:
-    p = argparse.ArgumentParser(prog="python -m odgpf_sumo.report.paper_comparison", description=__doc__.splitlines()[0])
+    p = argparse.ArgumentParser(prog="python -m odgpf_sumo.report.paper_comparison",
+                                description=__doc__.splitlines()[0])
     p.add_argument("results", type=Path, help="a run_scenario.py results folder")
     p.add_argument("--doc", type=Path, help="replace the generated block of this Markdown file")
     args = p.parse_args(argv)

@@ -10,10 +10,10 @@ from odgpf_sumo.atomic import atomic_write_bytes
 
 def pyplot():
     """``matplotlib.pyplot`` on the Agg backend (no display needed); imported on first use."""
-    import matplotlib
+    import matplotlib  # noqa: PLC0415  (matplotlib: loaded on first use)
 
     matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    import matplotlib.pyplot as plt  # noqa: PLC0415  (after choosing the Agg backend)
 
     return plt
 

@@ -91,7 +91,8 @@ def batch_details(runs: pd.DataFrame, near_m: float = 1.0) -> str:
     ok = runs[runs["status"] == "ok"]
     functions = list(dict.fromkeys(ok["function"]))
     columns = [_details_of(ok[ok["function"] == f], near_m) for f in functions]
-    names = ("collisions with obstacle / traffic", f"gap to the obstacles, mean (smallest) [m]; seeds below {near_m:g} m",
+    names = ("collisions with obstacle / traffic",
+             f"gap to the obstacles, mean (smallest) [m]; seeds below {near_m:g} m",
              "first swerve left / right (initial minimum's sign)", "left_road after a swerve left / right",
              "off road [s], mean; wrong way [s], mean")
     rows = {name: [column[i] for column in columns] for i, name in enumerate(names)}
