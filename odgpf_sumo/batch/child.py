@@ -22,6 +22,7 @@ from multiprocessing.connection import Connection
 from pathlib import Path
 
 import odgpf_sumo
+from odgpf_sumo.batch.tasks import close_process_simulation, run_task, warm_up_task
 
 WORKER_DIED = "worker process died"
 WORKER_TIMED_OUT = "worker process ended: no result within"
@@ -111,8 +112,6 @@ class SimulationChild:
 
 def serve(read_fd: int, write_fd: int) -> None:
     """The child's loop: run each task it receives, send back the result."""
-    from odgpf_sumo.batch.tasks import close_process_simulation, run_task, warm_up_task
-
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     inbox, outbox = Connection(read_fd, writable=False), Connection(write_fd, readable=False)
     try:

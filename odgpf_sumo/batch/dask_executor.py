@@ -15,10 +15,12 @@ at the same paths (a shared file system).
 
 from __future__ import annotations
 
+import socket
 import threading
 import uuid
 from pathlib import Path
 from typing import Callable
+from urllib.parse import urlsplit
 
 from odgpf_sumo.batch.child import WORKER_DIED, ChildDied, SimulationChild
 from odgpf_sumo.batch.tasks import BatchSpec, WarmUp, describe_error, failed_row
@@ -69,7 +71,7 @@ def dask_run(spec: BatchSpec, seed: int, function: str, warm: WarmUp) -> Row:
 
 def _import_distributed():
     try:
-        import distributed
+        import distributed  # noqa: PLC0415  (the optional [distributed] extra, only with --scheduler)
     except ImportError:
         raise UserError('--scheduler needs dask.distributed: pip install ".[distributed]"') from None
     return distributed
@@ -89,7 +91,7 @@ def _flatten(data: dict, prefix: str = "") -> dict[str, object]:
 def load_security_file(path: str | Path) -> dict[str, object]:
     """``--dask-security FILE``: a YAML file in the format of Dask's config (``distributed: comm: tls:
     ca-file: ..., client: {cert: ..., key: ...}``), as Dask's dotted keys; UserError where it is not."""
-    import yaml
+    import yaml  # noqa: PLC0415  (comes with dask, the optional [distributed] extra)
 
     name = f"--dask-security {path}"
     try:
@@ -139,7 +141,7 @@ def _security(address: str, distributed, security_file: str | Path | None = None
         raise UserError(f"--scheduler {address}: ucx:// is not supported here; use tcp:// or tls://")
     if scheme not in ("tls", "wss"):
         raise UserError(f"--scheduler {address}: unknown protocol {scheme}:// (tcp:// or tls://)")
-    import dask
+    import dask  # noqa: PLC0415  (the optional [distributed] extra, only with --scheduler)
 
     settings = load_security_file(security_file) if security_file is not None else {}
     with dask.config.set(settings):
@@ -158,9 +160,6 @@ def _security(address: str, distributed, security_file: str | Path | None = None
 def _reachable(address: str) -> None:
     """A plain TCP connect to the scheduler's port first, so that an unreachable one fails at once and
     leaves no half-made Client behind (whose clean-up would stall for 20 s)."""
-    import socket
-    from urllib.parse import urlsplit
-
     try:
         parts = urlsplit(address if "://" in address else f"tcp://{address}")
         host, port = parts.hostname, parts.port or 8786

@@ -29,7 +29,8 @@ METRIC_COLUMNS = tuple(c for c in SUMMARY_COLUMNS if c != "function")
 RUN_COLUMNS = ("run_id", "seed", "function", "traffic", "mean_vehicles", "status", "error",
                *METRIC_COLUMNS, "removed_at_start", "ahead_at_start", "warmup_s", "code_version")
 """runs.csv: the run, its measured traffic, how it ended, every summary metric, the traffic
-vehicles removed at the ego's start and those left standing between it and the obstacle, how long its seed's traffic warmed up [s], and the code that
+vehicles removed at the ego's start and those left standing between it and the obstacle,
+how long its seed's traffic warmed up [s], and the code that
 recorded it (version.code_version: the package version and its commit; empty in older journals)."""
 
 JOURNAL_DIR = "journal"
