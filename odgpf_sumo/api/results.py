@@ -11,8 +11,12 @@ import pandas as pd
 from odgpf_sumo.config import Config
 from odgpf_sumo.core.functions import AttractiveFunction
 from odgpf_sumo.errors import UserError
+from odgpf_sumo.report.figures import write_figures
+from odgpf_sumo.report.tables import summary_frame, timeseries_frame, write_results
+from odgpf_sumo.report.validity import run_warnings, traffic_warnings
 from odgpf_sumo.sim.driver import FunctionRun
 from odgpf_sumo.sim.scenario import Placement
+from odgpf_sumo.version import provenance
 
 
 @dataclass(frozen=True)
@@ -36,22 +40,16 @@ class Results:
     @cached_property
     def summary(self) -> pd.DataFrame:
         """summary.csv: one row per function."""
-        from odgpf_sumo.report.tables import summary_frame
-
         return summary_frame([r.result for r in self.runs])
 
     @cached_property
     def timeseries(self) -> pd.DataFrame:
         """timeseries.csv: one row per function and step."""
-        from odgpf_sumo.report.tables import timeseries_frame
-
         return timeseries_frame([r.result for r in self.runs])
 
     @property
     def warnings(self) -> list[str]:
         """Lines on runs that left their road, and on traffic that never came within lidar range."""
-        from odgpf_sumo.report.validity import run_warnings, traffic_warnings
-
         found = [w for r in self.runs for w in run_warnings(r.result.summary)]
         if self.in_traffic:
             found += traffic_warnings([{**r.result.summary, "ahead_at_start": r.ahead_at_start} for r in self.runs])
@@ -60,10 +58,7 @@ class Results:
     def save(self, folder: str | Path, *, figures: bool = True) -> list[Path]:
         """Write what the command line writes into ``folder``: summary.csv, timeseries.csv, config.toml
         and (unless ``figures=False``) the figures. Returns the paths."""
-        from odgpf_sumo.report.tables import write_results
-
         folder = Path(folder)
-        from odgpf_sumo.version import provenance
 
         paths = write_results(folder, [r.result for r in self.runs], self.config, self.header,
                               provenance(self.net_file, command=self.command))
@@ -71,8 +66,6 @@ class Results:
 
     def figures(self, folder: str | Path) -> list[Path]:
         """Draw the paper's Figs. 7-11 for these runs into ``folder``; returns the paths."""
-        from odgpf_sumo.report.figures import write_figures
-
         return write_figures(Path(folder), [r.result for r in self.runs], self.placement.path, self.config)
 
 

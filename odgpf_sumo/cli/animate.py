@@ -10,6 +10,7 @@ from typing import Sequence
 
 from odgpf_sumo.cli.parser import OneLineParser
 from odgpf_sumo.errors import UserError
+from odgpf_sumo.report.animation import render
 
 
 def _fps(text: str) -> float:
@@ -39,8 +40,6 @@ def build_parser(prog: str) -> argparse.ArgumentParser:
 
 
 def run_animate(argv: Sequence[str], prog: str) -> int:
-    from odgpf_sumo.report.animation import render
-
     args = build_parser(prog).parse_args(list(argv))
     if not args.results.is_dir():
         raise UserError(f"RESULTS_DIR {args.results} is not a folder")

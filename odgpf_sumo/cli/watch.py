@@ -7,7 +7,9 @@ from pathlib import Path
 
 from odgpf_sumo.cli.parser import non_negative_float
 from odgpf_sumo.errors import UserError
+from odgpf_sumo.report.animation import render
 from odgpf_sumo.sumo.connection import Backend, check_backend
+from odgpf_sumo.sumo.gui import GuiOptions
 
 WATCH_FLAGS = ("--gui", "--traci", "--fcd", "--animate", "--gui-delay", "--gui-screenshots",
                "--gui-screenshot-every", "--gui-window")
@@ -44,8 +46,6 @@ def _every(text: str) -> int:
 
 def add_watch_arguments(parser: argparse.ArgumentParser) -> None:
     """The group of watching options, on the main parser."""
-    from odgpf_sumo.sumo.gui import GuiOptions
-
     d = GuiOptions()
     g = parser.add_argument_group("watching a run (single runs only)")
     how = g.add_mutually_exclusive_group()
@@ -95,8 +95,6 @@ def check_watch_options(args: argparse.Namespace) -> None:
 
 def run_options(args: argparse.Namespace) -> dict[str, object]:
     """``run_prepared``'s keyword arguments for the watching options."""
-    from odgpf_sumo.sumo.gui import GuiOptions
-
     if not args.gui:
         return {"sumo": Backend.TRACI if args.traci else Backend.LIBSUMO, "fcd": args.fcd}
     d = GuiOptions()
@@ -111,7 +109,6 @@ def animate_after(args: argparse.Namespace, out_dir: Path) -> Path | None:
     """--animate: render the finished run in ``out_dir``; the file written, or None."""
     if args.animate is None:
         return None
-    from odgpf_sumo.report.animation import render
 
     target = Path(args.animate) if args.animate else out_dir / "animation.gif"
     return render(out_dir, target)
