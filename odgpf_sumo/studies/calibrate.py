@@ -26,6 +26,7 @@ import gzip
 import importlib.util
 import json
 import math
+import multiprocessing
 import os
 import sys
 import time
@@ -35,7 +36,9 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
+from tqdm import tqdm
 
+from odgpf_sumo.api.inputs import prepare
 from odgpf_sumo.atomic import atomic_write_text
 from odgpf_sumo.config import AttractiveKind, Config, LateralAcceleration, load_config
 from odgpf_sumo.sim.core_run import core_run
@@ -114,8 +117,6 @@ def prepare_base(network_dir: Path, config_path: Path | None, reading: LateralAc
     checked, the tie side resolved on it, the scenario placed where the manoeuvre fits), from ``base_config``'s
     file and reading: (the placement, the effective configuration the searched parameters go on top of).
     The placement is the base point's: the configured lane and start do not move with the parameters."""
-    from odgpf_sumo.api.inputs import prepare
-
     overrides = None if reading is None else {"metrics": {"lateral_acceleration": reading.value}}
     prepared = prepare(network_dir, functions=[kind.value for kind in AttractiveKind], config=config_path,
                        overrides=overrides)
@@ -269,7 +270,7 @@ def scipy_evolution(f, dim: int, budget: int, seed: int, size: int = 3) -> None:
     start, dithered F, best1bin) handed to ``f`` as batches (``workers=``, so the pool and the log are the
     Evaluator's) for about ``budget`` points; then its L-BFGS-B polish of the best, one point at a time, with
     what is left of ``f``'s own budget (inf once it is spent)."""
-    from scipy.optimize import differential_evolution as scipy_de
+    from scipy.optimize import differential_evolution as scipy_de  # noqa: PLC0415  (the optional [studies] extra)
 
     def batch(_, xs) -> list[float]:
         xs = [np.asarray(x) for x in xs]
@@ -291,8 +292,6 @@ def search(network_dir: Path, budget: int, seed: int, log: Path, *, resume: bool
            optimiser: Optimiser = Optimiser.SCIPY) -> tuple[list[dict], float]:
     """Run the search; (every evaluation's record in order, seconds). The log is started afresh unless ``resume``.
     ``reading``: the base configuration's ``[metrics] lateral_acceleration`` (None: as the configuration says)."""
-    from tqdm import tqdm
-
     effective = base_config(network_dir, config_path, reading).metrics.lateral_acceleration
     header = {"header": True, "budget": budget, "seed": seed, "space": [p.__dict__ for p in SPACE],
               "network": str(network_dir), "config": str(config_path or ""), "lateral_acceleration": effective.value,
@@ -315,8 +314,6 @@ def search(network_dir: Path, budget: int, seed: int, log: Path, *, resume: bool
     args = (str(network_dir), str(config_path) if config_path else None, effective.value)
     pool = None
     if workers > 1:
-        import multiprocessing
-
         pool = multiprocessing.get_context("spawn").Pool(workers, initializer=_init, initargs=args)
     else:
         _init(*args)
@@ -375,7 +372,8 @@ def main(argv: list[str] | None = None) -> int:
     print(f"{len(records)} evaluations in {seconds:.1f} s; best score {b['score']:.3f} "
           f"({'meets every feature' if meets(b) else 'does not meet every feature'}): {b['params']}")
     if args.out:
-        from odgpf_sumo.studies.calibration_report import write_report
+        # import cycle: calibration_report imports this module at its top
+        from odgpf_sumo.studies.calibration_report import write_report  # noqa: PLC0415  (import cycle)
 
         for path in write_report(records, args.out, args.network, args.config, seconds, args.budget, args.seed,
                                  reading):

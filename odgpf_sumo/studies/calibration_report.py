@@ -15,6 +15,7 @@ import numpy as np
 from odgpf_sumo.atomic import atomic_write_text
 from odgpf_sumo.config import config_to_toml
 from odgpf_sumo.report.plotting import pyplot, save
+from odgpf_sumo.studies.calibrate import SPACE, base_config, best, with_params
 from odgpf_sumo.studies.timing_objective import FEATURES, GROUPS, MET, meets, reference
 
 
@@ -89,8 +90,6 @@ def chosen_rows(front: list[dict], rows: int = 8, best: dict | None = None) -> l
 
 
 def markdown(front: list[dict], records: list[dict], rows: int = 8) -> str:
-    from odgpf_sumo.studies.calibrate import SPACE
-
     names = [f"{p.section}.{p.key}" for p in SPACE]
     lines = ["| # | " + " | ".join(SHORT.get(n, n) for n in names) + " | " + " | ".join(GROUPS)
              + " | score | misses (value vs paper) |",
@@ -110,7 +109,7 @@ def markdown(front: list[dict], records: list[dict], rows: int = 8) -> str:
 
 
 def figure(front: list[dict], records: list[dict], path: Path, title: str = "") -> None:
-    from matplotlib.ticker import NullFormatter, ScalarFormatter
+    from matplotlib.ticker import NullFormatter, ScalarFormatter  # noqa: PLC0415  (matplotlib: loaded when drawing)
 
     plt = pyplot()
     feasible = [group_misses(r) for r in records if r["feasible"]]
@@ -139,8 +138,6 @@ def write_report(records: list[dict], out: Path, network: Path, config_path: Pat
                  budget: int, seed: int, reading=None) -> list[Path]:
     """pareto.md, pareto.png, best.toml (and paper-timing.toml when a setting meets every feature) in ``out``;
     ``reading``: the search's lateral acceleration (choices.LateralAcceleration; None: the configuration's)."""
-    from odgpf_sumo.studies.calibrate import base_config, best, with_params
-
     out.mkdir(parents=True, exist_ok=True)
     front = pareto_front(records)
     b = best(records)

@@ -53,7 +53,8 @@ def single(title: str, off_dir: Path, on_dir: Path) -> str:
     for f in off["function"]:
         a, b = by_off.loc[f], by_on.loc[f]
         lines.append(
-            f"| {f} | {table_i.get(f, float('nan')):.2f} | {a.initial_min_angle_deg:.2f} | {b.initial_min_angle_deg:.2f} "
+            f"| {f} | {table_i.get(f, float('nan')):.2f} | {a.initial_min_angle_deg:.2f} "
+            f"| {b.initial_min_angle_deg:.2f} "
             f"| {a.collided} → {b.collided} | {a.left_road} → {b.left_road} "
             f"| {a.max_off_road_m:.2f} → {b.max_off_road_m:.2f} | {a.min_gap_m:.2f} → {b.min_gap_m:.2f} "
             f"| {a.max_lateral_deviation_m:.2f} → {b.max_lateral_deviation_m:.2f} "
@@ -101,7 +102,8 @@ def batch(title: str, off_dir: Path, on_dir: Path) -> str:
         a, b = comp["off"].loc[f], comp["on"].loc[f]
         lines.append(
             f"| {f} | {table_i[f]:.2f} | {ok['off'].initial_min_angle_deg.median():.2f} → "
-            f"{ok['on'].initial_min_angle_deg.median():.2f} | {_near(ok['off'], table_i[f])} → {_near(ok['on'], table_i[f])} "
+            f"{ok['on'].initial_min_angle_deg.median():.2f} | "
+            f"{_near(ok['off'], table_i[f])} → {_near(ok['on'], table_i[f])} "
             f"| {_rate(a, 'collision')} | {_rate(b, 'collision')} "
             f"| {_rate(a, 'left_road')} | {_rate(b, 'left_road')} "
             f"| {a.min_gap_m_mean:.2f} → {b.min_gap_m_mean:.2f} "
@@ -126,7 +128,8 @@ def _identical_runs(off: pd.DataFrame, on: pd.DataFrame) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
-    p = argparse.ArgumentParser(prog="python -m odgpf_sumo.studies.road_boundaries", description=__doc__.splitlines()[0])
+    p = argparse.ArgumentParser(prog="python -m odgpf_sumo.studies.road_boundaries",
+                                description=__doc__.splitlines()[0])
     p.add_argument("--single", nargs=3, action="append", default=[], metavar=("TITLE", "OFF_DIR", "ON_DIR"))
     p.add_argument("--batch", nargs=3, action="append", default=[], metavar=("TITLE", "OFF_DIR", "ON_DIR"))
     p.add_argument("--doc", type=Path, help="replace the generated road-boundaries block of this Markdown file")

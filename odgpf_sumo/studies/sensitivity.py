@@ -50,7 +50,8 @@ def findings(rows: pd.DataFrame) -> dict[str, object]:
         "collisions": int(by["collided"].sum()),
         "exp_highest_lat_acc": bool(lat.idxmax() == "exponential"),
         "linear_smallest_gap": bool(gap.idxmin() == "linear" and ok.all()),
-        "exp_most_deviation_modified_less": bool(dev.idxmax() == "exponential" and dev["modified"] < dev["exponential"]),
+        "exp_most_deviation_modified_less": bool(dev.idxmax() == "exponential"
+                                                 and dev["modified"] < dev["exponential"]),
         "no_rollover": bool((by["rollover_margin"] > 1.0).all()),
     }
 
@@ -91,8 +92,10 @@ def points_of(runs: pd.DataFrame) -> pd.DataFrame:
 def markdown(points: pd.DataFrame, base: Config) -> str:
     yes = {True: "yes", False: "**no**"}
     lines = [
-        "| parameter | value | linear [deg] | parabola [deg] | exponential [deg] | modified [deg] | max Table I error [deg] "
-        "| collisions | exp. highest \\|a_c\\| | linear smallest gap | exp. deviates most, modified less | no rollover |",
+        "| parameter | value | linear [deg] | parabola [deg] | exponential [deg] | modified [deg] "
+        "| max Table I error [deg] "
+        "| collisions | exp. highest \\|a_c\\| | linear smallest gap "
+        "| exp. deviates most, modified less | no rollover |",
         "|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for p in points.itertuples(index=False):
@@ -103,7 +106,8 @@ def markdown(points: pd.DataFrame, base: Config) -> str:
     lines.append("")
     lines.append(f"Base point: d_max {base.lidar.range_m} m, resolution {base.lidar.resolution_deg}°, speed "
                  f"{base.scenario.speed_mps} m/s, rule {base.field.minimum_rule.value}, steering rate "
-                 f"{base.vehicle.max_steer_rate_dps}°/s, heading time constant {base.controller.heading_time_constant_s} s.")
+                 f"{base.vehicle.max_steer_rate_dps}°/s, "
+                 f"heading time constant {base.controller.heading_time_constant_s} s.")
     return "\n".join(lines) + "\n"
 
 

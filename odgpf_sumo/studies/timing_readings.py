@@ -20,6 +20,7 @@ import sys
 from pathlib import Path
 from typing import NamedTuple
 
+from odgpf_sumo.config import config_to_toml
 from odgpf_sumo.config.choices import LateralAcceleration
 from odgpf_sumo.report.paper_comparison import READING_LABELS, write_block
 from odgpf_sumo.studies.calibrate import base_config, log_seconds, read_log, with_params
@@ -143,7 +144,8 @@ def block(searches: list[Search], figures: str | None = "figures") -> str:
         lines += ["", f"#### Under {READING_LABELS[s.reading.value]}", "",
                   f"Log `{s.log.as_posix()}`: {len(s.records)} evaluated, {len(feasible)} keep every hard "
                   f"constraint, {sum(meets(r) for r in s.records)} meet every feature; the Pareto front "
-                  f"({len(front)} settings), its extremes and best compromises:", "", markdown(front, s.records).rstrip()]
+                  f"({len(front)} settings), its extremes and best compromises:",
+                  "", markdown(front, s.records).rstrip()]
         if figures is not None:
             lines += ["", f"![Pareto front under {s.reading.value}]({figures}/{figure_name(s.reading)})"]
     return "\n".join(lines) + "\n"
@@ -155,8 +157,6 @@ def figure_name(reading: LateralAcceleration) -> str:
 
 def write_presets(searches: list[Search], out: Path) -> list[Path]:
     """paper-timing-<reading>.toml for each reading where a setting meets every feature (its best such one)."""
-    from odgpf_sumo.config import config_to_toml
-
     written = []
     for reading in LateralAcceleration:
         meeting = [(r["score"], str(s.log), r["i"], r, s) for s in searches if s.reading is reading
@@ -176,8 +176,10 @@ def write_presets(searches: list[Search], out: Path) -> list[Path]:
 
 
 def main(argv: list[str] | None = None) -> int:
-    p = argparse.ArgumentParser(prog="python -m odgpf_sumo.studies.timing_readings", description=__doc__.splitlines()[0])
-    p.add_argument("logs", type=Path, nargs="+", help="calibration logs (studies.calibrate --log): per reading, one or more (seeds)")
+    p = argparse.ArgumentParser(prog="python -m odgpf_sumo.studies.timing_readings",
+                                description=__doc__.splitlines()[0])
+    p.add_argument("logs", type=Path, nargs="+",
+                   help="calibration logs (studies.calibrate --log): per reading, one or more (seeds)")
     p.add_argument("--doc", type=Path, help="replace this Markdown file's generated timing block")
     p.add_argument("--figures", type=Path, help="write each search's Pareto figure here")
     p.add_argument("--presets", type=Path, help="write paper-timing-<reading>.toml here where a setting meets all")
