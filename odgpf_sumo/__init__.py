@@ -13,6 +13,7 @@ The public API (docs/api.md)::
 The pure core (``odgpf_sumo.core``) works on numpy arrays and never imports
 SUMO; only ``odgpf_sumo.sumo`` talks to libsumo.
 """
+import importlib
 
 _EXPORTS = {
     "__version__": "odgpf_sumo.version",
@@ -48,8 +49,6 @@ __all__ = ["__version__", *_EXPORTS]
 
 def __getattr__(name: str):
     if name in _EXPORTS:
-        import importlib
-
         value = getattr(importlib.import_module(_EXPORTS[name]), name)
         globals()[name] = value
         return value

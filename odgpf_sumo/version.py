@@ -1,7 +1,8 @@
 """What made a result: the ``[provenance]`` table of every config.toml (issue 13).
 
 ``provenance`` gathers the package version, the git commit where the package runs from a git checkout
-and whether that checkout was clean (``tree_clean``), the versions of SUMO, numpy, numba and Python, the command line and the network file's SHA-256;
+and whether that checkout was clean (``tree_clean``), the versions of SUMO, numpy, numba and Python,
+the command line and the network file's SHA-256;
 ``with_provenance`` appends it to a configuration's TOML. ``load_config`` reads past the table
 (``split_provenance``): it never changes a run, and a mismatch with the running code is a warning.
 """
@@ -66,7 +67,8 @@ TREE_CLEAN_EXCLUDES = ("docs", "benchmarks/results")
 
 @functools.lru_cache(maxsize=1)
 def tree_clean(folder: Path | None = None) -> bool | None:
-    """True when no tracked file of the checkout (of this package, or holding ``folder``) differs from its commit (outside ``TREE_CLEAN_EXCLUDES``:
+    """True when no tracked file of the checkout (of this package, or holding ``folder``)
+    differs from its commit (outside ``TREE_CLEAN_EXCLUDES``:
     the outputs a regeneration writes), False when one does; None outside a checkout. Untracked files are not
     counted, as in ``git_commit``'s ``+dirty`` (which looks at the package's folder only)."""
     folder = folder or Path(__file__).resolve().parent
@@ -86,7 +88,9 @@ def tree_clean(folder: Path | None = None) -> bool | None:
 def code_version() -> str:
     """The package version, and its commit where there is one: ``0.2.0`` or ``0.2.0+g<commit>``."""
     commit = git_commit()
-    return f"{package_version()}+g{commit[:12]}{'.dirty' if commit.endswith('+dirty') else ''}" if commit else package_version()
+    if not commit:
+        return package_version()
+    return f"{package_version()}+g{commit[:12]}{'.dirty' if commit.endswith('+dirty') else ''}"
 
 
 def sha256_of(path: Path) -> str:

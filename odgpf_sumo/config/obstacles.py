@@ -13,6 +13,7 @@ import math
 from dataclasses import dataclass
 from typing import Any
 
+from odgpf_sumo.config.tomlio import enum_member
 from odgpf_sumo.errors import ConfigError
 
 
@@ -96,8 +97,6 @@ class ObstacleConfig:
 
 
 def _member(name: str, kind: type[enum.Enum], value: Any) -> Any:
-    from odgpf_sumo.config.tomlio import enum_member
-
     return enum_member(f"obstacle {name}", kind, value)
 
 

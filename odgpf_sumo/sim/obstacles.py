@@ -24,7 +24,7 @@ from odgpf_sumo.core.path import StraightPath
 from odgpf_sumo.core.road import Lane, RoadNetwork
 from odgpf_sumo.core.road_area import RoadArea
 from odgpf_sumo.errors import ScenarioError
-from odgpf_sumo.sumo.simulation import OBSTACLE_ID
+from odgpf_sumo.sumo.simulation import OBSTACLE_ID, OBSTACLE_TYPE, LaneSpot
 
 ON_ROAD_TOLERANCE_M = 0.05
 """An obstacle's outline may reach this far off the drivable area [m] (lane shapes are drawn to 1 cm)."""
@@ -159,7 +159,8 @@ def place_obstacles(road: RoadNetwork, stretch, ego_start_m: float, path: Straig
                 step = 1 if (ob.cut_in_from is Side.LEFT) != road.lefthand else -1
                 start = [ln for ln in edge_lanes if ln.index == lane.index + step]
                 if not start:
-                    raise ScenarioError(f"{name}: no lane on its {ob.cut_in_from.value} to cut in from on edge {edge_id}")
+                    raise ScenarioError(f"{name}: no lane on its {ob.cut_in_from.value} "
+                                        f"to cut in from on edge {edge_id}")
                 tx, ty, _ = _point(lane, pos, lateral)  # where it ends, ``lateral`` left of the target's centre
                 pos = _project(start[0], tx, ty)[0]
                 sx, sy, _ = _point(start[0], pos, lateral)  # where it starts: as far off its own lane's centre
@@ -231,8 +232,6 @@ def add_obstacles(sim, placed: tuple[PlacedObstacle, ...], body, *, moving: bool
     these ids) to ``sim``; their ids. ``warm_up``: those that ``waits_in_warm_up``, the moving ones among them
     parked where they start (a traffic warm-up's stand-ins, which ``start_moving`` sets driving). The first
     parked one is added exactly as the paper's obstacle always was."""
-    from odgpf_sumo.sumo.simulation import OBSTACLE_TYPE, LaneSpot
-
     ids = []
     for i, ob in enumerate(placed):
         if moving is not None and ob.moving != moving:
@@ -267,8 +266,6 @@ def start_moving(sim, placed: tuple[PlacedObstacle, ...], body) -> tuple[str, ..
     is inserted at its start as on an empty road, after the traffic that would keep SUMO from inserting it
     there at its speed is removed (``Simulation.clear_for_insertion``: on its lane, overlapping, or too
     close behind or ahead for the speeds), and the traffic within INSERT_CLEARANCE_M of its box."""
-    from odgpf_sumo.sumo.simulation import LaneSpot
-
     keep = tuple(ob.vehicle_id for ob in placed)
     removed: tuple[str, ...] = ()
     late = []
@@ -292,8 +289,6 @@ def make_room(sim, placed: tuple[PlacedObstacle, ...], ids: tuple[str, ...]) -> 
     warm-up began, e.g. a random trip departing there), remove what keeps it out (``clear_for_insertion`` as a
     parked car, and the vehicles waiting on its edge ahead of it); the ids removed (none when all are in).
     The obstacle, still waiting, goes in at the next step."""
-    from odgpf_sumo.sumo.simulation import LaneSpot
-
     missing = set(sim.missing(ids))
     keep = tuple(ob.vehicle_id for ob in placed)
     removed: tuple[str, ...] = ()

@@ -7,6 +7,7 @@ road model for the longest straight stretch where it fits.
 from __future__ import annotations
 
 import math
+import xml.etree.ElementTree as ET
 from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Sequence
@@ -155,7 +156,8 @@ def _within_chord(points) -> bool:
     chord = math.hypot(x1 - x0, y1 - y0)
     if chord <= 1e-9:
         return False
-    return all(abs((x1 - x0) * (y - y0) - (y1 - y0) * (x - x0)) / chord <= STRAIGHT_TOLERANCE_M for x, y in points[1:-1])
+    return all(abs((x1 - x0) * (y - y0) - (y1 - y0) * (x - x0)) / chord <= STRAIGHT_TOLERANCE_M
+               for x, y in points[1:-1])
 
 
 def _required_span(scenario: ScenarioConfig, vehicle: VehicleConfig) -> tuple[float, float]:
@@ -203,7 +205,8 @@ def stretch_fit(area: RoadArea, stretch: Stretch, ego_start_m: float, behind_m: 
     s0, s1 = ego_start_m - behind_m, ego_start_m + ahead_m
     n = max(1, int(math.ceil((s1 - s0) / ROOM_STATION_M)))
     mid_x, mid_y = stretch.xy_at(0.5 * (s0 + s1))
-    near = area.near(mid_x, mid_y, 0.5 * (s1 - s0) / stretch.scale + ROAD_AREA_MARGIN_M).carriageway(stretch.heading_rad)
+    near = area.near(mid_x, mid_y,
+                     0.5 * (s1 - s0) / stretch.scale + ROAD_AREA_MARGIN_M).carriageway(stretch.heading_rad)
     left = right = math.inf
     for i in range(n + 1):
         x, y = stretch.xy_at(s0 + (s1 - s0) * i / n)
@@ -339,8 +342,6 @@ def place_for(road: RoadNetwork, config: Config, functions: Sequence, route_file
 
 def demand_edges(route_files: Sequence[Path]) -> frozenset[str]:
     """Every edge that a route, or a trip's or flow's first or last edge, in ``route_files`` names."""
-    import xml.etree.ElementTree as ET
-
     edges: set[str] = set()
     for path in route_files:
         try:
