@@ -9,8 +9,10 @@ commit's median over the rounds against the first commit of the series.
 from __future__ import annotations
 
 import json
+import os
 import statistics
 import sys
+import tempfile
 
 
 def per_function(rows: list[dict]) -> None:
@@ -27,9 +29,6 @@ def per_function(rows: list[dict]) -> None:
 
 def smoke() -> int:
     """Both tables from toy records written to a temporary folder."""
-    import os
-    import tempfile
-
     series = [{"series": "toy", "note": "toy records", "commit": c, "round": k, "us_per_step": [v, v + 1]}
               for k in (0, 1) for c, v in (("aaaaaaa", 10.0), ("bbbbbbb", 5.0))]
     per = [{"commit": c, "us_per_step": {"linear": v}} for c, v in (("aaaaaaa", 2.0), ("bbbbbbb", 1.0))]

@@ -108,7 +108,8 @@ def _tree_batch(name: str, tree: Path, args: argparse.Namespace, out: Path, netw
     failed = sum(",failed," in line for line in lines[1:])
     commit = subprocess.run(["git", "-C", str(tree), "rev-parse", "--short", "HEAD"], capture_output=True,
                             text=True).stdout.strip()
-    return {"tree": name, "path": str(tree), "commit": commit, "network": str(network), "cpu_s_per_run": round(cpu / runs, 4),
+    return {"tree": name, "path": str(tree), "commit": commit, "network": str(network),
+            "cpu_s_per_run": round(cpu / runs, 4),
             "cpu_s": round(cpu, 2), "wall_s": round(wall, 2), "runs": runs, "failed": failed,
             "runs_per_hour": round(runs / wall * 3600.0), "workers": args.workers, "traffic": args.traffic,
             "seeds": args.seeds, "cpus": os.cpu_count(), "load_average_before": round(load_before, 2),
@@ -164,7 +165,8 @@ def main() -> int:
                         "(e.g. old code on the new network, to tell the network's cost from the code's)")
     p.add_argument("--rounds", type=int, default=4, help="A/B rounds (each tree once per round)")
     p.add_argument("--record", type=Path, help="A/B: append each JSON line to this file")
-    p.add_argument("--smoke", action="store_true", help="1 seed, the linear function, 10 vehicles, the two batches in a "
+    p.add_argument("--smoke", action="store_true",
+                   help="1 seed, the linear function, 10 vehicles, the two batches in a "
                    "temporary folder: checks that it runs, measures nothing worth keeping")
     args = p.parse_args()
     if args.smoke:

@@ -102,7 +102,8 @@ def _emit(kind: str, name: str, ns: float) -> None:
 def argument_forms(calls: int) -> None:
     z, theta, beams = np.zeros(5), np.zeros(1201), np.zeros(720)
     boxes, ego = _Boxes(z, z, z, z, z), _Ego(1.0, 1.0)
-    sensor, field = _Sensor(beams, beams, beams, 70.0, 0.5, 1.0, True), _Field(0, theta, 0.1, 1, 1, 1, 1, 1, 1, True, True)
+    sensor = _Sensor(beams, beams, beams, 70.0, 0.5, 1.0, True)
+    field = _Field(0, theta, 0.1, 1, 1, 1, 1, 1, 1, True, True)
     flat = tuple(ego) + tuple(sensor) + tuple(field)
     plain = tuple(boxes), tuple(ego), tuple(sensor), tuple(field)
     entry = jit.fixed_types(_grouped, 0.0, 0.0, 0.0, boxes, 0.0, ego, sensor, field)

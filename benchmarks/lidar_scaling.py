@@ -16,6 +16,7 @@ import json
 import math
 import statistics
 import sys
+import tempfile
 import timeit
 from pathlib import Path
 
@@ -88,7 +89,8 @@ def scaling_vs_resolution(resolutions=(2.0, 1.0, 0.5, 0.25, 0.1), boxes=20, scen
     rows = []
     for res in resolutions:
         lidar = Lidar.from_config(LidarConfig(resolution_deg=res))
-        row = {"kind": "lidar_vs_resolution", "boxes": boxes, "resolution_deg": res, "beams": int(lidar.angles_deg.size)}
+        row = {"kind": "lidar_vs_resolution", "boxes": boxes, "resolution_deg": res,
+               "beams": int(lidar.angles_deg.size)}
         row.update(time_scan(lidar, scene_list, number, repeat))
         rows.append(row)
     return rows
@@ -111,7 +113,8 @@ def field_vs_obstacles(counts=(0, 1, 2, 5, 10, 20), scenes=12, number=30, repeat
                     theta, obs, 70.0, 2.027, cfg.width_margin)
                 return int(np.argmin(total))
 
-            fast.append(_best_us(lambda obs=obs: evaluate_field(kind, obs, 3.0, cfg, 70.0, 2.027, theta), number, repeat))
+            fast.append(_best_us(lambda obs=obs: evaluate_field(kind, obs, 3.0, cfg, 70.0, 2.027, theta),
+                                 number, repeat))
             ref.append(_best_us(reference, number, repeat))
         rows.append({"kind": "field_vs_obstacles", "obstacles": k, "headings": int(theta.size),
                      "fast_field_us": statistics.median(fast), "reference_field_us": statistics.median(ref)})
@@ -120,11 +123,11 @@ def field_vs_obstacles(counts=(0, 1, 2, 5, 10, 20), scenes=12, number=30, repeat
 
 def write_figure(rows: list[dict], path: Path) -> Path:
     """Two panels: scan time against boxes, and against beams."""
-    import matplotlib
+    import matplotlib  # noqa: PLC0415  (matplotlib: loaded for --figure only)
 
     matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    import matplotlib.ticker  # noqa: F401 - used as matplotlib.ticker
+    import matplotlib.pyplot as plt  # noqa: PLC0415  (after choosing the Agg backend)
+    import matplotlib.ticker  # noqa: PLC0415  (used as matplotlib.ticker)
 
     fig, axes = plt.subplots(1, 2, figsize=(10, 4))
     for ax, kind, x, label in ((axes[0], "lidar_vs_boxes", "boxes", "boxes in range"),
@@ -191,8 +194,6 @@ def main(argv=None) -> int:
     for row in rows:
         print(json.dumps(row))
     if args.smoke:
-        import tempfile
-
         with tempfile.TemporaryDirectory(prefix="odgpf-smoke-") as tmp:
             print(f"figure: {write_figure(rows, Path(tmp) / 'scaling.png')} (smoke, removed)", file=sys.stderr)
     elif args.figure:

@@ -5,9 +5,13 @@ Used by step_overhead.py; ``bench`` is its ``Bench``.
 
 from __future__ import annotations
 
+import json
 import math
+import sys
+import tempfile
 import tracemalloc
 from dataclasses import replace
+from pathlib import Path
 
 import numpy as np
 
@@ -38,7 +42,8 @@ def memory_peak(bench, name: str, args: list[str]) -> dict:
     after = _rss_kib()
     return {"kind": "memory_peak", "level": name, "steps": steps, "traced_peak_kib": round((peak - base) / 1024, 1),
             "traced_held_after_kib": round((current - base) / 1024, 1),
-            "rss_before_kib": before.get("VmRSS"), "rss_after_kib": after.get("VmRSS"), "rss_peak_kib": after.get("VmHWM")}
+            "rss_before_kib": before.get("VmRSS"), "rss_after_kib": after.get("VmRSS"),
+            "rss_peak_kib": after.get("VmHWM")}
 
 
 def memory_growth(bench, args: list[str], run_lengths_s: tuple[float, float] = (30.0, 120.0)) -> dict:
@@ -70,7 +75,8 @@ def memory_growth(bench, args: list[str], run_lengths_s: tuple[float, float] = (
         slope = float(np.polyfit(ks, vs, 1)[0]) if ks.size >= 2 else math.nan
         out[f"steps_{int(max_time)}s"] = steps
         out[f"traced_bytes_per_step_{int(max_time)}s"] = round(slope, 2)
-        out[f"traced_kib_first_last_{int(max_time)}s"] = [round(vs[0] / 1024, 1), round(vs[-1] / 1024, 1)] if vs.size else []
+        first_last = [round(vs[0] / 1024, 1), round(vs[-1] / 1024, 1)] if vs.size else []
+        out[f"traced_kib_first_last_{int(max_time)}s"] = first_last
         del result
     (s_short, p_short), (s_long, p_long) = peaks[run_lengths_s[0]], peaks[run_lengths_s[1]]
     row_bytes = len(TIMESERIES_COLUMNS) * 8
@@ -83,13 +89,8 @@ def memory_growth(bench, args: list[str], run_lengths_s: tuple[float, float] = (
 def _smoke() -> int:
     """``--smoke``: one tracemalloc pass and two short run-length passes, at the paper level (no traffic), in
     seconds."""
-    import json
-    import sys
-    import tempfile
-    from pathlib import Path
-
     sys.path.insert(0, str(Path(__file__).resolve().parent))
-    from step_overhead import LEVELS, Bench, memory_growth, memory_peak
+    from step_overhead import LEVELS, Bench, memory_growth, memory_peak  # noqa: PLC0415  (import cycle)
 
     with tempfile.TemporaryDirectory(prefix="odgpf-smoke-") as tmp:
         bench = Bench(0, Path(tmp))

@@ -12,6 +12,7 @@ headings, the default configuration; the four built-ins and a user function (0.3
 
 from __future__ import annotations
 
+import argparse
 import json
 import time
 from pathlib import Path
@@ -41,8 +42,6 @@ def best_us(f, calls: int = 20_000, repeats: int = 7) -> float:
 
 
 def main() -> None:
-    import argparse
-
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--smoke", action="store_true", help="linear and the user function, 50 steps, one repeat")
     smoke = p.parse_args().smoke

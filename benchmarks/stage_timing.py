@@ -10,8 +10,13 @@ measurement are taken without them.
 from __future__ import annotations
 
 import contextlib
+import importlib
+import json
+import sys
+import tempfile
 import time
 from collections import Counter
+from pathlib import Path
 from typing import Callable, Iterator
 
 from odgpf_sumo.sumo.simulation import Simulation
@@ -55,8 +60,6 @@ reaches the target bearing, the steering command and the bicycle step through th
 
 
 def _resolve(module_names: str, attrs: str):
-    import importlib
-
     for module_name in module_names.split("|"):
         try:
             module = importlib.import_module(module_name)
@@ -107,13 +110,8 @@ def stage_timers(observe: dict[str, Callable] | None = None) -> Iterator[Counter
 def _smoke() -> int:
     """``--smoke``: one pass of the per-stage timers (every STAGES name must resolve), at the paper level (no
     traffic), in seconds."""
-    import json
-    import sys
-    import tempfile
-    from pathlib import Path
-
     sys.path.insert(0, str(Path(__file__).resolve().parent))
-    from step_overhead import LEVELS, Bench, stage_breakdown
+    from step_overhead import LEVELS, Bench, stage_breakdown  # noqa: PLC0415  (import cycle)
 
     with tempfile.TemporaryDirectory(prefix="odgpf-smoke-") as tmp:
         bench = Bench(0, Path(tmp))

@@ -209,7 +209,8 @@ def measure_level(bench: Bench, name: str, args: list[str], vehicles: int, repea
         "bare_min_max_us": [round(min(bare), 1), round(max(bare), 1)],
         "sumo_steps_per_repeat": per_rep[0][3], "repeats": repeats,
         "clusters_per_step_mean": round(float(np.mean(n_obstacles)), 2),
-        "episodes_reached_goal": sum(bool(o[1]) for o in outcomes), "episodes_collided": sum(bool(o[2]) for o in outcomes),
+        "episodes_reached_goal": sum(bool(o[1]) for o in outcomes),
+        "episodes_collided": sum(bool(o[2]) for o in outcomes),
         "episodes": len(outcomes),
     }
 
@@ -309,7 +310,8 @@ def print_tables(results: list[dict]) -> None:
     for r in (r for r in results if r["kind"] == "step_overhead"):
         log(f"{r['level']:>6} {r['vehicles']:>8} {r['bare_us_per_step']:>8.1f} {r['replay_us_per_step']:>8.1f} "
             f"{r['cosim_us_per_step']:>8.1f} {r['ratio']:>6.3f} {r['controller_us_per_step']:>10.1f} "
-            f"{r['own_controller_us_per_step']:>6.1f} {r['python_us_per_step']:>7.1f} {r['clusters_per_step_mean']:>8.2f}")
+            f"{r['own_controller_us_per_step']:>6.1f} {r['python_us_per_step']:>7.1f} "
+            f"{r['clusters_per_step_mean']:>8.2f}")
     stages = [r for r in results if r["kind"] == "stages"]
     if stages:
         log("\nper-stage time (us per SUMO step, with timers)")
@@ -348,7 +350,8 @@ def main(argv=None) -> int:
     def emit(row: dict) -> None:
         row["loadavg_1min"] = round(os.getloadavg()[0], 2)  # other work on the machine skews every timing
         results.append(row)
-        print(json.dumps(row, default=lambda v: v.item() if hasattr(v, "item") else str(v)), flush=True)  # numpy scalars
+        # numpy scalars as their Python values
+        print(json.dumps(row, default=lambda v: v.item() if hasattr(v, "item") else str(v)), flush=True)
 
     with tempfile.TemporaryDirectory(prefix="odgpf-bench-") as tmp:
         bench = Bench(args.seed, Path(tmp))
@@ -371,7 +374,8 @@ def main(argv=None) -> int:
             bench.sim.close()
     print_tables(results)
     if not args.no_scaling:
-        import lidar_scaling  # here, so the traffic measurement runs on code without the reference module
+        # here, so the traffic measurement runs on code without the reference module
+        import lidar_scaling  # noqa: PLC0415  (see above)
 
         rows = lidar_scaling.all_rows(passes=1, smoke=True) if args.smoke else lidar_scaling.all_rows()
         for row in rows:

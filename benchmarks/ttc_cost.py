@@ -9,6 +9,7 @@ One JSON line per size.
 
 from __future__ import annotations
 
+import argparse
 import json
 import math
 import time
@@ -22,8 +23,6 @@ CALLS = 20_000
 
 
 def main() -> None:
-    import argparse
-
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--smoke", action="store_true", help="two sizes, 200 calls, one repeat: checks that it runs")
     smoke = p.parse_args().smoke

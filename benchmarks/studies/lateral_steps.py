@@ -19,6 +19,7 @@ import argparse
 import json
 import math
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -83,8 +84,6 @@ def study(name: str, folder: Path, early_s: float, step_s: float) -> dict:
 def smoke() -> int:
     """The study of a hand-built batch folder: a traffic car heading along x (0 deg) 1 m per 0.05 s step that
     moves 1.5 m across in its third step, and one run that collided with it at step 30 (1.5 s: early)."""
-    import tempfile
-
     with tempfile.TemporaryDirectory(prefix="lateral-steps-") as tmp:
         folder = Path(tmp)
         (folder / "trajectories").mkdir()

@@ -13,7 +13,7 @@ Times are the process's CPU time (``time.process_time``: libsumo runs in this pr
 line per invocation goes to ``--out``, the summary to stdout.
 
     python benchmarks/studies/sublane_cost.py --traffic 100,200 --seeds 6 --repeats 2
-    python benchmarks/studies/sublane_cost.py --smoke    # seconds: 1 seed, 2 repeats, 10 vehicles, --out in a temp folder
+    python benchmarks/studies/sublane_cost.py --smoke  # seconds: 1 seed, 2 repeats, 10 vehicles, --out in a temp folder
 """
 
 from __future__ import annotations

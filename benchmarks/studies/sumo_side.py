@@ -24,6 +24,13 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # benchmarks/, for step_overhead
 
+from step_overhead import LEVELS, Bench
+
+from odgpf_sumo.core.geometry import Boxes
+from odgpf_sumo.core.lidar import Lidar
+from odgpf_sumo.sim.episode import CONTEXT_MARGIN_M, obstacle_spot
+from odgpf_sumo.sumo.simulation import OBSTACLE_ID
+
 
 def sumo_side(bench, name: str, args: list[str], sumo_steps: int = 1143) -> dict:
     """What the co-simulation costs inside SUMO's own step, one cause at a time [us per SUMO step].
@@ -33,10 +40,6 @@ def sumo_side(bench, name: str, args: list[str], sumo_steps: int = 1143) -> dict
     about the controller's amount of numpy work between the steps (not timed),
     which shows how much SUMO slows down when its data no longer sits in the cache.
     """
-    from odgpf_sumo.core.lidar import Lidar
-    from odgpf_sumo.sim.episode import CONTEXT_MARGIN_M, obstacle_spot
-    from odgpf_sumo.sumo.simulation import OBSTACLE_ID
-
     scene = lidar_scene(bench)
     lidar = Lidar.from_config(bench.config.lidar)
 
@@ -70,7 +73,8 @@ def sumo_side(bench, name: str, args: list[str], sumo_steps: int = 1143) -> dict
         work_ns[0] += time.perf_counter_ns() - t
         work_ns[1] += 1
 
-    nothing = lambda *a: None  # noqa: E731
+    def nothing(*a):
+        return None
     rows = {"bare": [], "obstacle": [], "obstacle_and_subscription": [], "bare_with_numpy_between_steps": []}
     for _ in range(2):
         rows["bare"].append(run(nothing, nothing))
@@ -85,16 +89,13 @@ def sumo_side(bench, name: str, args: list[str], sumo_steps: int = 1143) -> dict
 
 def lidar_scene(bench):
     """20 car-sized boxes 4-68 m around the origin (fixed seed), for work that only has to be realistic."""
-    from odgpf_sumo.core.geometry import Boxes
-
     rng = np.random.default_rng(bench.seed)
     r, a = rng.uniform(4.0, 68.0, 20), rng.uniform(-math.pi, math.pi, 20)
-    return Boxes.of(r * np.cos(a), r * np.sin(a), rng.uniform(-math.pi, math.pi, 20), np.full(20, 4.79), np.full(20, 2.16))
+    return Boxes.of(r * np.cos(a), r * np.sin(a), rng.uniform(-math.pi, math.pi, 20),
+                    np.full(20, 4.79), np.full(20, 2.16))
 
 
 def main(argv=None) -> int:
-    from step_overhead import LEVELS, Bench
-
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--level", default="200", choices=[k for k, v in LEVELS.items() if v > 0])
     p.add_argument("--seed", type=int, default=0)
