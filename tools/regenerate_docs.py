@@ -36,19 +36,30 @@ from __future__ import annotations
 
 import argparse
 import hashlib
+import importlib.util
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
 import tempfile
 import time
+import tomllib
 from pathlib import Path
 from typing import Callable, NamedTuple
+
+import pandas as pd
 
 ROOT = Path(__file__).resolve().parents[1]
 if str(ROOT) not in sys.path:
     sys.path.insert(0, str(ROOT))
+
+# the package from this checkout: after the sys.path insert above (hence E402)
+from odgpf_sumo.config import load_config  # noqa: E402
+from odgpf_sumo.report import collision_tables, paper_comparison, scenario_tables  # noqa: E402
+from odgpf_sumo.studies import road_boundaries, sensitivity, timing_readings  # noqa: E402
+from odgpf_sumo.version import git_commit, tree_clean  # noqa: E402
 
 MANIFEST = ROOT / "docs" / "regenerated.toml"
 RESULTS = Path("docs/data")
@@ -149,14 +160,14 @@ class Block(NamedTuple):
 
     @property
     def name(self) -> str:
-        """The block's short name: its generator's module (``-m odgpf_sumo.report.X`` or ``-m odgpf_sumo.studies.X``) or its marker's name."""
+        """The block's short name: its generator's module (``-m odgpf_sumo.report.X`` or ``-m odgpf_sumo.studies.X``)
+        or its marker's name."""
         marker = self.begin.removeprefix("<!-- BEGIN").removesuffix("-->").strip()
         return marker.rsplit(".", 1)[-1] if "python -m" in marker else marker
 
 
 def _road_boundaries_block() -> str:
-    from odgpf_sumo.studies import road_boundaries as rb
-
+    rb = road_boundaries
     d = {name: ROOT / RESULTS / "road-boundaries" / name for name in ROAD_BOUNDARY_RUNS}
     rbd = {name: ROOT / RESULTS / "road-boundaries" / f"{name}-rb" for name in ROAD_BOUNDARY_RUNS}
     return "\n".join([rb.single("Paper scenario (four-lane block)", d["paper"], rbd["paper"]),
@@ -167,19 +178,12 @@ def _road_boundaries_block() -> str:
 
 
 def _sensitivity_block() -> str:
-    import pandas as pd
-
-    from odgpf_sumo.config import load_config
-    from odgpf_sumo.studies.sensitivity import markdown, points_of
-
     runs = pd.read_csv(ROOT / SENSITIVITY_CSV, keep_default_na=False, na_values=[""])
-    return markdown(points_of(runs), load_config(ROOT / SQUARE / "scenario.toml"))
+    return sensitivity.markdown(sensitivity.points_of(runs), load_config(ROOT / SQUARE / "scenario.toml"))
 
 
 def _script(path: str):
     """A benchmarks/ script as a module (benchmarks/ is no package), for the tables it writes."""
-    import importlib.util
-
     spec = importlib.util.spec_from_file_location(Path(path).stem, ROOT / path)
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
@@ -217,33 +221,25 @@ TIMING_COMMAND = ("-m", "odgpf_sumo.studies.timing_readings", *TIMING_LOGS, "--d
 
 
 def _timing_block() -> str:
-    from odgpf_sumo.studies import timing_readings as tr
-
+    tr = timing_readings
     searches = tr.load([ROOT / p for p in TIMING_LOGS])
     return tr.block([s._replace(log=s.log.relative_to(ROOT)) for s in searches])  # the paths the doc names
 
 
 def _collision_block(keep: str) -> Callable[[], str]:
     def render() -> str:
-        from odgpf_sumo.report.collision_tables import tables
-
-        return tables(ROOT / keep)
+        return collision_tables.tables(ROOT / keep)
     return render
 
 
 def _scenario_block(keep: str) -> Callable[[], str]:
     def render() -> str:
-        from odgpf_sumo.report.scenario_tables import tables
-
-        return tables(ROOT / keep)
+        return scenario_tables.tables(ROOT / keep)
     return render
 
 
 def blocks() -> list[Block]:
     """Every generated block of docs/*.md, with what it is written from."""
-    from odgpf_sumo.report import paper_comparison
-    from odgpf_sumo.studies import road_boundaries, sensitivity
-
     out = [Block("docs/paper-comparison.md", paper_comparison.BEGIN, paper_comparison.END,
                  ("docs/figures/summary.csv", "docs/figures/timeseries.csv", "docs/figures/config.toml"),
                  lambda: paper_comparison.tables(ROOT / "docs" / "figures")),
@@ -252,8 +248,6 @@ def blocks() -> list[Block]:
            Block("docs/paper-comparison.md", road_boundaries.BEGIN, road_boundaries.END,
                  tuple(f"{r.keep}/{f}" for r in RUNS if r.step.startswith("road-boundaries") for f in r.files
                        if f != "config.toml"), _road_boundaries_block)]
-    from odgpf_sumo.studies import timing_readings
-
     out += [Block("docs/batch.md", f"<!-- BEGIN GENERATED: python {LATERAL_TABLES} {name} -->",
                   "<!-- END GENERATED -->", LATERAL_SOURCES, _lateral_block(name)) for name in ("cost", "collisions")]
     out.append(Block("docs/method.md", "<!-- BEGIN speed_laws -->", "<!-- END speed_laws -->",
@@ -272,7 +266,8 @@ def blocks() -> list[Block]:
             if name.startswith("traffic"):  # docs/batch.md: the scenario tables and the collision tables
                 out.append(Block("docs/batch.md", f"<!-- BEGIN batch:{name} -->", f"<!-- END batch:{name} -->", sources,
                                  _scenario_block(r.keep)))
-                out.append(Block("docs/batch.md", f"<!-- BEGIN collisions:{name} -->", f"<!-- END collisions:{name} -->",
+                out.append(Block("docs/batch.md", f"<!-- BEGIN collisions:{name} -->",
+                                 f"<!-- END collisions:{name} -->",
                                  sources, _collision_block(r.keep)))
             else:  # docs/scenarios.md: a catalogue scenario in traffic, its collision tables
                 scenario = name.removesuffix("-traffic100")
@@ -318,10 +313,6 @@ CODE_PATHS = ("odgpf_sumo", "networks", "run_scenario.py")
 def _same_code(batch: Path) -> bool:
     """Whether every run in ``batch``'s journal was recorded by code identical to this checkout's (its commit's
     CODE_PATHS equal HEAD's, and the tree clean): only then may the batch resume from them."""
-    import re
-
-    from odgpf_sumo.version import tree_clean
-
     commits = set()
     for record in (batch / "journal").glob("s*.json"):
         m = re.search(r"\+g([0-9a-f]{7,40})(\.dirty)?$", json.loads(record.read_text()).get("code_version") or "")
@@ -368,8 +359,6 @@ def run_step(step: str, scratch: Path, made: dict[str, dict], log: list[str], re
 
 def write_blocks() -> list[str]:
     """Every block whose sources are all in the repository, written; the skipped ones, named."""
-    from odgpf_sumo.report.paper_comparison import replace_block
-
     skipped = []
     for b in blocks():
         missing = [s for s in b.sources if not (ROOT / s).is_file()]
@@ -377,7 +366,7 @@ def write_blocks() -> list[str]:
             skipped.append(f"{b.doc} {b.begin}: {len(missing)} results files missing (e.g. {missing[0]}): "
                            f"run with --all")
             continue
-        replace_block(ROOT / b.doc, b.render(), b.begin, b.end)
+        paper_comparison.replace_block(ROOT / b.doc, b.render(), b.begin, b.end)
     return skipped
 
 
@@ -386,8 +375,6 @@ def _toml_str(value) -> str:
 
 
 def write_manifest(made: dict[str, dict], commit: str, clean: bool) -> None:
-    import tomllib
-
     entries = tomllib.loads(MANIFEST.read_text()) if MANIFEST.is_file() else {}
     entries = {k: v for k, v in entries.items() if (ROOT / k).is_file()}
     for path, entry in made.items():
@@ -406,8 +393,6 @@ def write_manifest(made: dict[str, dict], commit: str, clean: bool) -> None:
 
 def made_at(keep: str) -> str:
     """The commit (7 digits) that made the committed results in ``keep`` (its config.toml's [provenance]), or ''."""
-    import tomllib
-
     config = ROOT / keep / "config.toml"
     if not config.is_file():
         return ""
@@ -458,8 +443,6 @@ def main(argv: list[str] | None = None) -> int:
         print(f"error: unknown step {unknown[0]!r} (fast, blocks, {', '.join(STEPS)})", file=sys.stderr)
         return 2
     steps = [s for s, slow in STEPS.items() if args.all or (not slow and "fast" in names) or s in names]
-    from odgpf_sumo.version import git_commit, tree_clean
-
     clean = bool(tree_clean())
     if steps and not clean and not args.allow_dirty:
         print("error: the tree has uncommitted changes outside docs/ (git status): commit them, or give "
