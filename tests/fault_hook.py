@@ -13,8 +13,8 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from odgpf_sumo.batch import orchestrate  # noqa: E402
-from odgpf_sumo.batch.tasks import Fault, FaultMode  # noqa: E402
+from odgpf_sumo.batch import orchestrate
+from odgpf_sumo.batch.tasks import Fault, FaultMode
 
 
 def parse(text: str) -> Fault:

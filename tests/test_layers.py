@@ -91,7 +91,8 @@ def test_imports_go_only_downward(path, parts):
 
 def test_the_check_catches_upward_and_sumo_imports(tmp_path):
     bad = tmp_path / "bad.py"
-    bad.write_text("import libsumo\nfrom odgpf_sumo.sim.episode import run_episode\nfrom odgpf_sumo.core import lidar\n")
+    bad.write_text("import libsumo\nfrom odgpf_sumo.sim.episode import run_episode\n"
+                   "from odgpf_sumo.core import lidar\n")
     assert len(violations(bad, ("core", "bad"))) == 2  # libsumo in the core, and the simulation layer above it
     assert violations(bad, ("sim", "bad")) == ["libsumo: only odgpf_sumo/sumo/ may talk to SUMO"]
     assert violations(bad, ("cli", "bad")) == ["libsumo: only odgpf_sumo/sumo/ may talk to SUMO"]

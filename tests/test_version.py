@@ -30,7 +30,8 @@ def test_a_config_written_by_other_code_is_a_provenance_warning(capsys):
     import pytest
 
     data = {"scenario": {}, "provenance": {"version": "0.0.1", "git_commit": ""}}
-    with pytest.warns(version.ProvenanceWarning, match="written by odgpf-sumo 0.0.1 .*; this is " + version.__version__):
+    with pytest.warns(version.ProvenanceWarning,
+                      match="written by odgpf-sumo 0.0.1 .*; this is " + version.__version__):
         assert version.split_provenance(Path("old.toml"), data) == {"scenario": {}}
     assert capsys.readouterr().err == ""  # a Python warning: the command line says it when the run proceeds
     same = {"provenance": {"version": version.__version__, "git_commit": ""}}

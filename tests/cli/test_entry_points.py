@@ -47,7 +47,8 @@ def test_every_option_says_its_default():
             assert "default" in (action.help or ""), action.option_strings
 
 
-@pytest.mark.parametrize("argv0, prog", [("/x/run_scenario.py", "run_scenario.py"), ("/usr/bin/odgpf-sumo", "odgpf-sumo"),
+@pytest.mark.parametrize("argv0, prog", [("/x/run_scenario.py", "run_scenario.py"),
+                                         ("/usr/bin/odgpf-sumo", "odgpf-sumo"),
                                          ("/site/odgpf_sumo/__main__.py", "python -m odgpf_sumo")])
 def test_the_program_is_named_as_it_was_called(argv0, prog):
     assert program_name(argv0) == prog

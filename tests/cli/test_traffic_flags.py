@@ -1,4 +1,5 @@
-"""--warmup auto|S, --lateral-resolution M and --lane-change-duration S: what they set, what they refuse, what a run prints and repeats."""
+"""--warmup auto|S, --lateral-resolution M and --lane-change-duration S: what they set, what they refuse,
+what a run prints and repeats."""
 
 import subprocess
 import sys

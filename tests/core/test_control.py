@@ -107,7 +107,8 @@ def test_the_observation_is_the_scene_in_plain_data():
     path = StraightPath(0.0, 0.0, 0.0, 70.0)
     car = Boxes.of(20.0, 0.0, 0.0, veh.length_m, veh.width_m)
     calls = []
-    velocities = lambda: calls.append(1) or (np.array([3.0]), np.array([0.0]))  # noqa: E731
+    def velocities():
+        return calls.append(1) or (np.array([3.0]), np.array([0.0]))
     plan = driver.plan(0, BicycleState(0.0, 0.0, 0.0, 5.0), path, car, velocities)
     obs = driver.controller.seen[0]
     assert isinstance(obs, Observation) and driver.controller.context.goal_line_m == 70.0

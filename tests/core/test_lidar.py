@@ -35,7 +35,8 @@ def test_ray_in_a_rotated_frame():
 
 def test_box_beyond_range_and_sensor_inside_a_box():
     assert cast_rays((0.0, 0.0), 0.0, np.array([0.0]), Boxes.of(80.0, 0.0, 0.0, 2.0, 2.0), 70.0)[0] == 70.0
-    assert cast_rays((0.0, 0.0), 0.0, np.array([0.0, 90.0]), Boxes.of(0.0, 0.0, 0.0, 2.0, 2.0), 70.0) == pytest.approx([0.0, 0.0])
+    assert cast_rays((0.0, 0.0), 0.0, np.array([0.0, 90.0]),
+                     Boxes.of(0.0, 0.0, 0.0, 2.0, 2.0), 70.0) == pytest.approx([0.0, 0.0])
 
 
 def test_cluster_of_one_box_ahead():
@@ -82,7 +83,8 @@ def test_mount_point_moves_the_origin():
 
 
 boxes_strategy = st.lists(
-    st.tuples(st.floats(-90, 90), st.floats(-90, 90), st.floats(-math.pi, math.pi), st.floats(0.5, 15), st.floats(0.5, 4)),
+    st.tuples(st.floats(-90, 90), st.floats(-90, 90), st.floats(-math.pi, math.pi),
+              st.floats(0.5, 15), st.floats(0.5, 4)),
     min_size=0, max_size=12,
 )
 

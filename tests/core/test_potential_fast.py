@@ -126,7 +126,8 @@ def test_stepped_exponentials_stay_within_tolerance_on_narrow_and_wide_gaussians
     wide = FieldConfig(window_deg=180.0, resolution_deg=0.05)  # 7201 headings, 225 anchors
     theta = candidate_headings_deg(wide)
     for kind in (AttractiveKind.EXPONENTIAL, AttractiveKind.MODIFIED):
-        np.testing.assert_allclose(attractive(kind, theta - 0.123, wide), attractive_reference(kind, theta - 0.123, wide),
+        np.testing.assert_allclose(attractive(kind, theta - 0.123, wide),
+                                   attractive_reference(kind, theta - 0.123, wide),
                                    rtol=ATT_RTOL)
 
 

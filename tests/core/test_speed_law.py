@@ -120,7 +120,8 @@ def test_the_leader_is_the_nearest_vehicle_in_the_corridor():
     vx, vy = np.array([8.0, 20.0, 20.0]), np.zeros(3)
     gap, lead = corridor_leader(0.0, 0.0, 0.0, 2.395, 1.08, others, vx, vy)
     assert gap == pytest.approx(20.0) and lead == pytest.approx(8.0)
-    gap, lead = corridor_leader(0.0, 0.0, 0.0, 2.395, 1.08, others.select(np.array([False, True, True])), vx[1:], vy[1:])
+    gap, lead = corridor_leader(0.0, 0.0, 0.0, 2.395, 1.08,
+                                others.select(np.array([False, True, True])), vx[1:], vy[1:])
     assert gap == math.inf and math.isnan(lead)
 
 
@@ -130,7 +131,8 @@ def test_follow_asks_idm_toward_the_leader_within_the_jerk_limit():
     control = SpeedControl(config, Lidar.from_config(config.lidar))
     lead = Boxes.of(20.0 + veh.length_m, 0.0, 0.0, veh.length_m, veh.width_m)  # gap 20 m
     state = BicycleState(0.0, 0.0, 0.0, 10.0)
-    moving = lambda: (np.array([10.0]), np.array([0.0]))  # noqa: E731
+    def moving():
+        return (np.array([10.0]), np.array([0.0]))
     assert control.accel(state, 0.0, 1.0, lead, moving) == pytest.approx(-0.5)  # -0.527, jerk-limited
     assert control.accel(state, 0.0, 1.0, lead, moving) == pytest.approx(-0.527425)
     # parked (no velocities): closing at 10 m/s, s* = 17 + 100 / 2.20826 = 62.284 m: hard braking (-6 clipped),

@@ -52,7 +52,8 @@ def test_other_table_counts_lane_changes_and_reactions_of_vehicles_hit():
     # linear's one vehicle collision is other-initiated; modified's ego and both ones, no reaction
     assert lines[5] == "| ego-initiated, the other did not react | 0 of 0 | 2 of 2 |"
     # modified: (5 + 4 + 2) / 3 over its three ok runs, all three collisions with a vehicle
-    assert lines[6] == ("| the ego's largest deviation from its path [m], mean: all ok runs / collisions with a vehicle "
+    assert lines[6] == ("| the ego's largest deviation from its path [m], mean: all ok runs "
+                        "/ collisions with a vehicle "
                         "| 2.00 / 2.00 | 3.67 / 3.67 |")
     assert len(lines) == 7  # no near_miss column: no near-miss row
 

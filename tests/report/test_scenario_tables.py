@@ -56,7 +56,8 @@ def test_batch_details_count_roles_gaps_and_sides_over_ok_runs():
 def test_cli_replaces_the_named_block_and_refuses_an_empty_folder(tmp_path, capsys):
     pd.DataFrame([_comparison("linear")]).to_csv(tmp_path / "comparison.csv", index=False)
     pd.DataFrame([dict(function="linear", status="ok", collision_with_role=None, min_gap_obstacle_m=2.0,
-                       initial_min_angle_deg=1.0, left_road=False, off_road_s=0.0, wrong_way_s=0.0)]).to_csv(tmp_path / "runs.csv",
+                       initial_min_angle_deg=1.0, left_road=False, off_road_s=0.0,
+                       wrong_way_s=0.0)]).to_csv(tmp_path / "runs.csv",
                                                                                                index=False)
     doc = tmp_path / "doc.md"
     doc.write_text("a\n<!-- BEGIN x -->\nold\n<!-- END x -->\nb\n")

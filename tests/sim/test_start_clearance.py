@@ -105,7 +105,8 @@ def test_the_car_that_closed_seed_14s_passing_side_in_the_sublane_model_goes_at_
         conn = sim.raw.vehicle
         ego = start_box(placement, config)
         gap = min_outline_gap(float(ego.x_m[0]), float(ego.y_m[0]), float(ego.yaw_rad[0]), config.vehicle.length_m,
-                              config.vehicle.width_m, Boxes.of(x, y, yaw, conn.getLength("t198"), conn.getWidth("t198")))
+                              config.vehicle.width_m,
+                              Boxes.of(x, y, yaw, conn.getLength("t198"), conn.getWidth("t198")))
         assert START_CLEARANCE_M < gap < START_CLEARANCE_M + 1.0 and speed > 14.0  # just outside, fast
         assert clear_start(sim, placement, config) == ("t198",)
         assert "t211" in sim.vehicle_ids()  # the oncoming car passes 1.7 m beside a straight-driving ego: it stays

@@ -123,7 +123,8 @@ from odgpf_sumo.sim.traffic import build_demand
 from odgpf_sumo.sumo.network import read_road_network
 from odgpf_sumo.sumo.simulation import Simulation
 
-network, seed, until, demand_until, out = sys.argv[1], int(sys.argv[2]), sys.argv[3] == "1", sys.argv[4] == "1", sys.argv[5]
+network, seed, out = sys.argv[1], int(sys.argv[2]), sys.argv[5]
+until, demand_until = sys.argv[3] == "1", sys.argv[4] == "1"
 net_file = Path(network) / "square_crossroad.net.xml"
 config = load_config(Path(network) / "scenario.toml")
 placement = place_scenario(read_road_network(net_file), config.scenario, config.vehicle)

@@ -60,7 +60,8 @@ def test_the_papers_profile_meets_every_feature():
     assert values["exp_peak_heading"] == pytest.approx(35.0) and values["exp_peak_heading_time"] == 3.25
     assert (values["exp_avoid_from"], values["exp_avoid_to"]) == (0.5, 5.0)
     assert (values["exp_counter_from"], values["exp_counter_to"]) == (5.5, 7.0)
-    assert values["exp_lat_acc_percent"] == pytest.approx(132.14) and values["parabola_lat_acc_percent"] == pytest.approx(85.71)
+    assert values["exp_lat_acc_percent"] == pytest.approx(132.14)
+    assert values["parabola_lat_acc_percent"] == pytest.approx(85.71)
     assert all(abs(z) < 1e-3 for z in ev.terms.values()), ev.terms
     assert ev.feasible and ev.meets and ev.score < 1e-5
 
@@ -120,7 +121,8 @@ def test_the_short_search_is_reproducible_and_resumes(network_dir, tmp_path):
     ours = dict(workers=1, quiet=True, optimiser=Optimiser.DE_COMPASS)  # the search that made docs/timing/
     first, _ = search(network_dir, 24, 5, tmp_path / "a.jsonl", **ours)
     again, _ = search(network_dir, 24, 5, tmp_path / "b.jsonl", **ours)
-    key = lambda rs: [(r["params"], r["score"]) for r in rs]  # noqa: E731
+    def key(rs):
+        return [(r["params"], r["score"]) for r in rs]
     assert len(first) == 24 and key(first) == key(again)
     lines = (tmp_path / "a.jsonl").read_text().splitlines()
     assert json.loads(lines[0])["header"] and len(lines) == 26  # the header, 24 evaluations, the footer
@@ -162,7 +164,8 @@ def test_scipy_s_search_keeps_the_budget_the_log_and_resume(network_dir, tmp_pat
     kw = dict(workers=1, quiet=True, optimiser=Optimiser.SCIPY)
     first, _ = search(network_dir, 12, 5, tmp_path / "a.jsonl", **kw)  # a part of its first generation (27)
     again, _ = search(network_dir, 12, 5, tmp_path / "b.jsonl", **kw)
-    key = lambda rs: [(r["params"], r["score"]) for r in rs]  # noqa: E731
+    def key(rs):
+        return [(r["params"], r["score"]) for r in rs]
     assert len(first) == 12 and key(first) == key(again) and [r["i"] for r in first] == list(range(12))
     ours, _ = search(network_dir, 12, 5, tmp_path / "ours.jsonl", workers=1, quiet=True,
                      optimiser=Optimiser.DE_COMPASS)

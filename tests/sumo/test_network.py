@@ -44,7 +44,7 @@ def test_committed_scenario_is_placed_as_configured(network_dir: Path):
     road = read_road_network(find_network(network_dir))
     p = place_scenario(road, cfg.scenario, cfg.vehicle)
     lane = road.lane(cfg.scenario.lane)
-    (x0, y0), (x1, y1) = lane.shape[0], lane.shape[-1]
+    x0, y0 = lane.shape[0]
     assert (p.lane_id, p.auto_chosen) == (cfg.scenario.lane, False)
     # eastbound lane: the ego starts 50 m along it, 0.5 m to the right (south) of its centre
     assert p.path.x0_m == pytest.approx(x0 + 50.0) and p.path.y0_m == pytest.approx(y0 - 0.5)

@@ -178,7 +178,7 @@ class _Recorder:
         assert poi_id not in self.where
         self.where[poi_id] = (x, y)
 
-    def setPosition(self, poi_id, x, y):  # noqa: N802 - TraCI's name
+    def setPosition(self, poi_id, x, y):  # TraCI's name
         assert poi_id in self.where
         self.where[poi_id] = (x, y)
 

@@ -29,7 +29,8 @@ def row(x, y, angle, length, width, speed=0.0, lateral_speed=0.0):
 
 
 def test_front_bumper_and_navigation_angle_become_centre_and_yaw():
-    result = {"a": row(10.0, 0.0, 90.0, 4.0, 2.0), "ego": row(0.0, 0.0, 0.0, 4.79, 2.16), "b": row(0.0, 20.0, 180.0, 5.0, 1.8)}
+    result = {"a": row(10.0, 0.0, 90.0, 4.0, 2.0), "ego": row(0.0, 0.0, 0.0, 4.79, 2.16),
+              "b": row(0.0, 20.0, 180.0, 5.0, 1.8)}
     boxes, ego = Simulation(fake_conn(result)).read_surroundings("ego")
     assert len(boxes) == 2
     # "a" heads east (90 navi deg): its centre is 2 m behind the front bumper
