@@ -224,7 +224,7 @@ class DaskExecutor:
                     row = future.result()
                 except distributed.KilledWorker:  # the Dask worker itself died, again and again
                     row = failed_row(spec, seed, function, f"{WORKER_DIED} (dask: KilledWorker)")
-                except Exception as exc:  # noqa: BLE001 - recorded, the batch goes on
+                except Exception as exc:  # recorded, the batch goes on
                     row = failed_row(spec, seed, function, describe_error(exc))
                 on_row(row)
                 left[seed] -= 1

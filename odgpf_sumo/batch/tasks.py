@@ -167,7 +167,7 @@ def warm_up_task(spec: BatchSpec, seed: int) -> WarmUp:
         try:
             warmup_s = warm_up_seed(_PROCESS.sim, spec.setup, seed, path)
             return WarmUp(seed, state=path.read_bytes(), warmup_s=warmup_s)
-        except Exception as exc:  # noqa: BLE001 - recorded as the seed's failure
+        except Exception as exc:  # recorded as the seed's failure
             _PROCESS.sim.close()  # start afresh: the simulation may be broken
             return WarmUp(seed, error=f"warm-up failed: {describe_error(exc)}")
         finally:
@@ -190,7 +190,7 @@ def run_task(spec: BatchSpec, seed: int, function: str, warm: WarmUp) -> dict[st
             if run.result.trajectories is not None:
                 row[TRAJECTORIES_KEY] = run.result.trajectories
             return row
-        except Exception as exc:  # noqa: BLE001 - a failing run is recorded, the batch goes on
+        except Exception as exc:  # a failing run is recorded, the batch goes on
             _PROCESS.sim.close()
             return failed_row(spec, seed, function, describe_error(exc))
         finally:

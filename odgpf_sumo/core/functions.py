@@ -105,7 +105,7 @@ class AttractiveFunction:
         with np.errstate(all="ignore"):
             try:
                 out = func(delta_deg.copy())
-            except Exception as exc:  # noqa: BLE001 - the user's code: reported in one line
+            except Exception as exc:  # the user's code: reported in one line
                 raise FunctionError(f"function {self.name} raised {_describe(exc)}") from None
         if np.iscomplexobj(out):
             raise FunctionError(f"function {self.name} must return real numbers, got complex ones")
@@ -176,7 +176,7 @@ def import_reference(reference: str, search_path: str = "") -> tuple[Any, Callab
     _ensure_on_path(os.getcwd())
     try:
         module = importlib.import_module(module_name)
-    except Exception as exc:  # noqa: BLE001 - whatever the module raises on import
+    except Exception as exc:  # whatever the module raises on import
         raise FunctionError(f"function {reference}: cannot import module {module_name}: {_describe(exc)}") from None
     obj: Any = module
     for part in attr.split("."):

@@ -124,7 +124,8 @@ class TrajectoryLog:
             empty = np.zeros(0)
             return Trajectories(empty, (), (), empty, empty, empty, empty, empty, empty)
         cols = list(zip(*rows))
-        f = lambda i: np.asarray(cols[i], dtype=float)  # noqa: E731
+        def f(i):
+            return np.asarray(cols[i], dtype=float)
         return Trajectories(f(0), tuple(cols[1]), tuple(cols[2]), f(3), f(4), f(5), f(6), f(7), f(8))
 
     @staticmethod

@@ -88,7 +88,7 @@ def libsumo_refusal(what: str):
     failed = None
     try:
         yield
-    except Exception as exc:  # noqa: BLE001 - libsumo raises TraCIException (or FatalTraCIError)
+    except Exception as exc:  # libsumo raises TraCIException (or FatalTraCIError)
         failed = exc
     finally:
         os.dup2(saved, 2)
@@ -127,7 +127,7 @@ def _start_traci(binary: str, args: list[str]):
     try:
         with contextlib.redirect_stdout(io.StringIO()):
             conn = traci.connect(port, numRetries=CONNECT_RETRIES, proc=process, waitBetweenRetries=CONNECT_WAIT_S)
-    except Exception:  # noqa: BLE001 - traci raises TraCIException or FatalTraCIError
+    except Exception:  # traci raises TraCIException or FatalTraCIError
         if process.poll() is None:
             process.kill()
         process.wait()

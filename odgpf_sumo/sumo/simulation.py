@@ -129,7 +129,7 @@ class Simulation(Clearing):
             return
         try:
             self._conn.close()
-        except Exception:  # noqa: BLE001 - closing a dead simulation is not an error
+        except Exception:  # closing a dead simulation is not an error
             print("warning: SUMO did not close cleanly", file=sys.stderr)
         self._conn = None
         self.view = None
