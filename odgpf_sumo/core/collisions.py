@@ -259,7 +259,8 @@ def _on_line(segment: np.ndarray, x: float, y: float) -> bool:
     """Whether (x, y) is within half the lane's width of the segment's line (extended along it)."""
     ax, ay, bx, by, half = segment[:5]
     length = math.hypot(bx - ax, by - ay)
-    return abs((-(x - ax) * (by - ay) + (y - ay) * (bx - ax)) / length) <= half
+    out: bool = abs((-(x - ax) * (by - ay) + (y - ay) * (bx - ax)) / length) <= half
+    return out
 
 
 def lane_frame(segments: np.ndarray, ego_pose: tuple[float, float, float], other_pose: tuple[float, float, float],

@@ -12,6 +12,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+import numpy.typing as npt
 
 from odgpf_sumo.core.jit import kernel
 
@@ -35,13 +36,13 @@ class Boxes:
         return Boxes(z, z, z, z, z)
 
     @staticmethod
-    def of(x_m, y_m, yaw_rad, length_m, width_m) -> "Boxes":
+    def of(x_m: npt.ArrayLike, y_m: npt.ArrayLike, yaw_rad: npt.ArrayLike, length_m: npt.ArrayLike,
+           width_m: npt.ArrayLike) -> "Boxes":
         """Boxes from scalars or arrays, broadcast to one shape (n,)."""
         values = (x_m, y_m, yaw_rad, length_m, width_m)
         if all(isinstance(v, (float, int)) for v in values):  # one box: skip broadcasting (hot path)
-            return Boxes(*[np.array([float(v)]) for v in values])
-        arrays = [np.atleast_1d(np.asarray(a, dtype=float)) for a in values]
-        arrays = np.broadcast_arrays(*arrays)
+            return Boxes(*[np.array([float(v)]) for v in values])  # type: ignore[arg-type]  # float or int here
+        arrays = np.broadcast_arrays(*[np.atleast_1d(np.asarray(a, dtype=float)) for a in values])
         return Boxes(*[np.ascontiguousarray(a) for a in arrays])
 
     def select(self, mask: np.ndarray) -> "Boxes":
@@ -57,13 +58,15 @@ def box_corners(boxes: Boxes) -> np.ndarray:
     c, s = np.cos(boxes.yaw_rad), np.sin(boxes.yaw_rad)
     rot = np.stack([np.stack([c, -s], -1), np.stack([s, c], -1)], -2)  # (n, 2, 2)
     centre = np.stack([boxes.x_m, boxes.y_m], axis=-1)[:, None, :]
-    return np.einsum("nij,nkj->nki", rot, half) + centre
+    corners: np.ndarray = np.einsum("nij,nkj->nki", rot, half) + centre
+    return corners
 
 
 def _axes(corners: np.ndarray) -> np.ndarray:
     """The two edge normals of each box, shape (n, 2, 2)."""
     e = corners[:, [0, 1], :] - corners[:, [3, 0], :]
-    return e / np.linalg.norm(e, axis=-1, keepdims=True)
+    normals: np.ndarray = e / np.linalg.norm(e, axis=-1, keepdims=True)
+    return normals
 
 
 def boxes_overlap(one: Boxes, others: Boxes) -> np.ndarray:
@@ -79,7 +82,8 @@ def boxes_overlap(one: Boxes, others: Boxes) -> np.ndarray:
     pa = np.einsum("nad,kd->nak", axes, a)  # (n, 4 axes, 4 corners)
     pb = np.einsum("nad,nkd->nak", axes, b)
     separated = (pa.max(-1) < pb.min(-1)) | (pb.max(-1) < pa.min(-1))
-    return ~separated.any(axis=1)
+    overlap: np.ndarray = ~separated.any(axis=1)
+    return overlap
 
 
 @kernel
@@ -123,7 +127,8 @@ def pair_gap(ax: float, ay: float, ayaw: float, ahx: float, ahy: float,
 
 
 @kernel
-def min_gap_kernel(x, y, yaw, ahx, ahy, xs, ys, yaws, lengths, widths):
+def min_gap_kernel(x: float, y: float, yaw: float, ahx: float, ahy: float, xs: np.ndarray, ys: np.ndarray,
+                   yaws: np.ndarray, lengths: np.ndarray, widths: np.ndarray) -> float:
     n = xs.shape[0]
     a_radius = math.hypot(ahx, ahy)
     lower = np.empty(n)

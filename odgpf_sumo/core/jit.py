@@ -28,24 +28,32 @@ from __future__ import annotations
 import hashlib
 from pathlib import Path
 from types import ModuleType
+from typing import Any, Callable, TypeVar, cast
 
 import numba
 import numpy as np
 
 from odgpf_sumo.atomic import atomic_write_text
 
-_OPTIONS = {"error_model": "numpy", "nogil": True}
+F = TypeVar("F", bound=Callable[..., Any])
+"""A kernel's Python function: the decorators below return its compiled dispatcher typed as the function itself
+(it is called with the same arguments and returns the same values), so the kernels stay typed for mypy."""
 
 
-def uncached(fn):
+def _njit(fn: F, cache: bool) -> F:
+    """``numba.njit`` with the project's settings (module docstring)."""
+    return cast(F, numba.njit(fn, cache=cache, error_model="numpy", nogil=True))
+
+
+def uncached(fn: F) -> F:
     """Compile ``fn`` in every process, without the disk cache."""
-    return numba.njit(cache=False, **_OPTIONS)(fn)
+    return _njit(fn, cache=False)
 
 
-def kernel(fn):
+def kernel(fn: F) -> F:
     """Compile ``fn`` with the project's numba settings, cached on disk."""
     try:
-        return numba.njit(cache=True, **_OPTIONS)(fn)
+        return _njit(fn, cache=True)
     except RuntimeError:  # "cannot cache function ...: no locator available"
         return uncached(fn)
 
@@ -58,7 +66,7 @@ def sources_digest(files: list[str]) -> str:
     return digest.hexdigest()
 
 
-def composite(*depends_on: ModuleType):
+def composite(*depends_on: ModuleType) -> Callable[[F], F]:
     """Decorator for a kernel that calls kernels of the modules ``depends_on``.
 
     Cached like ``kernel``, but a file beside numba's cache records the digest
@@ -68,11 +76,11 @@ def composite(*depends_on: ModuleType):
     this expects, the kernel is compiled per process instead (always correct).
     """
 
-    def wrap(fn):
+    def wrap(fn: F) -> F:
         try:
-            dispatcher = numba.njit(cache=True, **_OPTIONS)(fn)
-            cache = dispatcher._cache  # numba's disk cache of this function: cache_path, flush()
-            files = [fn.__code__.co_filename] + [m.__file__ for m in depends_on]
+            dispatcher = _njit(fn, cache=True)
+            cache = getattr(dispatcher, "_cache")  # numba's disk cache of this function: cache_path, flush()
+            files = [fn.__code__.co_filename] + [str(m.__file__) for m in depends_on]
             digest = sources_digest(files)
             stamp = Path(cache.cache_path) / f"{fn.__module__}.{fn.__qualname__}.sources"
             if not stamp.exists() or stamp.read_text() != digest:
@@ -85,7 +93,7 @@ def composite(*depends_on: ModuleType):
     return wrap
 
 
-def _type_key(value) -> object:
+def _type_key(value: object) -> object:
     """What numba's type of ``value`` depends on, worked out in plain Python: an array's dtype, dimensions,
     layout flags, alignment and writeability; a tuple's class and its items'; anything else its class."""
     if isinstance(value, np.ndarray):
@@ -97,11 +105,11 @@ def _type_key(value) -> object:
     return type(value)
 
 
-_ENTRY_POINTS: dict[tuple, object] = {}
+_ENTRY_POINTS: dict[tuple[object, object], Callable[..., Any]] = {}
 """(dispatcher, type keys) -> the compiled entry point ``fixed_types`` found for them, once per process."""
 
 
-def fixed_types(dispatcher, *example_args):
+def fixed_types(dispatcher: Callable[..., Any], *example_args: object) -> Callable[..., Any]:
     """``dispatcher``'s machine code for the argument types of ``example_args``, called without numba's type
     dispatch: the returned callable takes arguments of exactly those types (their number, dtype, dimensions
     and layout; floats may be any Python or numpy float) and does not check them.
@@ -120,7 +128,9 @@ def fixed_types(dispatcher, *example_args):
         return found
     dispatcher(*example_args)
     try:
-        found = dispatcher.overloads[tuple(numba.typeof(a) for a in example_args)].entry_point
+        overloads = getattr(dispatcher, "overloads")  # numba's compiled versions, by argument types
+        types = tuple(numba.typeof(a) for a in example_args)  # type: ignore[no-untyped-call]  # unannotated in numba
+        found = cast(Callable[..., Any], overloads[types].entry_point)
     except (AttributeError, KeyError, TypeError):
         return dispatcher
     _ENTRY_POINTS[key] = found

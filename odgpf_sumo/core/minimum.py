@@ -3,28 +3,29 @@
 The global minimum is the lowest value of the grid; ``nearest_local`` walks downhill from the current
 heading instead. Values within the tie tolerance of each other (``TIE_RTOL``) are a tie, broken by
 ``_prefer``: the heading closer to the target, then the one on the ``tie_left`` side (the left where True,
-the overtaking side of right-hand traffic; the right where False, that of left-hand traffic).
-Either way the grid's heading is then
-refined below the grid by a parabola through it and its neighbours (``_refine``). ``core.reference``'s
-``choose_reference`` is the same rule written out in numpy.
+the overtaking side of right-hand traffic; the right where False, that of left-hand traffic). Either way the
+grid's heading is then refined below the grid by a parabola through it and its neighbours (``_refine``).
+``core.reference``'s ``choose_reference`` is the same rule written out in numpy.
 """
 
 from __future__ import annotations
+
+import numpy as np
 
 from odgpf_sumo.core.jit import kernel
 
 
 @kernel
-def _refine(theta, total, i):
+def _refine(theta: np.ndarray, total: np.ndarray, i: int) -> float:
     """Sub-grid position of the minimum at index i by a parabola through its neighbours."""
     if i <= 0 or i >= total.shape[0] - 1:
-        return theta[i]
+        return float(theta[i])
     f0, f1, f2 = total[i - 1], total[i], total[i + 1]
     denom = f0 - 2.0 * f1 + f2
     if denom <= 0:
-        return theta[i]
+        return float(theta[i])
     step = theta[1] - theta[0]
-    return theta[i] + 0.5 * step * (f0 - f2) / denom
+    return float(theta[i] + 0.5 * step * (f0 - f2) / denom)
 
 
 TIE_RTOL = 1e-9
@@ -38,23 +39,23 @@ TIE_HEADING_DEG = 1e-9
 
 
 @kernel
-def _tie_tolerance(lowest_value):
+def _tie_tolerance(lowest_value: float) -> float:
     """The tie tolerance of a field whose lowest value is ``lowest_value``: TIE_RTOL x max(1, |lowest_value|)."""
     return TIE_RTOL * max(1.0, abs(lowest_value))
 
 
 @kernel
-def _prefer(theta, i, j, target_deg, tie_left):
+def _prefer(theta: np.ndarray, i: int, j: int, target_deg: float, tie_left: bool) -> bool:
     """Of two tied headings, i rather than j: the one closer to the target, then the left one (larger theta)
     where ``tie_left``, else the right one."""
     di, dj = abs(theta[i] - target_deg), abs(theta[j] - target_deg)
     if abs(di - dj) > TIE_HEADING_DEG:
-        return di < dj
-    return theta[i] > theta[j] if tie_left else theta[i] < theta[j]
+        return bool(di < dj)
+    return bool(theta[i] > theta[j]) if tie_left else bool(theta[i] < theta[j])
 
 
 @kernel
-def _walk(total, start, direction, tol):
+def _walk(total: np.ndarray, start: int, direction: int, tol: float) -> int:
     """Index reached by walking downhill from ``start`` in ``direction`` (+1 or -1); a step that lowers the
     field by no more than ``tol`` (a tie) stops the walk."""
     n = total.shape[0]
@@ -65,7 +66,8 @@ def _walk(total, start, direction, tol):
 
 
 @kernel
-def _nearest_local_index(theta, total, start, target_deg, tol, tie_left):
+def _nearest_local_index(theta: np.ndarray, total: np.ndarray, start: int, target_deg: float, tol: float,
+                         tie_left: bool) -> int:
     """Index of the local minimum reached by walking downhill from ``start`` towards its lower neighbour;
     where both neighbours are lower and tie, both ways are walked and the lower end taken (a tie by
     ``_prefer``)."""
@@ -88,13 +90,14 @@ def _nearest_local_index(theta, total, start, target_deg, tol, tie_left):
 
 
 @kernel
-def choose(theta, total, target_deg, nearest_local, tie_left):
+def choose(theta: np.ndarray, total: np.ndarray, target_deg: float, nearest_local: bool,
+           tie_left: bool) -> tuple[float, float]:
     """(the heading the rule picks, the global minimum) [deg] of the field ``total`` over ``theta``.
 
     The global minimum is the grid's lowest heading, where several tie (within ``_tie_tolerance``) the one
-    closer to ``target_deg``, then the one on the ``tie_left`` side (``_prefer``);
-    ``nearest_local`` walks downhill from the
-    heading nearest 0 (``_nearest_local_index``). Both are refined below the grid (``_refine``)."""
+    closer to ``target_deg``, then the one on the ``tie_left`` side (``_prefer``); ``nearest_local`` walks
+    downhill from the heading nearest 0 (``_nearest_local_index``). Both are refined below the grid
+    (``_refine``)."""
     lowest = 0
     for i in range(total.shape[0]):
         if total[i] < total[lowest]:
@@ -103,10 +106,11 @@ def choose(theta, total, target_deg, nearest_local, tie_left):
 
 
 @kernel
-def choose_from(theta, total, lowest, target_deg, nearest_local, tie_left):
+def choose_from(theta: np.ndarray, total: np.ndarray, lowest: int, target_deg: float, nearest_local: bool,
+                tie_left: bool) -> tuple[float, float]:
     """``choose`` with the index of the lowest value worked out by the caller."""
     n = theta.shape[0]
-    tol = _tie_tolerance(total[lowest])
+    tol = _tie_tolerance(float(total[lowest]))
     limit = total[lowest] + tol
     tied = 0
     for i in range(n):  # a counting loop (numba vectorises it): without a tie the choice below is skipped

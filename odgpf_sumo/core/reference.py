@@ -34,7 +34,8 @@ def _point_segment_distance(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.n
     denom = np.maximum(np.einsum("...d,...d->...", ab, ab), 1e-18)
     t = np.clip(np.einsum("...d,...d->...", p - a, ab) / denom, 0.0, 1.0)
     closest = a + t[..., None] * ab
-    return np.linalg.norm(p - closest, axis=-1)
+    out: np.ndarray = np.linalg.norm(p - closest, axis=-1)
+    return out
 
 
 def outline_gaps_reference(one: Boxes, others: Boxes) -> np.ndarray:
@@ -123,7 +124,8 @@ def cast_rays_reference(origin_xy, heading_rad: float, angles_deg: np.ndarray,
     t_exit = np.fmin(np.fmax(tx1, tx2), np.fmax(ty1, ty2))
     hit = (t_exit >= t_enter) & (t_exit >= 0.0)
     t = np.where(hit, np.maximum(t_enter, 0.0), np.inf)
-    return np.minimum(ranges, t.min(axis=0))
+    out: np.ndarray = np.minimum(ranges, t.min(axis=0))
+    return out
 
 
 def cluster_returns_reference(
@@ -178,20 +180,25 @@ def half_width_deg(obstacles: Obstacles, track_width_m: float, width_margin: Wid
     margin = width_margin_m(track_width_m, width_margin)
     d = np.maximum(obstacles.distance_m, 1e-3)
     # (d tan(phi/2) + margin) / d, with the d cancelled
-    return np.rad2deg(np.arctan(np.tan(np.deg2rad(0.5 * obstacles.sweep_deg)) + margin / d))
+    out: np.ndarray = np.rad2deg(np.arctan(np.tan(np.deg2rad(0.5 * obstacles.sweep_deg)) + margin / d))
+    return out
 
 
 def attractive_reference(kind: AttractiveKind, delta_deg: np.ndarray, cfg: FieldConfig) -> np.ndarray:
     """Eqs. 6-9 with ``np.power`` as written; ``potential.attractive`` is compared with it."""
     a = np.abs(delta_deg)
     if kind is AttractiveKind.LINEAR:
-        return cfg.gamma_linear * a
+        out: np.ndarray = cfg.gamma_linear * a
+        return out
     if kind is AttractiveKind.PARABOLA:
-        return cfg.gamma_parabola * a * a
+        out: np.ndarray = cfg.gamma_parabola * a * a
+        return out
     if kind is AttractiveKind.EXPONENTIAL:
-        return np.power(cfg.gamma_exponential, a)
+        out: np.ndarray = np.power(cfg.gamma_exponential, a)
+        return out
     if kind is AttractiveKind.MODIFIED:
-        return cfg.gamma_modified_linear * a + np.power(cfg.gamma_modified_exponential, a)
+        out: np.ndarray = cfg.gamma_modified_linear * a + np.power(cfg.gamma_modified_exponential, a)
+        return out
     raise ValueError(f"unknown attractive function {kind!r}")
 
 
@@ -205,7 +212,8 @@ def repulsive_reference(
     sigma = half_width_deg(obstacles, track_width_m, width_margin)[:, None]
     height = (np.maximum(range_m - obstacles.distance_m, 0.0) * SQRT_E)[:, None]
     diff = obstacles.centre_deg[:, None] - theta_deg[None, :]
-    return (height * np.exp(-(diff * diff) / (2.0 * sigma * sigma))).sum(axis=0)
+    out: np.ndarray = (height * np.exp(-(diff * diff) / (2.0 * sigma * sigma))).sum(axis=0)
+    return out
 
 
 def _refine_reference(theta: np.ndarray, total: np.ndarray, i: int) -> float:

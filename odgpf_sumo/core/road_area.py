@@ -123,7 +123,8 @@ def _box_near(x0, x1, y0, y1, x_m: float, y_m: float, radius_m: float) -> np.nda
     """Which boxes [x0, x1] x [y0, y1] come within ``radius_m`` of (x, y)."""
     dx = np.maximum(np.maximum(x0 - x_m, 0.0), x_m - x1)
     dy = np.maximum(np.maximum(y0 - y_m, 0.0), y_m - y1)
-    return np.hypot(dx, dy) <= radius_m
+    out: np.ndarray = np.hypot(dx, dy) <= radius_m
+    return out
 
 
 def _near(points: np.ndarray, x_m: float, y_m: float, radius_m: float) -> bool:

@@ -3,7 +3,7 @@ ego or an obstacle from its spot (``Simulation`` inherits these; they run once p
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -18,7 +18,8 @@ if TYPE_CHECKING:
 class Clearing:
     """``Simulation``'s methods that find and remove vehicles in the way (``self._conn``: its connection)."""
 
-    _conn = None
+    _conn: Any = None
+    """The libsumo module or a TraCI connection (neither has type information)."""
 
     def overlapping(self, zone: Boxes, keep: tuple[str, ...]) -> tuple[str, ...]:
         """The vehicles but ``keep`` whose box overlaps ``zone`` (one box), in sorted id order. Once per run:
@@ -51,7 +52,8 @@ class Clearing:
         removed = []
         x, y, yaw = float(box.x_m[0]), float(box.y_m[0]), float(box.yaw_rad[0])
         for i in ids:
-            cx, cy, cyaw = frames.sumo_to_pose(*v.getPosition(i), v.getAngle(i), v.getLength(i))
+            fx, fy = v.getPosition(i)
+            cx, cy, cyaw = frames.sumo_to_pose(fx, fy, v.getAngle(i), v.getLength(i))
             other = Boxes.of(float(cx), float(cy), float(cyaw), v.getLength(i), v.getWidth(i))
             if min_outline_gap(x, y, yaw, float(box.length_m[0]), float(box.width_m[0]), other) <= clearance_m:
                 removed.append(i)
@@ -71,7 +73,8 @@ class Clearing:
         own_vx, own_vy = speed_mps * np.cos(yaw), speed_mps * np.sin(yaw)
         removed = []
         for i in sorted(set(v.getIDList()) - set(keep)):
-            cx, cy, cyaw = frames.sumo_to_pose(*v.getPosition(i), v.getAngle(i), v.getLength(i))
+            fx, fy = v.getPosition(i)
+            cx, cy, cyaw = frames.sumo_to_pose(fx, fy, v.getAngle(i), v.getLength(i))
             speed = v.getSpeed(i)
             rx, ry = speed * np.cos(cyaw) - own_vx, speed * np.sin(cyaw) - own_vy
             n = len(t)

@@ -20,7 +20,7 @@ import subprocess
 import sys
 import tempfile
 from enum import Enum
-from typing import Sequence
+from typing import Any, Iterator, Sequence
 
 from odgpf_sumo.errors import UserError
 from odgpf_sumo.sumo.launch import sumo_binary
@@ -60,7 +60,7 @@ def check_backend(backend: Backend) -> None:
         raise SumoStartError("--gui needs a display: none is set (DISPLAY); run under xvfb-run or use --traci")
 
 
-def start(backend: Backend, args: Sequence[str]):
+def start(backend: Backend, args: Sequence[str]) -> Any:
     """Start SUMO with ``args`` and return the connection object (the libsumo module, or a TraCI connection)."""
     if backend is Backend.LIBSUMO:
         import libsumo  # noqa: PLC0415  (the chosen backend only: libsumo costs ~0.26 s CPU to import)
@@ -73,7 +73,7 @@ def start(backend: Backend, args: Sequence[str]):
 
 
 @contextlib.contextmanager
-def libsumo_refusal(what: str):
+def libsumo_refusal(what: str) -> Iterator[None]:
     """Around libsumo's start or load: SUMO's own stderr (its ``Error: ...`` lines, printed before libsumo
     raises) is held in a file; a refusal becomes SumoStartError with SUMO's reason, and what SUMO said
     otherwise (warnings) goes on to stderr. Once per start or load, never per step."""
@@ -110,7 +110,7 @@ def libsumo_refusal(what: str):
     raise SumoStartError(f"SUMO refused to {what}: {reason}") from None
 
 
-def _start_traci(binary: str, args: list[str]):
+def _start_traci(binary: str, args: list[str]) -> Any:
     # the chosen backend only: a libsumo run does not pay traci's import (~0.17 s CPU)
     import traci  # noqa: PLC0415  (the chosen backend only)
     import traci.constants  # noqa: PLC0415  (the chosen backend only)

@@ -21,6 +21,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any, Iterable
 
 VIEW_ID = "View #0"
 HEADING_POLYGON = "odgpf_chosen_heading"
@@ -69,8 +70,8 @@ class GuiOptions:
 class GuiView:
     """Draws one run after another in sumo-gui's main view; created by ``Simulation`` for the GUI backend."""
 
-    def __init__(self, conn, options: GuiOptions, ego_id: str) -> None:
-        self._conn = conn
+    def __init__(self, conn: Any, options: GuiOptions, ego_id: str) -> None:
+        self._conn = conn  # the TraCI connection (no type information)
         self.options = options
         self._ego_id = ego_id
         self._function = ""
@@ -101,7 +102,8 @@ class GuiView:
         if self.options.screenshots_dir is not None:
             Path(self.options.screenshots_dir).mkdir(parents=True, exist_ok=True)
 
-    def show(self, origin_xy: tuple[float, float], heading_rad: float, returns_xy=()) -> None:
+    def show(self, origin_xy: tuple[float, float], heading_rad: float,
+             returns_xy: Iterable[tuple[float, float]] = ()) -> None:
         """This step's chosen heading (absolute, SUMO's x/y frame, counter-clockwise from +x) from ``origin_xy``,
         and the lidar's returns ``returns_xy`` (points in SUMO's x/y frame [m])."""
         x0, y0 = float(origin_xy[0]), float(origin_xy[1])
@@ -114,7 +116,7 @@ class GuiView:
             self._pending = False
         self._step += 1
 
-    def _draw_returns(self, returns_xy) -> None:
+    def _draw_returns(self, returns_xy: Iterable[tuple[float, float]]) -> None:
         """Move the first len(returns_xy) return points there (adding points the pool lacks) and park the ones
         shown last step that are not needed now."""
         poi = self._conn.poi
@@ -130,6 +132,7 @@ class GuiView:
         self._returns_shown = len(points)
 
     def _screenshot(self, step: int) -> None:
+        assert self.options.screenshots_dir is not None  # show() asks only then
         path = Path(self.options.screenshots_dir) / f"{self._function}-{step:05d}.png"
         w, h = self.options.window
         self._conn.gui.screenshot(VIEW_ID, str(path.resolve()), w, h)

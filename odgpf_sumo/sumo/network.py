@@ -14,12 +14,16 @@ import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
+from typing import Any
 
 import sumolib
 
 from odgpf_sumo.core.road import Lane, RoadNetwork
 from odgpf_sumo.errors import NetworkError
 from odgpf_sumo.sumo.launch import sumo_binary
+
+SumoNet = Any
+"""sumolib's ``Net`` (sumolib has no type information)."""
 
 NET_SUFFIXES = (".net.xml", ".net.xml.gz")
 """The file names that are networks."""
@@ -188,7 +192,7 @@ def _sumo_time_s(value: str, cfg: Path) -> float:
         raise NetworkError(f"{cfg.name}: begin is not a time: {value!r}") from None
 
 
-def read_network(net_file: Path, with_internal: bool = False):
+def read_network(net_file: Path, with_internal: bool = False) -> SumoNet:
     """Parse a network with sumolib (junction-internal lanes too with ``with_internal``); a broken file
     is a NetworkError."""
     try:
@@ -219,7 +223,7 @@ def is_lefthand(net_file: Path) -> bool:
     return False
 
 
-def road_network_of(net, lefthand: bool = False) -> RoadNetwork:
+def road_network_of(net: SumoNet, lefthand: bool = False) -> RoadNetwork:
     """Convert a sumolib network into the plain road model."""
     lanes = []
     for edge in net.getEdges():

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import sys
 from pathlib import Path
-from typing import NamedTuple
+from typing import Any, Iterable, NamedTuple, Protocol
 
 import numpy as np
 
@@ -69,6 +69,16 @@ class Surroundings(NamedTuple):
         return self.speed_mps * c - self.lateral_speed_mps * s, self.speed_mps * s + self.lateral_speed_mps * c
 
 
+class Body(Protocol):
+    """A vehicle's size: a ``VehicleConfig`` or an obstacle's own length and width."""
+
+    @property
+    def length_m(self) -> float: ...
+
+    @property
+    def width_m(self) -> float: ...
+
+
 class Nearby(NamedTuple):
     """A vehicle near another one, as SUMO places it: its front bumper and where it is on the road."""
 
@@ -90,18 +100,19 @@ class Simulation(Clearing):
     to every start and load.
     """
 
-    def __init__(self, conn=None, backend: Backend = Backend.LIBSUMO, gui=None) -> None:
-        self._conn = conn
+    def __init__(self, conn: Any = None, backend: Backend = Backend.LIBSUMO, gui: GuiOptions | None = None) -> None:
+        self._conn: Any = conn
+        """The libsumo module or a TraCI connection (neither has type information); None before ``reset``."""
         self.backend = Backend(backend)
         self._gui = gui
         if self.backend is Backend.GUI and gui is None:
             self._gui = GuiOptions()
-        self.view = None
+        self.view: GuiView | None = None
         """The GUI's ``GuiView`` once sumo-gui runs, else None."""
 
     # --- lifecycle ---------------------------------------------------------------------------
     @property
-    def raw(self):
+    def raw(self) -> Any:
         """The underlying connection (the libsumo module or a TraCI connection), for tests and benchmarks."""
         return self._conn
 
@@ -116,6 +127,7 @@ class Simulation(Clearing):
         if self._conn is None:
             self._conn = start(self.backend, args)
             if self.backend is Backend.GUI:
+                assert self._gui is not None  # set in __init__ for the GUI backend
                 self.view = GuiView(self._conn, self._gui, EGO_ID)
         elif self.backend is Backend.LIBSUMO:
             with libsumo_refusal("load"):
@@ -143,7 +155,8 @@ class Simulation(Clearing):
 
     @property
     def time_s(self) -> float:
-        return self._conn.simulation.getTime()
+        out: float = self._conn.simulation.getTime()
+        return out
 
     def save_state(self, path: Path) -> None:
         self._conn.simulation.saveState(str(path))
@@ -153,9 +166,10 @@ class Simulation(Clearing):
         return list(self._conn.vehicle.getIDList())
 
     def vehicle_count(self) -> int:
-        return self._conn.vehicle.getIDCount()
+        out: int = self._conn.vehicle.getIDCount()
+        return out
 
-    def _add_type(self, type_id: str, body: VehicleConfig, color: tuple[int, int, int, int]) -> None:
+    def _add_type(self, type_id: str, body: Body, color: tuple[int, int, int, int]) -> None:
         """A passenger-car type with the body's size and no minimum gap."""
         vt = self._conn.vehicletype
         vt.copy("DEFAULT_VEHTYPE", type_id)
@@ -164,7 +178,7 @@ class Simulation(Clearing):
         vt.setMinGap(type_id, 0.0)
         vt.setColor(type_id, color)
 
-    def add_parked(self, vehicle_id: str, spot: LaneSpot, body: VehicleConfig,
+    def add_parked(self, vehicle_id: str, spot: LaneSpot, body: Body,
                    type_id: str = OBSTACLE_TYPE, color: tuple[int, int, int, int] = OBSTACLE_COLOR) -> None:
         """Park a vehicle on its lane with a plain lane stop, its centre at ``spot.centre_pos_m``."""
         self._add_type(type_id, body, color)
@@ -189,7 +203,7 @@ class Simulation(Clearing):
         self._conn.vehicle.setSpeedMode(EGO_ID, SPEED_MODE_IGNORE_ALL)
         self._conn.vehicle.setLaneChangeMode(EGO_ID, LANE_CHANGE_MODE_NONE)
 
-    def add_moving(self, vehicle_id: str, route_edges: list[str], spot: LaneSpot, body, speed_mps: float,
+    def add_moving(self, vehicle_id: str, route_edges: list[str], spot: LaneSpot, body: Body, speed_mps: float,
                    lane_change: bool = False, type_id: str = OBSTACLE_TYPE,
                    color: tuple[int, int, int, int] = OBSTACLE_COLOR) -> None:
         """Insert a vehicle (``body``: length_m, width_m) at ``spot`` driving ``speed_mps`` along ``route_edges``;
@@ -241,18 +255,20 @@ class Simulation(Clearing):
         self._conn.vehicle.remove(vehicle_id, self._conn.constants.REMOVE_VAPORIZED)
 
     def lane_index(self, vehicle_id: str) -> int:
-        return self._conn.vehicle.getLaneIndex(vehicle_id)
+        out: int = self._conn.vehicle.getLaneIndex(vehicle_id)
+        return out
 
-    def poses(self, vehicle_ids) -> list[tuple[float, float, float, float] | None]:
+    def poses(self, vehicle_ids: Iterable[str]) -> list[tuple[float, float, float, float] | None]:
         """(centre x, centre y, yaw [rad], speed [m/s]) of each of ``vehicle_ids``, None for one not in the
         network (plain getters: for the few moving obstacles of a scenario)."""
         v, present = self._conn.vehicle, set(self._conn.vehicle.getIDList())
-        out = []
+        out: list[tuple[float, float, float, float] | None] = []
         for i in vehicle_ids:
             if i not in present:
                 out.append(None)
                 continue
-            x, y, yaw = frames.sumo_to_pose(*v.getPosition(i), v.getAngle(i), v.getLength(i))
+            fx, fy = v.getPosition(i)
+            x, y, yaw = frames.sumo_to_pose(fx, fy, v.getAngle(i), v.getLength(i))
             out.append((float(x), float(y), float(yaw), float(v.getSpeed(i))))
         return out
 
@@ -322,8 +338,13 @@ class Simulation(Clearing):
         """The vehicles of ``vehicle_id``'s ``subscribe_nearby`` subscription, itself left out, sorted by id."""
         tc = self._conn.constants
         found = self._conn.vehicle.getContextSubscriptionResults(vehicle_id)
-        return tuple(Nearby(i, *map(float, found[i][tc.VAR_POSITION]), found[i][tc.VAR_ROAD_ID],
-                            float(found[i][tc.VAR_LANEPOSITION])) for i in sorted(found) if i != vehicle_id)
+        out = []
+        for i in sorted(found):
+            if i != vehicle_id:
+                x, y = found[i][tc.VAR_POSITION]
+                out.append(Nearby(i, float(x), float(y), found[i][tc.VAR_ROAD_ID],
+                                  float(found[i][tc.VAR_LANEPOSITION])))
+        return tuple(out)
 
     def unsubscribe_nearby(self, vehicle_id: str, radius_m: float) -> None:
         """End ``subscribe_nearby``'s subscription."""

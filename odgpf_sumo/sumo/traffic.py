@@ -30,12 +30,13 @@ import xml.etree.ElementTree as ET
 from contextlib import contextmanager, redirect_stderr, redirect_stdout
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Sequence
+from types import ModuleType
+from typing import Callable, Iterator, Sequence
 
 from odgpf_sumo.atomic import atomic_write_bytes
 from odgpf_sumo.errors import ConfigError, NetworkError
 from odgpf_sumo.sumo.launch import sumo_home
-from odgpf_sumo.sumo.network import read_network
+from odgpf_sumo.sumo.network import SumoNet, read_network
 
 GENERATOR_VERSION = 1
 """Bump when the generated demand changes for the same inputs (invalidates caches)."""
@@ -72,7 +73,7 @@ class Focus:
         if not (self.floor >= 0.0 and math.isfinite(self.floor)):
             raise ConfigError(f"a focus needs a non-negative floor, got {self.floor!r}")
 
-    def edge_weights(self, net) -> dict[str, float]:
+    def edge_weights(self, net: SumoNet) -> dict[str, float]:
         """The weight of every passenger edge of the sumolib ``net`` (internal edges have none)."""
         weights = {}
         for edge in net.getEdges():
@@ -84,7 +85,7 @@ class Focus:
             weights[edge.getID()] = self.floor + math.exp(-((d / self.scale_m) ** 2))
         return weights
 
-    def write_weight_files(self, net, prefix: Path) -> None:
+    def write_weight_files(self, net: SumoNet, prefix: Path) -> None:
         """randomTrips' ``PREFIX.src.xml`` and ``PREFIX.dst.xml`` (edgedata), the same weights in both."""
         lines = ["<edgedata>", '    <interval id="focus" begin="0" end="1e9">']
         lines += [f'        <edge id="{edge}" value="{100.0 * w:.4f}"/>'
@@ -149,23 +150,25 @@ def _key(*parts: object) -> str:
     return hashlib.sha256(json.dumps([str(p) for p in parts]).encode()).hexdigest()[:16]
 
 
-def _random_trips_module():
+def _random_trips_module() -> ModuleType:
     """SUMO's tools/randomTrips.py from the installed eclipse-sumo, imported once per process."""
     name = "_odgpf_randomTrips"
     if name in sys.modules:
         return sys.modules[name]
     path = sumo_home() / "tools" / "randomTrips.py"
     spec = importlib.util.spec_from_file_location(name, path)
+    if spec is None or spec.loader is None:
+        raise NetworkError(f"cannot load SUMO's {path}")
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     # randomTrips found "a" duarouter when imported; use the one of this SUMO
-    module.DUAROUTER = str(sumo_home() / "bin" / "duarouter")
+    setattr(module, "DUAROUTER", str(sumo_home() / "bin" / "duarouter"))
     sys.modules[name] = module
     return module
 
 
 @contextmanager
-def _captured_output():
+def _captured_output() -> Iterator[Callable[[], str]]:
     """This process's stdout and stderr, Python's streams and file descriptors 1 and 2 (so duarouter's too), into
     a buffer and a temporary file while the block runs; yields a function that returns what was written."""
     with tempfile.TemporaryFile() as sink, io.StringIO() as python_output:
@@ -206,7 +209,8 @@ def _run_random_trips(args: list[str]) -> str:
         except FileNotFoundError as exc:  # duarouter wrote no routes (e.g. every lane's speed is 0)
             raise NetworkError(f"randomTrips failed with {' '.join(args)}: duarouter wrote no {Path(exc.filename).name}"
                                f"{_sumo_error(output())}") from None
-        return output()
+        out: str = output()
+        return out
 
 
 def _common_args(net_file: Path, min_distance_m: float, seed: int, allow_fringe: bool = False) -> list[str]:
@@ -220,13 +224,13 @@ def _common_args(net_file: Path, min_distance_m: float, seed: int, allow_fringe:
             "--threads", "1", *(["--allow-fringe"] if allow_fringe else [])]
 
 
-def network_diagonal_m(net) -> float:
+def network_diagonal_m(net: SumoNet) -> float:
     """Length of the diagonal of the network's bounding box [m]."""
     (x0, y0), (x1, y1) = net.getBBoxXY()
     return math.hypot(x1 - x0, y1 - y0)
 
 
-def free_flow_trip_time_s(net_file: Path, net, min_distance_m: float, allow_fringe: bool = False) -> float:
+def free_flow_trip_time_s(net_file: Path, net: SumoNet, min_distance_m: float, allow_fringe: bool = False) -> float:
     """Mean free-flow time [s] of CALIBRATION_TRIPS trips (seed 0) routed by duarouter.
 
     About 0.3 s on square_crossroad; computed once per command, writes nothing
@@ -245,7 +249,8 @@ def free_flow_trip_time_s(net_file: Path, net, min_distance_m: float, allow_frin
         raise NetworkError(f"randomTrips found no routable trips in {net_file} (a trip's ends at least "
                            f"{min_distance_m:.0f} m apart, {MIN_DISTANCE_FRACTION:g} of the network's diagonal"
                            f"{', one-edge trips allowed' if allow_fringe else ''}){_sumo_error(output)}")
-    return sum(times) / len(times)
+    out: float = sum(times) / len(times)
+    return out
 
 
 def random_demand(net_file: Path, vehicles: int, begin_s: float, end_s: float, cache_dir: Path,
@@ -325,6 +330,8 @@ def random_trips(demand: Demand, seed: int, end_s: float | None = None) -> Path:
     if demand.allow_fringe:  # likewise
         parts.append("allow-fringe, from the ends")
     key = _key(*parts)
+    if demand.cache_dir is None:
+        raise ValueError(f"demand {demand.label}: random trips need a cache_dir (random_demand sets it)")
     target = demand.cache_dir / f"traffic-{demand.vehicles}-{key}" / f"seed{seed}.trips.xml"
     if target.is_file():
         return target
