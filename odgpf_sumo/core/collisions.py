@@ -137,10 +137,15 @@ def classify(scene: Scene) -> Collision:
     """The ``Collision`` of ``scene`` (rule: module docstring and docs/method.md)."""
     ego, other = scene.ego, scene.other
     ux, uy = math.cos(scene.lane_heading_rad), math.sin(scene.lane_heading_rad)
-    def along(m):
-        return m.x_m * ux + m.y_m * uy
-    def across(m):
-        return -m.x_m * uy + m.y_m * ux
+
+    def along(m: Motion) -> np.ndarray:
+        out: np.ndarray = m.x_m * ux + m.y_m * uy
+        return out
+
+    def across(m: Motion) -> np.ndarray:
+        out: np.ndarray = -m.x_m * uy + m.y_m * ux
+        return out
+
     s_e, s_o, n_e, n_o = along(ego), along(other), across(ego), across(other)
     lane_change = _lane_change(other, n_o, scene)
     braked = _max_deceleration(other.speed_mps, scene.step_s) >= BRAKE_MPS2

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import enum
 import math
-from typing import NamedTuple
+from typing import Collection, NamedTuple, Sequence
 
 import numpy as np
 
@@ -32,7 +32,7 @@ class Role(enum.Enum):
     TRAFFIC = "traffic"
 
 
-def role_codes(ids, obstacle_ids) -> np.ndarray:
+def role_codes(ids: Sequence[str], obstacle_ids: Collection[str]) -> np.ndarray:
     """``ROLE_OBSTACLE`` for each id in ``obstacle_ids`` (the placement's), ``ROLE_TRAFFIC`` for every other one:
     by the set, never by an id's prefix (a route vehicle named ``obstacle_bus`` is traffic)."""
     return np.fromiter((ROLE_OBSTACLE if i in obstacle_ids else ROLE_TRAFFIC for i in ids), dtype=np.int64,
@@ -61,7 +61,9 @@ class Encounter(NamedTuple):
 
 
 @composite(geometry)
-def encounter_kernel(x, y, yaw, ahx, ahy, xs, ys, yaws, lengths, widths, roles, sx, sy, range_m):
+def encounter_kernel(x: float, y: float, yaw: float, ahx: float, ahy: float, xs: np.ndarray, ys: np.ndarray,
+                     yaws: np.ndarray, lengths: np.ndarray, widths: np.ndarray, roles: np.ndarray, sx: float, sy: float,
+                     range_m: float) -> tuple[float, float, int, bool]:
     """(gap to obstacles [m], gap to traffic [m], index of the nearest box, traffic within range)."""
     best = np.array([math.inf, math.inf])
     nearest = -1
@@ -145,7 +147,7 @@ def _clip(subject: np.ndarray, clip: np.ndarray) -> np.ndarray:
     return np.array(out, dtype=float).reshape(-1, 2)
 
 
-def _cross_point(p, q, a, b):
+def _cross_point(p: Sequence[float], q: Sequence[float], a: Sequence[float], b: Sequence[float]) -> tuple[float, float]:
     """Where segment p-q crosses the line through a and b."""
     d1 = (b[0] - a[0]) * (p[1] - a[1]) - (b[1] - a[1]) * (p[0] - a[0])
     d2 = (b[0] - a[0]) * (q[1] - a[1]) - (b[1] - a[1]) * (q[0] - a[0])

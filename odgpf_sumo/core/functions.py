@@ -145,13 +145,15 @@ def _describe(exc: BaseException) -> str:
     return f"{type(exc).__name__}: {text[0]}" if text else type(exc).__name__
 
 
-_CACHE: dict[str, Callable] = {}
+_CACHE: dict[str, Callable[..., Any]] = {}
 """reference -> callable, imported once per process."""
 
 
-def checked_import(function: AttractiveFunction) -> Callable:
+def checked_import(function: AttractiveFunction) -> Callable[..., Any]:
     """A worker's import of ``function.reference``, with the batch's source checked."""
     ref = function.reference
+    if ref is None:
+        raise FunctionError(f"function {function.name}: it has no module:attr reference to import")
     if ref in _CACHE:
         return _CACHE[ref]
     module, func = import_reference(ref, function.search_path)
@@ -168,7 +170,7 @@ def _ensure_on_path(folder: str) -> None:
         sys.path.append(folder)
 
 
-def import_reference(reference: str, search_path: str = "") -> tuple[Any, Callable]:
+def import_reference(reference: str, search_path: str = "") -> tuple[Any, Callable[..., Any]]:
     """(module, callable) of ``module:attr``, imported from sys.path, ``search_path`` and the current
     folder; FunctionError with one line if it does not import or is not callable."""
     module_name, attr = reference.split(":")
@@ -223,16 +225,16 @@ def _from_reference(text: str, name: str | None = None) -> AttractiveFunction:
                             f"or give your own as module:attr)")
     reference = f"{match['module']}:{match['attr']}"
     module, func = import_reference(reference)
-    name = name or match["name"] or getattr(func, "__name__", match["attr"].split(".")[-1])
+    name = str(name or match["name"] or getattr(func, "__name__", match["attr"].split(".")[-1]))
     _check_name(name, reference)
     return AttractiveFunction(name, reference=reference, source_sha256=source_digest(module),
                               search_path=search_root(module), func=func)
 
 
-def _from_callable(func: Callable, name: str | None = None) -> AttractiveFunction:
+def _from_callable(func: Callable[..., Any], name: str | None = None) -> AttractiveFunction:
     if not callable(func):
         raise FunctionError(f"not a function: {func!r}")
-    name = name or getattr(func, "__name__", None) or type(func).__name__
+    name = str(name or getattr(func, "__name__", None) or type(func).__name__)
     _check_name(name, repr(func))
     module_name, qualname = getattr(func, "__module__", None), getattr(func, "__qualname__", None)
     reference = digest = root = None

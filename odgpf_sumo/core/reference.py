@@ -19,13 +19,19 @@ The helpers run the compiled kernels on inputs the per-step path never sees:
 
 from __future__ import annotations
 
+from typing import Sequence
+
 import numpy as np
+import numpy.typing as npt
 
 from odgpf_sumo.config import AttractiveKind, FieldConfig, MinimumRule, TieSide, WidthMargin
 from odgpf_sumo.core.geometry import Boxes, box_corners, boxes_overlap, pair_gap
 from odgpf_sumo.core.lidar import BeamTable, Obstacles, cast_rays_table
 from odgpf_sumo.core.minimum import TIE_HEADING_DEG, TIE_RTOL
 from odgpf_sumo.core.potential import SQRT_E, width_margin_m
+
+XY = Sequence[float] | np.ndarray
+"""A point or a vector (x, y)."""
 
 
 def _point_segment_distance(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -70,7 +76,8 @@ def outline_gaps(one: Boxes, others: Boxes) -> np.ndarray:
                               0.5 * float(others.width_m[i])) for i in range(len(others))], dtype=float)
 
 
-def cast_rays(origin_xy, heading_rad: float, angles_deg, boxes: Boxes, range_m: float) -> np.ndarray:
+def cast_rays(origin_xy: XY, heading_rad: float, angles_deg: npt.ArrayLike, boxes: Boxes,
+              range_m: float) -> np.ndarray:
     """The compiled caster for beams in any order: range of each beam to the nearest box [m], at most ``range_m``.
 
     A sensor inside a box reads 0. The beams are wrapped to [-180, 180) and sorted
@@ -86,7 +93,7 @@ def cast_rays(origin_xy, heading_rad: float, angles_deg, boxes: Boxes, range_m: 
     return ranges
 
 
-def _cull(origin_xy: np.ndarray, boxes: Boxes, range_m: float) -> Boxes:
+def _cull(origin_xy: XY, boxes: Boxes, range_m: float) -> Boxes:
     """Drop boxes whose bounding circle lies wholly beyond the range."""
     if len(boxes) == 0:
         return boxes
@@ -95,7 +102,7 @@ def _cull(origin_xy: np.ndarray, boxes: Boxes, range_m: float) -> Boxes:
     return boxes.select(dist - radius <= range_m)
 
 
-def cast_rays_reference(origin_xy, heading_rad: float, angles_deg: np.ndarray,
+def cast_rays_reference(origin_xy: XY, heading_rad: float, angles_deg: np.ndarray,
                         boxes: Boxes, range_m: float) -> np.ndarray:
     """Range of every beam to the nearest box [m], capped at ``range_m``.
 
@@ -187,17 +194,18 @@ def half_width_deg(obstacles: Obstacles, track_width_m: float, width_margin: Wid
 def attractive_reference(kind: AttractiveKind, delta_deg: np.ndarray, cfg: FieldConfig) -> np.ndarray:
     """Eqs. 6-9 with ``np.power`` as written; ``potential.attractive`` is compared with it."""
     a = np.abs(delta_deg)
+    out: np.ndarray
     if kind is AttractiveKind.LINEAR:
-        out: np.ndarray = cfg.gamma_linear * a
+        out = cfg.gamma_linear * a
         return out
     if kind is AttractiveKind.PARABOLA:
-        out: np.ndarray = cfg.gamma_parabola * a * a
+        out = cfg.gamma_parabola * a * a
         return out
     if kind is AttractiveKind.EXPONENTIAL:
-        out: np.ndarray = np.power(cfg.gamma_exponential, a)
+        out = np.power(cfg.gamma_exponential, a)
         return out
     if kind is AttractiveKind.MODIFIED:
-        out: np.ndarray = cfg.gamma_modified_linear * a + np.power(cfg.gamma_modified_exponential, a)
+        out = cfg.gamma_modified_linear * a + np.power(cfg.gamma_modified_exponential, a)
         return out
     raise ValueError(f"unknown attractive function {kind!r}")
 
@@ -269,7 +277,7 @@ def choose_reference(theta_deg: np.ndarray, total: np.ndarray, target_deg: float
     return _refine_reference(theta, total, i), global_min
 
 
-def ttc_reference(one: Boxes, v_one_xy, others: Boxes, vx_mps: np.ndarray, vy_mps: np.ndarray,
+def ttc_reference(one: Boxes, v_one_xy: XY, others: Boxes, vx_mps: np.ndarray, vy_mps: np.ndarray,
                   horizon_s: float) -> np.ndarray:
     """Time to collision of box ``one`` moving at the world vector ``v_one_xy`` to each of ``others``
     moving at (vx, vy) [s]: 0 on overlap, inf when they never touch within ``horizon_s``. Shape (n,).

@@ -119,7 +119,8 @@ class RoadCheck:
     """The centre is only on lanes that run against the box's heading (more than WRONG_WAY_DEG off)."""
 
 
-def _box_near(x0, x1, y0, y1, x_m: float, y_m: float, radius_m: float) -> np.ndarray:
+def _box_near(x0: np.ndarray, x1: np.ndarray, y0: np.ndarray, y1: np.ndarray, x_m: float,
+              y_m: float, radius_m: float) -> np.ndarray:
     """Which boxes [x0, x1] x [y0, y1] come within ``radius_m`` of (x, y)."""
     dx = np.maximum(np.maximum(x0 - x_m, 0.0), x_m - x1)
     dy = np.maximum(np.maximum(y0 - y_m, 0.0), y_m - y1)
@@ -136,7 +137,7 @@ def _near(points: np.ndarray, x_m: float, y_m: float, radius_m: float) -> bool:
 
 
 @kernel
-def _segment_distance(px, py, ax, ay, bx, by):
+def _segment_distance(px: float, py: float, ax: float, ay: float, bx: float, by: float) -> tuple[float, float]:
     """(distance from p to segment a-b [m], the projection's parameter t, unclamped)."""
     ux, uy = bx - ax, by - ay
     t = ((px - ax) * ux + (py - ay) * uy) / (ux * ux + uy * uy)
@@ -145,7 +146,7 @@ def _segment_distance(px, py, ax, ay, bx, by):
 
 
 @kernel
-def _strip_distance(px, py, ax, ay, bx, by, half):
+def _strip_distance(px: float, py: float, ax: float, ay: float, bx: float, by: float, half: float) -> float:
     """Distance from p to the rectangle around segment a-b that reaches ``half`` to either side, with
     flat ends (0 inside) [m]."""
     ux, uy = bx - ax, by - ay
@@ -158,7 +159,7 @@ def _strip_distance(px, py, ax, ay, bx, by, half):
 
 
 @kernel
-def _polygon_distance(px, py, xy, lo, hi):
+def _polygon_distance(px: float, py: float, xy: np.ndarray, lo: int, hi: int) -> tuple[bool, float]:
     """(inside: bool, distance to the outline [m]) of point p and polygon xy[lo:hi] (even-odd rule)."""
     inside = False
     best = math.inf
@@ -176,7 +177,8 @@ def _polygon_distance(px, py, xy, lo, hi):
 
 
 @kernel
-def _point_state(px, py, yaw, segments, joints, junction_xy, junction_start):
+def _point_state(px: float, py: float, yaw: float, segments: np.ndarray, joints: np.ndarray, junction_xy: np.ndarray,
+                 junction_start: np.ndarray) -> tuple[float, bool, bool]:
     """(distance outside the drivable area [m], on a forbidden lane only, on against-running lanes only)."""
     outside = math.inf
     on_allowed = False
@@ -224,7 +226,8 @@ def _point_state(px, py, yaw, segments, joints, junction_xy, junction_start):
 
 
 @kernel
-def road_check(segments, joints, junction_xy, junction_start, x, y, yaw, half_length, half_width):
+def road_check(segments: np.ndarray, joints: np.ndarray, junction_xy: np.ndarray, junction_start: np.ndarray, x: float,
+               y: float, yaw: float, half_length: float, half_width: float) -> tuple[float, bool, bool]:
     """(off_road_m, on_forbidden_lane, wrong_way) of a box against the road (see ``RoadCheck``).
 
     The outline is sampled at its four corners and the middle of each side; the
@@ -252,7 +255,8 @@ ROOM_STEP_M = 0.05
 
 
 @kernel
-def lateral_room_kernel(segments, joints, junction_xy, junction_start, x, y, heading, step, limit):
+def lateral_room_kernel(segments: np.ndarray, joints: np.ndarray, junction_xy: np.ndarray, junction_start: np.ndarray,
+                        x: float, y: float, heading: float, step: float, limit: float) -> tuple[float, float]:
     """(room to the left [m], room to the right [m]) of (x, y): how far one can walk along the
     left and right normals of ``heading`` and stay on the area, in steps of ``step``, at most ``limit``."""
     nx, ny = -math.sin(heading), math.cos(heading)

@@ -39,12 +39,14 @@ class TimeToCollision(NamedTuple):
     ttc_s: float
     """Earliest time at which the outlines touch [s]: 0 when they overlap now, inf when never within
     the horizon."""
-    index: int
+    index: int  # type: ignore[assignment]  # a field named like tuple.index: the box's index
     """Index of the box that holds it (-1 when ``ttc_s`` is inf)."""
 
 
 @kernel
-def ttc_kernel(x, y, yaw, hl, hw, speed, lat_speed, xs, ys, yaws, lengths, widths, speeds, lat_speeds, horizon_s):
+def ttc_kernel(x: float, y: float, yaw: float, hl: float, hw: float, speed: float, lat_speed: float, xs: np.ndarray,
+               ys: np.ndarray, yaws: np.ndarray, lengths: np.ndarray, widths: np.ndarray, speeds: np.ndarray,
+               lat_speeds: np.ndarray, horizon_s: float) -> tuple[float, int]:
     """(smallest TTC [s], index of its box or -1) of the box (x, y, yaw, half length, half width) moving at
     (speed, lat_speed) in its own frame, against boxes i moving at (speeds[i], lat_speeds[i]) in theirs."""
     ca, sa = math.cos(yaw), math.sin(yaw)
