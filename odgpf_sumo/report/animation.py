@@ -19,6 +19,7 @@ import math
 import sys
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING, Callable
 
 import numpy as np
 
@@ -35,6 +36,13 @@ from odgpf_sumo.report.trajectories import Track, frame_times, tracks
 from odgpf_sumo.sumo.network import read_road_network
 from odgpf_sumo.version import recorded_provenance, sha256_of
 
+if TYPE_CHECKING:  # matplotlib's types, for the annotations only: matplotlib loads when drawing
+    from matplotlib.artist import Artist
+    from matplotlib.axes import Axes
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Polygon
+    from matplotlib.text import Text
+
 VIEW_MARGIN_M = 8.0
 ROW_HEIGHT_IN = 2.0
 WIDTH_IN = 10.0
@@ -47,17 +55,17 @@ class _Panel:
     """One function's row: its axes, moving artists and per-frame data."""
 
     track: Track
-    road_ax: object
-    field_ax: object
-    artists: list
-    boxes: list
-    path_line: object
-    returns: object
-    heading: object
-    field_line: object
-    chosen: object
-    label: object
-    polygon_factory: object = None
+    road_ax: Axes
+    field_ax: Axes
+    artists: list[Artist]
+    boxes: list[tuple[Polygon | None, str | None]]
+    path_line: Line2D
+    returns: Line2D
+    heading: Line2D
+    field_line: Line2D
+    chosen: Line2D
+    label: Text
+    polygon_factory: Callable[[str], Polygon] | None = None
 
 
 def _corners(x, y, yaw, length, width) -> np.ndarray:
@@ -187,6 +195,7 @@ def _update(panel: _Panel, sensing: _Sensing, i: int, history: list) -> None:
         if patch is None or patch_role != role:
             if patch is not None:
                 patch.remove()
+            assert panel.polygon_factory is not None  # set by _panels, with the panel
             patch = panel.polygon_factory(role)
             panel.boxes[k] = (patch, role)
         patch.set_xy(_corners(x[k], y[k], yaw[k], length[k], width[k]))
@@ -274,9 +283,10 @@ def network_of(results_dir: Path) -> Path:
         path = Path(str(table["network"]))
     else:
         lines = config_toml.read_text().splitlines()
-        path = next((Path(ln[len("# network: "):].strip()) for ln in lines if ln.startswith("# network: ")), None)
-        if path is None:
+        named = next((Path(ln[len("# network: "):].strip()) for ln in lines if ln.startswith("# network: ")), None)
+        if named is None:
             raise UserError(f"{config_toml} does not name its network ([provenance] network)")
+        path = named
     if not path.is_file():
         raise UserError(f"the run's network {path} is not there any more")
     if table.get("network_sha256") and sha256_of(path) != table["network_sha256"]:

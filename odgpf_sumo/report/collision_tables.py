@@ -172,9 +172,10 @@ def other_table(runs: pd.DataFrame) -> str:
     ok, functions = _ok(runs)
     hit = ok[_flags(ok["collided"])]
     with_vehicle = hit[_text(hit["collision_type"]) != CollisionType.PARKED_OBSTACLE.value]
-    rows = {"collisions with a vehicle (of all collisions)": [], "the other changed lane in its last second": [],
-            "the other braked or steered in its last second": [],
-            "ego-initiated, the other did not react": [], DEVIATION: []}
+    rows: dict[str, list[str]] = {"collisions with a vehicle (of all collisions)": [],
+                                  "the other changed lane in its last second": [],
+                                  "the other braked or steered in its last second": [],
+                                  "ego-initiated, the other did not react": [], DEVIATION: []}
     if "near_miss" in ok.columns:
         rows[NEAR] = []
         rows[CONFLICT] = []

@@ -42,13 +42,12 @@ def field_figure(results: Sequence[EpisodeResult], path: Path) -> Path:
     """Fig. 7: attractive, repulsive and total field at the initial position, one panel per function (a user
     controller has no field: no panel)."""
     plt = pyplot()
-    results = [r for r in results if r.initial_field is not None]
-    n = len(results)
+    shown = [(r, r.initial_field) for r in results if r.initial_field is not None]
+    n = len(shown)
     cols = 2 if n > 1 else 1
     rows = math.ceil(n / cols)
     fig, axes = plt.subplots(rows, cols, figsize=(6 * cols, 3.6 * rows), squeeze=False)
-    for ax, r in zip(axes.flat, results):
-        f = r.initial_field
+    for ax, (r, f) in zip(axes.flat, shown):
         ax.plot(f.theta_deg, f.attractive, color="tab:blue", lw=1.2, label="attractive")
         ax.plot(f.theta_deg, f.repulsive, color="tab:orange", lw=1.2, label="repulsive")
         ax.plot(f.theta_deg, f.total, color="black", lw=1.8, label="total")

@@ -13,6 +13,7 @@ import argparse
 import sys
 import tomllib
 from importlib import resources
+from importlib.resources.abc import Traversable
 from pathlib import Path
 
 import numpy as np
@@ -90,7 +91,7 @@ def readings_table(series: pd.DataFrame, summary: pd.DataFrame, ref: dict, max_l
         cells = [f"{_f(d.loc[fn].peak_lat_acc_mps2)} at {_f(d.loc[fn].peak_lat_acc_time_s)}, "
                  f"{_f(d.loc[fn].lat_acc_percent_of_linear, 1)} %" for d in per.values()]
         lines.append(f"| {fn} | {paper.get(fn, '–')} | " + " | ".join(cells) + " |")
-    highest = [d["peak_lat_acc_mps2"].idxmax() for d in per.values()]
+    highest = [str(d["peak_lat_acc_mps2"].idxmax()) for d in per.values()]  # index: the function names
     margins = [max_lat_acc_mps2 / d["peak_lat_acc_mps2"].max() for d in per.values()]
     lines += ["| highest peak | exponential | " + " | ".join(highest) + " |",
               "| smallest rollover margin a_c,max / peak | > 1 | " + " | ".join(f"{m:.2f}" for m in margins) + " |"]
@@ -109,7 +110,7 @@ def _f(x: float, digits: int = 2) -> str:
     return "–" if x is None or (isinstance(x, float) and np.isnan(x)) else f"{x:.{digits}f}"
 
 
-def tables(results_dir: Path, reference: Path = REFERENCE) -> str:
+def tables(results_dir: Path, reference: Path | Traversable = REFERENCE) -> str:
     ref = tomllib.loads(reference.read_text())
     summary = pd.read_csv(results_dir / "summary.csv")
     series = pd.read_csv(results_dir / "timeseries.csv")

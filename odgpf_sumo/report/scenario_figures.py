@@ -16,6 +16,7 @@ from __future__ import annotations
 import argparse
 import math
 from pathlib import Path
+from typing import cast
 
 import numpy as np
 import pandas as pd
@@ -52,14 +53,14 @@ def _nearest_obstacle_step(rows: pd.DataFrame) -> tuple[float, str, float] | Non
     ego = rows[rows["role"] == Role.EGO.value].set_index("t_s")
     best, found = math.inf, None
     for t, group in rows[rows["role"] == Role.OBSTACLE.value].groupby("t_s"):
-        me = ego.loc[t]
+        me = cast(pd.Series, ego.loc[t])  # the ego has one row per time
         for _, r in group.iterrows():
             gap = pair_gap(float(me["s"]), float(me["e"]), math.radians(float(me["heading_deg"])),
                            0.5 * float(me["length_m"]), 0.5 * float(me["width_m"]), float(r["s"]), float(r["e"]),
                            math.radians(float(r["heading_deg"])), 0.5 * float(r["length_m"]),
                            0.5 * float(r["width_m"]))
             if gap < best:
-                best, found = gap, (float(t), str(r["vehicle_id"]), gap)
+                best, found = gap, (cast(float, t), str(r["vehicle_id"]), gap)
     return found
 
 
@@ -106,12 +107,12 @@ def scenario_path_figure(results_dir: Path, out: Path, every_s: float = 5.0, tit
         ax.set_ylabel(f"{label(track.function)}\noffset, left + [m]", fontsize=8)
         ax.set_aspect("equal", adjustable="box")
         ax.grid(alpha=0.3)
-    e_all = []
+    e_each = []
     for track in found:
         own = pd.concat(track.rows)
         own = own[own["role"] != Role.TRAFFIC.value]
-        e_all.append(_to_path_frame(track, own)[1])
-    e_all = np.concatenate(e_all)
+        e_each.append(_to_path_frame(track, own)[1])
+    e_all = np.concatenate(e_each)
     lim = max(6.0, float(np.nanmax(np.abs(e_all))) + 3.0)
     for ax in axes[:, 0]:
         ax.set_ylim(-lim, lim)

@@ -13,6 +13,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 from pathlib import Path
+from typing import cast
 
 import numpy as np
 import pandas as pd
@@ -98,7 +99,7 @@ def tracks(results_dir: Path, goal_distance_m: float, functions: list[str] | Non
         own = ts[ts["function"] == name]
         if own.empty:
             raise UserError(f"timeseries.csv has no rows of {name}")
-        groups = {t: g for t, g in rows.groupby("t_s", sort=True)}
+        groups = {cast(float, t): g for t, g in rows.groupby("t_s", sort=True)}  # t_s: floats
         times = np.array(sorted(groups), dtype=float)
         found.append(Track(name, times, [groups[t] for t in times], reference_path(own, goal_distance_m)))
     return found

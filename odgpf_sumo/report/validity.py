@@ -4,12 +4,12 @@ are the lines a user reads."""
 
 from __future__ import annotations
 
-from typing import Iterable, Mapping
+from typing import Any, Iterable, Mapping
 
 from odgpf_sumo.core.collisions import CollisionType
 
 
-def run_warnings(summary: Mapping[str, object]) -> list[str]:
+def run_warnings(summary: Mapping[str, Any]) -> list[str]:
     """One line per way in which a run left its road or missed its goal's lane (empty: a valid run)."""
     name = summary["function"]
     found = []
@@ -32,7 +32,7 @@ def _flag(value: object) -> bool:
     return str(value) == "True"
 
 
-def _collision_text(row: Mapping[str, object]) -> str:
+def _collision_text(row: Mapping[str, Any]) -> str:
     """'<type>, initiated by <initiator>' and what the other did in its last second."""
     text = f"{row['collision_type']}, initiated by {row.get('collision_initiator')}"
     if row.get("collision_type") != CollisionType.PARKED_OBSTACLE.value:
@@ -42,7 +42,7 @@ def _collision_text(row: Mapping[str, object]) -> str:
     return text
 
 
-def collision_warnings(rows: Iterable[Mapping[str, object]]) -> list[str]:
+def collision_warnings(rows: Iterable[Mapping[str, Any]]) -> list[str]:
     """One line per function with collisions among the finished runs: how many, by type and initiator."""
     finished = [r for r in rows if r.get("status", "ok") == "ok"]
     by_function: dict[str, dict[tuple[str, str], int]] = {}
@@ -61,7 +61,7 @@ def collision_warnings(rows: Iterable[Mapping[str, object]]) -> list[str]:
     return found
 
 
-def traffic_warnings(rows: Iterable[Mapping[str, object]]) -> list[str]:
+def traffic_warnings(rows: Iterable[Mapping[str, Any]]) -> list[str]:
     """A warning when no finished run in traffic ever had a traffic vehicle within lidar range, and one when
     traffic stood between the ego and the scenario's obstacle as it appeared (``ahead_at_start``)."""
     finished = [r for r in rows if r.get("status", "ok") == "ok"]
