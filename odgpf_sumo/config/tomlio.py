@@ -52,10 +52,11 @@ def _coerce(name: str, annotation: Any, value: Any) -> Any:
         inner = [a for a in get_args(annotation) if a is not type(None)]
         return None if value is None else _coerce(name, inner[0], value)
     args = get_args(annotation)
-    if get_origin(annotation) is tuple and len(args) == 2 and args[1] is Ellipsis and is_dataclass(args[0]):
+    item: type = args[0] if args else object
+    if get_origin(annotation) is tuple and len(args) == 2 and args[1] is Ellipsis and is_dataclass(item):
         if not isinstance(value, (list, tuple)):  # a TOML array of tables
             raise ConfigError(f"{name} must be a list of tables, got {value!r}")
-        return tuple(v if isinstance(v, args[0]) else _table_item(f"{name}[{i}]", args[0], v)
+        return tuple(v if isinstance(v, item) else _table_item(f"{name}[{i}]", item, v)
                      for i, v in enumerate(value))
     if get_origin(annotation) is tuple and get_args(annotation) == (str, ...):  # a TOML list of strings
         if not isinstance(value, (list, tuple)) or not all(isinstance(v, str) for v in value):

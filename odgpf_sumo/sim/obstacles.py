@@ -319,6 +319,14 @@ def set_laterals(sim, placed: tuple[PlacedObstacle, ...], ids: tuple[str, ...]) 
             sim.set_lateral(ob.vehicle_id, ob.lateral_m)
 
 
+def _cut_in_window(ob: PlacedObstacle) -> tuple[float, float]:
+    """(start, duration) [s] of the cut-in of ``ob``, an obstacle that cuts in (its ``cut_in_at_s`` is set)."""
+    at_s = ob.config.cut_in_at_s
+    if at_s is None:
+        raise ValueError(f"{ob.vehicle_id} does not cut in")
+    return at_s, ob.config.cut_in_duration_s
+
+
 class CutIns:
     """The cut-ins of a run: each step, an obstacle whose ``cut_in_at_s`` has come moves across towards
     its target lane (a smooth, cosine-shaped lateral move over ``cut_in_duration_s``) and changes lane
@@ -333,10 +341,10 @@ class CutIns:
 
     def step(self, sim, t_s: float) -> None:
         for ob in self.todo:
-            cfg = ob.config
-            if t_s < cfg.cut_in_at_s:
+            at_s, duration_s = _cut_in_window(ob)
+            if t_s < at_s:
                 continue
-            f = min(1.0, (t_s - cfg.cut_in_at_s) / cfg.cut_in_duration_s)
+            f = min(1.0, (t_s - at_s) / duration_s)
             across = ob.lateral_m + ob.cut_in_shift_m * 0.5 * (1.0 - math.cos(math.pi * f))  # in the start lane
             if ob.vehicle_id not in self.changed and abs(across - ob.cut_in_shift_m) < abs(across):
                 self.changed.add(ob.vehicle_id)
@@ -345,4 +353,4 @@ class CutIns:
                 sim.set_lateral(ob.vehicle_id, across - ob.cut_in_shift_m)
             else:
                 sim.set_lateral(ob.vehicle_id, across)
-        self.todo = [ob for ob in self.todo if t_s < ob.config.cut_in_at_s + ob.config.cut_in_duration_s]
+        self.todo = [ob for ob in self.todo if t_s < sum(_cut_in_window(ob))]  # before its start + duration

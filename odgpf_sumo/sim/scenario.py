@@ -376,6 +376,9 @@ def _with_route(road: RoadNetwork, placement: Placement, scenario: ScenarioConfi
                              scenario.max_time_s, area)
     check_clear_of(placed, Boxes.of(path.x0_m, path.y0_m, path.heading_rad, vehicle.length_m, vehicle.width_m))
     first = placed[0]
+    lane = road.lane(placement.lane_id)
+    if lane is None:
+        raise ScenarioError(f"lane {placement.lane_id} is not in the network")
     return replace(placement, route_edges=road.straight_route(placement.edge_id, need),
-                   lane_width_m=road.lane(placement.lane_id).width_m, road_area=area, obstacles=placed,
+                   lane_width_m=lane.width_m, road_area=area, obstacles=placed,
                    obstacle_lane_pos_m=first.lane_pos_m, obstacle_xy_m=(first.x_m, first.y_m))

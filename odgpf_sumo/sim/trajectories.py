@@ -49,7 +49,7 @@ class Trajectories:
                 "width_m": self.width_m}
 
 
-def _wrap_deg(a: np.ndarray) -> np.ndarray:
+def _wrap_deg(a: float | np.ndarray) -> np.ndarray:
     return (np.asarray(a) + 180.0) % 360.0 - 180.0
 
 
@@ -134,7 +134,7 @@ class TrajectoryLog:
         by_id: dict[str, list[int]] = {}
         for j in pending:
             by_id.setdefault(rows[j][1], []).append(j)
-        later = {}
+        later: dict[str, list[tuple[int, float]]] = {}
         for j, r in enumerate(rows):
             if r[1] in by_id and r[2] is Role.TRAFFIC and not math.isnan(r[6]):
                 later.setdefault(r[1], []).append((j, r[6]))
