@@ -20,6 +20,7 @@ import subprocess
 import sys
 from multiprocessing.connection import Connection
 from pathlib import Path
+from typing import Any
 
 import odgpf_sumo
 from odgpf_sumo.batch.tasks import close_process_simulation, run_task, warm_up_task
@@ -57,13 +58,13 @@ class SimulationChild:
         self.conn = Connection(from_child_r, writable=False)
         """Readable when a result is there or the child has died (for multiprocessing.connection.wait)."""
 
-    def send(self, task: tuple) -> None:
+    def send(self, task: tuple | None) -> None:
         try:
             self._send.send(task)
         except (BrokenPipeError, OSError):
             pass  # the child is gone: receive() reports it
 
-    def receive(self, timeout_s: float | None = None) -> object:
+    def receive(self, timeout_s: float | None = None) -> Any:
         """The result of the task sent last; raises ChildDied if the child ended instead, or if no
         result came within ``timeout_s`` (the child is then killed)."""
         if timeout_s is not None and not self.conn.poll(timeout_s):
@@ -75,7 +76,7 @@ class SimulationChild:
             self.close()
             raise ChildDied(f"{WORKER_DIED} ({_how(code)})") from None
 
-    def call(self, task: tuple, timeout_s: float | None = None) -> object:
+    def call(self, task: tuple, timeout_s: float | None = None) -> Any:
         self.send(task)
         return self.receive(timeout_s)
 

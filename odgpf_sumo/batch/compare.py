@@ -14,7 +14,7 @@ mean is over every finished run: a mean of a measure censored at the horizon.
 from __future__ import annotations
 
 import math
-from typing import Mapping, Sequence
+from typing import Any, Mapping, Sequence
 
 import pandas as pd
 
@@ -78,12 +78,12 @@ def _paired_rate_columns(rate: str) -> list[str]:
             f"{key}_mcnemar_p"]
 
 
-def _truthy(value: object) -> bool:
+def _truthy(value: Any) -> bool:
     """A flag or a duration counts when it is true or above zero."""
     return bool(value) if isinstance(value, bool) else (value is not None and float(value) > 0)
 
 
-def _counts(row: Mapping[str, object], column: str) -> bool:
+def _counts(row: Mapping[str, Any], column: str) -> bool:
     """Whether a run counts toward the rate of ``column`` (RATES)."""
     if column == "collision_initiator":
         return row.get(column) in EGO_INITIATORS
@@ -92,13 +92,13 @@ def _counts(row: Mapping[str, object], column: str) -> bool:
     return _truthy(row.get(column))
 
 
-def _metric(rows: Sequence[Mapping[str, object]], name: str, cap: float = math.inf) -> list[float]:
+def _metric(rows: Sequence[Mapping[str, Any]], name: str, cap: float = math.inf) -> list[float]:
     """The metric of each row (NaN where the row lacks it, e.g. from a batch older than the column), at most
     ``cap``."""
     return [float("nan") if r.get(name) is None else min(float(r[name]), cap) for r in rows]
 
 
-def comparison_frame(rows: Sequence[Mapping[str, object]], functions: Sequence[str],
+def comparison_frame(rows: Sequence[Mapping[str, Any]], functions: Sequence[str],
                      ttc_horizon_s: float = MetricsConfig.ttc_horizon_s) -> pd.DataFrame:
     """The comparison table of ``rows`` (runs.csv rows), one line per function in ``functions``' order;
     ``ttc_horizon_s``: the batch's [metrics] ttc_horizon_s (CAPPED_AT_HORIZON)."""

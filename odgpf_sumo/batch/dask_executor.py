@@ -19,12 +19,15 @@ import socket
 import threading
 import uuid
 from pathlib import Path
-from typing import Callable
+from typing import TYPE_CHECKING, Any, Callable
 from urllib.parse import urlsplit
 
 from odgpf_sumo.batch.child import WORKER_DIED, ChildDied, SimulationChild
 from odgpf_sumo.batch.tasks import BatchSpec, WarmUp, describe_error, failed_row
 from odgpf_sumo.errors import UserError
+
+if TYPE_CHECKING:  # for the annotations only: distributed is the optional [distributed] extra
+    import distributed
 
 Row = dict[str, object]
 
@@ -38,7 +41,7 @@ class _SimulationHost:
         self.lock = threading.Lock()
         self.child: SimulationChild | None = None
 
-    def call(self, task: tuple, timeout_s: float) -> object:
+    def call(self, task: tuple, timeout_s: float) -> Any:
         with self.lock:
             if self.child is None or not self.child.alive():
                 self.child = SimulationChild()
@@ -181,7 +184,7 @@ class DaskExecutor:
     def __init__(self, address: str, security_file: str | Path | None = None) -> None:
         self.address = address
         self.security_file = security_file
-        self.client = None
+        self.client: distributed.Client | None = None
 
     def open(self) -> "DaskExecutor":
         distributed = _import_distributed()
@@ -203,6 +206,8 @@ class DaskExecutor:
         """Submit every warm-up and run; ``on_row`` gets each row as it arrives."""
         distributed = _import_distributed()
         client = self.client
+        if client is None:
+            raise RuntimeError("DaskExecutor.run before open")
         token = uuid.uuid4().hex[:8]  # task keys unique to this submission
         spec_future = client.scatter(spec, broadcast=True, hash=False)
         runs = {}

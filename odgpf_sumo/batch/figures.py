@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Mapping, Sequence
+from typing import Any, Mapping, Sequence
 
 import numpy as np
 import pandas as pd
@@ -28,7 +28,7 @@ JITTER_SEED = 0
 """The points' horizontal jitter is drawn from this seed, so the figures are the same every time."""
 
 
-def metric_figure(rows: Sequence[Mapping[str, object]], functions: Sequence[str], metric: str, path: Path) -> Path:
+def metric_figure(rows: Sequence[Mapping[str, Any]], functions: Sequence[str], metric: str, path: Path) -> Path:
     """Box plot of ``metric`` over the finished runs, one box per function, with every run as a point
     and the mean with its 95 % Student-t interval beside it."""
     plt = pyplot()
@@ -80,7 +80,7 @@ def rates_figure(comparison: pd.DataFrame, path: Path) -> Path:
     return save(fig, path)
 
 
-def write_batch_figures(out_dir: Path, rows: Sequence[Mapping[str, object]], functions: Sequence[str],
+def write_batch_figures(out_dir: Path, rows: Sequence[Mapping[str, Any]], functions: Sequence[str],
                         comparison: pd.DataFrame) -> list[Path]:
     paths = [metric_figure(rows, functions, m, out_dir / f"dist_{m}.png") for m in COMPARED_METRICS]
     paths.append(rates_figure(comparison, out_dir / "rates.png"))

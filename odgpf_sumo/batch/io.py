@@ -14,7 +14,7 @@ import io
 import json
 import math
 from pathlib import Path
-from typing import Iterable, Mapping
+from typing import Any, Iterable, Mapping
 
 from odgpf_sumo.atomic import atomic_write_text
 from odgpf_sumo.errors import UserError
@@ -50,7 +50,7 @@ def _cell(value: object) -> object:
     return value
 
 
-def csv_line(row: Mapping[str, object]) -> str:
+def csv_line(row: Mapping[str, Any]) -> str:
     """One runs.csv line (with its newline) for a row dict holding RUN_COLUMNS."""
     buf = io.StringIO()
     csv.writer(buf, lineterminator="\n").writerow([_cell(row.get(c)) for c in RUN_COLUMNS])
@@ -63,9 +63,9 @@ class RunsTable:
     def __init__(self, function_order: Iterable[str]) -> None:
         self._rank = {f: i for i, f in enumerate(function_order)}
         self._lines: dict[tuple[int, int, str], str] = {}
-        self.rows: dict[tuple[int, str], Mapping[str, object]] = {}
+        self.rows: dict[tuple[int, str], Mapping[str, Any]] = {}
 
-    def add(self, row: Mapping[str, object]) -> None:
+    def add(self, row: Mapping[str, Any]) -> None:
         seed, function = int(row["seed"]), str(row["function"])
         self.rows[(seed, function)] = row
         self._lines[(seed, self._rank.get(function, len(self._rank)), function)] = csv_line(row)
@@ -76,7 +76,7 @@ class RunsTable:
     def text(self) -> str:
         return ",".join(RUN_COLUMNS) + "\n" + "".join(self._lines[k] for k in sorted(self._lines))
 
-    def ordered_rows(self) -> list[Mapping[str, object]]:
+    def ordered_rows(self) -> list[Mapping[str, Any]]:
         return [self.rows[(k[0], k[2])] for k in sorted(self._lines)]
 
 
@@ -100,12 +100,13 @@ class Journal:
             raise UserError(f"{self.folder.parent} holds a batch with a different configuration "
                             f"(network, scenario, traffic or a user function's source); use another --out folder")
 
-    def open(self, provenance: Mapping[str, object] | None = None) -> None:
+    def open(self, provenance: Mapping[str, Any] | None = None) -> None:
         """Create the folder and its manifest; each session that runs the batch adds its ``provenance``
         (what made the runs: versions, commit, command) to the manifest's ``sessions`` list."""
         self.check()
         manifest = self.folder / MANIFEST
-        data = json.loads(manifest.read_text()) if manifest.is_file() else {"fingerprint": self.fingerprint}
+        data: dict[str, Any] = (json.loads(manifest.read_text()) if manifest.is_file()
+                                else {"fingerprint": self.fingerprint})
         if provenance is not None:
             data.setdefault("sessions", []).append(dict(provenance))
         if provenance is not None or not manifest.is_file():
@@ -114,7 +115,7 @@ class Journal:
     def _path(self, seed: int, function: str) -> Path:
         return self.folder / f"{run_id(seed, function)}.json"
 
-    def write(self, row: Mapping[str, object]) -> None:
+    def write(self, row: Mapping[str, Any]) -> None:
         atomic_write_text(self._path(int(row["seed"]), str(row["function"])), json.dumps(dict(row)) + "\n")
 
     def load(self) -> dict[tuple[int, str], dict[str, object]]:

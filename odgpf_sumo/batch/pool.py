@@ -18,7 +18,7 @@ import time
 from collections import deque
 from dataclasses import dataclass, field
 from multiprocessing.connection import wait
-from typing import Callable
+from typing import Any, Callable
 
 from odgpf_sumo.batch.child import ChildDied, SimulationChild
 from odgpf_sumo.batch.tasks import BatchSpec, WarmUp, failed_row
@@ -57,7 +57,7 @@ def run_local(spec: BatchSpec, functions: dict[int, list[str]], workers: int, on
     held: dict[int, tuple] = {}  # worker index -> its task
     deadline: dict[int, float] = {}  # worker index -> when its task times out (time.monotonic)
 
-    def finish(task: tuple, result: object) -> None:
+    def finish(task: tuple, result: Any) -> None:  # the child's reply: a WarmUp, or a run's row
         if task[0] == "warmup":
             warm: WarmUp = result
             if warm.error:

@@ -161,7 +161,7 @@ def paired_proportion(a: Sequence[bool], b: Sequence[bool], confidence: float = 
     margins = (e + f) * (g + h) * (e + g) * (f + h)
     phi = 0.0
     if margins > 0:
-        c = e * h - f * g
+        c: float = e * h - f * g
         c = c - n / 2 if c > n / 2 else (0.0 if c >= 0 else c)
         phi = c / math.sqrt(margins)
     d = p_a - p_b

@@ -21,6 +21,7 @@ import threading
 import time
 from dataclasses import dataclass, replace
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -81,6 +82,13 @@ class BatchSpec:
     """Each run also builds its trajectories (sim.trajectories); they travel back beside its row, under
     TRAJECTORIES_KEY, and the parent writes them into the batch folder (--keep-trajectories)."""
 
+    @property
+    def traffic(self) -> str:
+        """runs.csv's ``traffic``: the demand's label (a batch runs in traffic, so its setup has a demand)."""
+        if self.setup.demand is None:
+            raise ValueError("a batch's run setup has no traffic demand")
+        return self.setup.demand.label
+
     def function(self, name: str) -> AttractiveFunction | AttractiveKind:
         """The function that runs.csv names ``name``: one of ``functions``, else the built-in of that name."""
         for f in self.functions:
@@ -123,7 +131,7 @@ def describe_error(exc: BaseException) -> str:
     return f"{type(exc).__name__}: {text[0]}" if text else type(exc).__name__
 
 
-def _plain(value: object) -> object:
+def _plain(value: Any) -> object:
     """numpy scalars -> Python bool, int, float or str (for JSON and CSV); None (an empty cell) stays None."""
     if value is None or isinstance(value, str):
         return value
@@ -138,7 +146,7 @@ def ok_row(spec: BatchSpec, seed: int, run: FunctionRun) -> dict[str, object]:
     summary = run.result.summary
     row: dict[str, object] = {
         "run_id": run_id(seed, run.result.function), "seed": seed, "function": run.result.function,
-        "traffic": spec.setup.demand.label, "mean_vehicles": float(run.mean_vehicles),
+        "traffic": spec.traffic, "mean_vehicles": float(run.mean_vehicles),
         "status": STATUS_OK, "error": "",
     }
     row.update({column: _plain(summary[column]) for column in METRIC_COLUMNS})
@@ -150,7 +158,7 @@ def ok_row(spec: BatchSpec, seed: int, run: FunctionRun) -> dict[str, object]:
 
 def failed_row(spec: BatchSpec, seed: int, function: str, error: str) -> dict[str, object]:
     row: dict[str, object] = {
-        "run_id": run_id(seed, function), "seed": seed, "function": function, "traffic": spec.setup.demand.label,
+        "run_id": run_id(seed, function), "seed": seed, "function": function, "traffic": spec.traffic,
         "mean_vehicles": None, "status": STATUS_FAILED, "error": error,
     }
     row.update({column: None for column in METRIC_COLUMNS})
@@ -184,7 +192,8 @@ def run_task(spec: BatchSpec, seed: int, function: str, warm: WarmUp) -> dict[st
             path.write_bytes(warm.state)
             if spec.fault is not None:  # a test's
                 spec.fault.strike(seed, function)
-            run = run_from_state(_PROCESS.sim, spec.setup, seed, spec.function(function), path,
+            # run_from_state runs a user AttractiveFunction too (sim/driver.py annotates only AttractiveKind)
+            run = run_from_state(_PROCESS.sim, spec.setup, seed, spec.function(function), path,  # type: ignore[arg-type]
                                  trajectories=spec.keep_trajectories, warmup_s=warm.warmup_s)
             row = ok_row(spec, seed, replace(run, warmup_s=warm.warmup_s))
             if run.result.trajectories is not None:
