@@ -140,6 +140,8 @@ def run_setting(placement, config: Config) -> tuple[pd.DataFrame, pd.DataFrame]:
 
 
 def _evaluate(params: dict[str, float]) -> dict:
+    if _CONTEXT is None:
+        raise RuntimeError("_evaluate runs in a worker that _init set up")
     placement, base = _CONTEXT
     start = time.perf_counter()
     ev = evaluate(*run_setting(placement, with_params(base, params)))
@@ -282,8 +284,10 @@ def scipy_evolution(f, dim: int, budget: int, seed: int, size: int = 3) -> None:
 
     generations = max(0, budget // (size * dim) - 1)
     with np.errstate(invalid="ignore"):  # the polish's differences of inf, once the budget is spent
-        scipy_de(one, [(0.0, 1.0)] * dim, popsize=size, maxiter=generations, tol=0.0, rng=seed, polish=True,
-                 workers=batch, updating="deferred")
+        # bounds as (min, max) pairs, as scipy documents them (its stubs take only Bounds or a pair of arrays)
+        bounds = [(0.0, 1.0)] * dim
+        scipy_de(one, bounds, popsize=size, maxiter=generations, tol=0.0, rng=seed,  # type: ignore[arg-type]
+                 polish=True, workers=batch, updating="deferred")
 
 
 def search(network_dir: Path, budget: int, seed: int, log: Path, *, resume: bool = False, workers: int = 2,

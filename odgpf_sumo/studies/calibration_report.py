@@ -81,7 +81,8 @@ def chosen_rows(front: list[dict], rows: int = 8, best: dict | None = None) -> l
             picked.append((f"best {g}", min(front, key=lambda r: (group_misses(r)[g], r["score"]))))
     for r in front:
         picked.append(("front", r))
-    out, seen = [], set()
+    out: list[tuple[str, dict]] = []
+    seen: set[int] = set()
     for why, r in picked:  # the group bests first, then the best scores
         if r["i"] not in seen and len(out) < rows:
             seen.add(r["i"])

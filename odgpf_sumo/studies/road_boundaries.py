@@ -15,6 +15,7 @@ import argparse
 import sys
 import tomllib
 from pathlib import Path
+from typing import cast
 
 import pandas as pd
 
@@ -99,7 +100,7 @@ def batch(title: str, off_dir: Path, on_dir: Path) -> str:
              "| mean max deviation [m] | mean peak \\|a_c\\| [m/s²] |", "|---|---|---|---|---|---|---|---|---|---|---|"]
     for f in FUNCTIONS:
         ok = {k: r[(r["status"] == "ok") & (r["function"] == f)] for k, r in runs.items()}
-        a, b = comp["off"].loc[f], comp["on"].loc[f]
+        a, b = cast(pd.Series, comp["off"].loc[f]), cast(pd.Series, comp["on"].loc[f])  # one row per function
         lines.append(
             f"| {f} | {table_i[f]:.2f} | {ok['off'].initial_min_angle_deg.median():.2f} → "
             f"{ok['on'].initial_min_angle_deg.median():.2f} | "

@@ -19,6 +19,7 @@ import argparse
 import sys
 import tomllib
 from pathlib import Path
+from typing import Any
 
 import pandas as pd
 
@@ -40,7 +41,7 @@ SWEEPS: dict[str, tuple[str, str, list]] = {
 }
 
 
-def findings(rows: pd.DataFrame) -> dict[str, object]:
+def findings(rows: pd.DataFrame) -> dict[str, Any]:
     by = rows.set_index("function")
     lat, gap, dev = by["max_abs_lat_acc_mps2"], by["min_gap_m"], by["max_lateral_deviation_m"]
     ok = ~by["collided"]
@@ -62,7 +63,7 @@ def sweep(network_dir: Path) -> tuple[pd.DataFrame, pd.DataFrame]:
     the road) are printed as the command line prints them, naming the point."""
     table_i = tomllib.loads(REFERENCE.read_text())["table_i_deg"]
     functions = [kind.value for kind in AttractiveKind]
-    runs = []
+    frames = []
     for label, (section, key, values) in SWEEPS.items():
         for value in values:
             results = run_scenario(network_dir, functions=functions, overrides={section: {key: value}})
@@ -74,8 +75,8 @@ def sweep(network_dir: Path) -> tuple[pd.DataFrame, pd.DataFrame]:
             rows.insert(0, "value", value)
             rows.insert(0, "parameter", label)
             rows["table_i_error_deg"] = rows["initial_min_angle_deg"] - rows["function"].map(table_i)
-            runs.append(rows)
-    runs = pd.concat(runs, ignore_index=True)
+            frames.append(rows)
+    runs = pd.concat(frames, ignore_index=True)
     return runs, points_of(runs)
 
 
@@ -101,8 +102,9 @@ def markdown(points: pd.DataFrame, base: Config) -> str:
     for p in points.itertuples(index=False):
         lines.append(
             f"| {p.parameter} | {p.value} | {p.linear_deg:.2f} | {p.parabola_deg:.2f} | {p.exponential_deg:.2f} | "
-            f"{p.modified_deg:.2f} | {p.table_i_max_error_deg:.2f} | {p.collisions} | {yes[p.exp_highest_lat_acc]} | "
-            f"{yes[p.linear_smallest_gap]} | {yes[p.exp_most_deviation_modified_less]} | {yes[p.no_rollover]} |")
+            f"{p.modified_deg:.2f} | {p.table_i_max_error_deg:.2f} | {p.collisions} | "
+            f"{yes[bool(p.exp_highest_lat_acc)]} | {yes[bool(p.linear_smallest_gap)]} | "
+            f"{yes[bool(p.exp_most_deviation_modified_less)]} | {yes[bool(p.no_rollover)]} |")
     lines.append("")
     lines.append(f"Base point: d_max {base.lidar.range_m} m, resolution {base.lidar.resolution_deg}°, speed "
                  f"{base.scenario.speed_mps} m/s, rule {base.field.minimum_rule.value}, steering rate "

@@ -115,7 +115,8 @@ def feature_values(series: pd.DataFrame) -> dict[str, float]:
     d["abs_peak_heading_deg"] = d["peak_heading_deg"].abs()
     out = {}
     for f in FEATURES:
-        out[f.name] = float(d.loc[f.function, f.column]) if f.function in d.index else math.nan
+        # the feature columns are numbers (pandas' stubs cannot know a column's type)
+        out[f.name] = float(d.loc[f.function, f.column]) if f.function in d.index else math.nan  # type: ignore[arg-type]
     return out
 
 
