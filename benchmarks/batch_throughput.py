@@ -45,20 +45,19 @@ import subprocess
 import sys
 import tempfile
 import time
+from dataclasses import replace
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from dataclasses import replace  # noqa: E402
-
-from odgpf_sumo.batch.orchestrate import BatchRequest, run_batch  # noqa: E402
-from odgpf_sumo.batch.tasks import BatchSpec  # noqa: E402
-from odgpf_sumo.config import AttractiveKind, load_config  # noqa: E402
-from odgpf_sumo.sim.driver import RunSetup  # noqa: E402
-from odgpf_sumo.sim.scenario import place_scenario  # noqa: E402
-from odgpf_sumo.sim.traffic import CACHE_DIR, build_demand  # noqa: E402
-from odgpf_sumo.sumo.network import find_network, read_road_network  # noqa: E402
+from odgpf_sumo.batch.orchestrate import BatchRequest, run_batch  # noqa: E402  (after the sys.path insert)
+from odgpf_sumo.batch.tasks import BatchSpec  # noqa: E402  (after the sys.path insert)
+from odgpf_sumo.config import AttractiveKind, load_config  # noqa: E402  (after the sys.path insert)
+from odgpf_sumo.sim.driver import RunSetup  # noqa: E402  (after the sys.path insert)
+from odgpf_sumo.sim.scenario import place_scenario  # noqa: E402  (after the sys.path insert)
+from odgpf_sumo.sim.traffic import CACHE_DIR, build_demand  # noqa: E402  (after the sys.path insert)
+from odgpf_sumo.sumo.network import find_network, read_road_network  # noqa: E402  (after the sys.path insert)
 
 NETWORK = ROOT / "networks" / "square_crossroad"
 

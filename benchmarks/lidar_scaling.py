@@ -26,11 +26,11 @@ ROOT = Path(__file__).resolve().parents[1]
 if str(ROOT) not in sys.path:
     sys.path.insert(0, str(ROOT))
 
-from odgpf_sumo.config import AttractiveKind, FieldConfig, LidarConfig  # noqa: E402
-from odgpf_sumo.core.geometry import Boxes  # noqa: E402
-from odgpf_sumo.core.lidar import Lidar, Obstacles  # noqa: E402
-from odgpf_sumo.core.potential import candidate_headings_deg, evaluate_field  # noqa: E402
-from odgpf_sumo.core.reference import (  # noqa: E402
+from odgpf_sumo.config import AttractiveKind, FieldConfig, LidarConfig  # noqa: E402  (after the sys.path insert)
+from odgpf_sumo.core.geometry import Boxes  # noqa: E402  (after the sys.path insert)
+from odgpf_sumo.core.lidar import Lidar, Obstacles  # noqa: E402  (after the sys.path insert)
+from odgpf_sumo.core.potential import candidate_headings_deg, evaluate_field  # noqa: E402  (after the sys.path insert)
+from odgpf_sumo.core.reference import (  # noqa: E402  (after the sys.path insert)
     attractive_reference,
     cast_rays_reference,
     cluster_returns_reference,

@@ -51,19 +51,19 @@ for p in (str(ROOT), str(Path(__file__).resolve().parent)):
     if p not in sys.path:
         sys.path.insert(0, p)
 
-from memory_checks import memory_growth, memory_peak  # noqa: E402
-from stage_timing import STAGES, TimedSimulation, stage_timers  # noqa: E402
+from memory_checks import memory_growth, memory_peak  # noqa: E402  (after the sys.path insert)
+from stage_timing import STAGES, TimedSimulation, stage_timers  # noqa: E402  (after the sys.path insert)
 
-from odgpf_sumo.config import AttractiveKind, load_config  # noqa: E402
-from odgpf_sumo.core.lidar import BeamTable, beam_angles_deg, cast_rays_table  # noqa: E402
-from odgpf_sumo.sim.episode import place_vehicles, run_episode  # noqa: E402
-from odgpf_sumo.sim.metrics import TIMESERIES_COLUMNS  # noqa: E402
-from odgpf_sumo.sim.scenario import place_scenario  # noqa: E402
-from odgpf_sumo.sim.traffic import DEMAND_MARGIN_S  # noqa: E402
-from odgpf_sumo.sumo.launch import sumo_args  # noqa: E402
-from odgpf_sumo.sumo.network import find_network, read_road_network  # noqa: E402
-from odgpf_sumo.sumo.simulation import EGO_ID, Simulation  # noqa: E402
-from odgpf_sumo.sumo.traffic import Focus, random_demand, random_trips  # noqa: E402
+from odgpf_sumo.config import AttractiveKind, load_config  # noqa: E402  (after the sys.path insert)
+from odgpf_sumo.core.lidar import BeamTable, beam_angles_deg, cast_rays_table  # noqa: E402  (after the sys.path insert)
+from odgpf_sumo.sim.episode import place_vehicles, run_episode  # noqa: E402  (after the sys.path insert)
+from odgpf_sumo.sim.metrics import TIMESERIES_COLUMNS  # noqa: E402  (after the sys.path insert)
+from odgpf_sumo.sim.scenario import place_scenario  # noqa: E402  (after the sys.path insert)
+from odgpf_sumo.sim.traffic import DEMAND_MARGIN_S  # noqa: E402  (after the sys.path insert)
+from odgpf_sumo.sumo.launch import sumo_args  # noqa: E402  (after the sys.path insert)
+from odgpf_sumo.sumo.network import find_network, read_road_network  # noqa: E402  (after the sys.path insert)
+from odgpf_sumo.sumo.simulation import EGO_ID, Simulation  # noqa: E402  (after the sys.path insert)
+from odgpf_sumo.sumo.traffic import Focus, random_demand, random_trips  # noqa: E402  (after the sys.path insert)
 
 NETWORK_DIR = ROOT / "networks" / "square_crossroad"
 WARMUP_S = 300.0

@@ -56,10 +56,10 @@ if str(ROOT) not in sys.path:
     sys.path.insert(0, str(ROOT))
 
 # the package from this checkout: after the sys.path insert above (hence E402)
-from odgpf_sumo.config import load_config  # noqa: E402
-from odgpf_sumo.report import collision_tables, paper_comparison, scenario_tables  # noqa: E402
-from odgpf_sumo.studies import road_boundaries, sensitivity, timing_readings  # noqa: E402
-from odgpf_sumo.version import git_commit, tree_clean  # noqa: E402
+from odgpf_sumo.config import load_config  # noqa: E402  (after the sys.path insert)
+from odgpf_sumo.report import collision_tables, paper_comparison, scenario_tables  # noqa: E402  (sys.path)
+from odgpf_sumo.studies import road_boundaries, sensitivity, timing_readings  # noqa: E402  (after the sys.path insert)
+from odgpf_sumo.version import git_commit, tree_clean  # noqa: E402  (after the sys.path insert)
 
 MANIFEST = ROOT / "docs" / "regenerated.toml"
 RESULTS = Path("docs/data")

@@ -15,7 +15,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
 
-from odgpf_sumo.report.paper_comparison import write_block  # noqa: E402
+from odgpf_sumo.report.paper_comparison import write_block  # noqa: E402  (after the sys.path insert)
 
 RESULTS = ROOT / "benchmarks" / "results"
 MODELS = ("instant", "continuous", "sublane")

@@ -19,12 +19,12 @@ ROOT = Path(__file__).resolve().parents[2]
 if str(ROOT) not in sys.path:
     sys.path.insert(0, str(ROOT))
 
-from odgpf_sumo.config import AttractiveKind, load_config  # noqa: E402
-from odgpf_sumo.sim.episode import place_vehicles, run_episode  # noqa: E402
-from odgpf_sumo.sim.scenario import place_scenario  # noqa: E402
-from odgpf_sumo.sumo.launch import sumo_args  # noqa: E402
-from odgpf_sumo.sumo.network import find_network, read_road_network  # noqa: E402
-from odgpf_sumo.sumo.simulation import Simulation  # noqa: E402
+from odgpf_sumo.config import AttractiveKind, load_config  # noqa: E402  (after the sys.path insert)
+from odgpf_sumo.sim.episode import place_vehicles, run_episode  # noqa: E402  (after the sys.path insert)
+from odgpf_sumo.sim.scenario import place_scenario  # noqa: E402  (after the sys.path insert)
+from odgpf_sumo.sumo.launch import sumo_args  # noqa: E402  (after the sys.path insert)
+from odgpf_sumo.sumo.network import find_network, read_road_network  # noqa: E402  (after the sys.path insert)
+from odgpf_sumo.sumo.simulation import Simulation  # noqa: E402  (after the sys.path insert)
 
 NETWORK_DIR = ROOT / "networks" / "square_crossroad"
 

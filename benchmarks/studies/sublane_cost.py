@@ -31,12 +31,12 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
 
-from odgpf_sumo.config import AttractiveKind, load_config  # noqa: E402
-from odgpf_sumo.sim.driver import RunSetup, run_from_state, warm_up_seed  # noqa: E402
-from odgpf_sumo.sim.scenario import place_scenario  # noqa: E402
-from odgpf_sumo.sim.traffic import build_demand  # noqa: E402
-from odgpf_sumo.sumo.network import read_road_network  # noqa: E402
-from odgpf_sumo.sumo.simulation import Simulation  # noqa: E402
+from odgpf_sumo.config import AttractiveKind, load_config  # noqa: E402  (after the sys.path insert)
+from odgpf_sumo.sim.driver import RunSetup, run_from_state, warm_up_seed  # noqa: E402  (after the sys.path insert)
+from odgpf_sumo.sim.scenario import place_scenario  # noqa: E402  (after the sys.path insert)
+from odgpf_sumo.sim.traffic import build_demand  # noqa: E402  (after the sys.path insert)
+from odgpf_sumo.sumo.network import read_road_network  # noqa: E402  (after the sys.path insert)
+from odgpf_sumo.sumo.simulation import Simulation  # noqa: E402  (after the sys.path insert)
 
 NETWORK = ROOT / "networks" / "square_crossroad"
 
