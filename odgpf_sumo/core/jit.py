@@ -40,9 +40,13 @@ F = TypeVar("F", bound=Callable[..., Any])
 (it is called with the same arguments and returns the same values), so the kernels stay typed for mypy."""
 
 
+_OPTIONS: dict[str, Any] = {"error_model": "numpy", "nogil": True}
+"""numba.njit's options for every kernel (module docstring); benchmarks/kernel_args.py compiles with them too."""
+
+
 def _njit(fn: F, cache: bool) -> F:
-    """``numba.njit`` with the project's settings (module docstring)."""
-    return cast(F, numba.njit(fn, cache=cache, error_model="numpy", nogil=True))
+    """``numba.njit`` with the project's settings (``_OPTIONS``)."""
+    return cast(F, numba.njit(fn, cache=cache, **_OPTIONS))
 
 
 def uncached(fn: F) -> F:
