@@ -45,20 +45,19 @@ import subprocess
 import sys
 import tempfile
 import time
+from dataclasses import replace
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from dataclasses import replace  # noqa: E402
-
-from odgpf_sumo.batch.orchestrate import BatchRequest, run_batch  # noqa: E402
-from odgpf_sumo.batch.tasks import BatchSpec  # noqa: E402
-from odgpf_sumo.config import AttractiveKind, load_config  # noqa: E402
-from odgpf_sumo.sim.driver import RunSetup  # noqa: E402
-from odgpf_sumo.sim.scenario import place_scenario  # noqa: E402
-from odgpf_sumo.sim.traffic import CACHE_DIR, build_demand  # noqa: E402
-from odgpf_sumo.sumo.network import find_network, read_road_network  # noqa: E402
+from odgpf_sumo.batch.orchestrate import BatchRequest, run_batch  # noqa: E402  (after the sys.path insert)
+from odgpf_sumo.batch.tasks import BatchSpec  # noqa: E402  (after the sys.path insert)
+from odgpf_sumo.config import AttractiveKind, load_config  # noqa: E402  (after the sys.path insert)
+from odgpf_sumo.sim.driver import RunSetup  # noqa: E402  (after the sys.path insert)
+from odgpf_sumo.sim.scenario import place_scenario  # noqa: E402  (after the sys.path insert)
+from odgpf_sumo.sim.traffic import CACHE_DIR, build_demand  # noqa: E402  (after the sys.path insert)
+from odgpf_sumo.sumo.network import find_network, read_road_network  # noqa: E402  (after the sys.path insert)
 
 NETWORK = ROOT / "networks" / "square_crossroad"
 
@@ -108,7 +107,8 @@ def _tree_batch(name: str, tree: Path, args: argparse.Namespace, out: Path, netw
     failed = sum(",failed," in line for line in lines[1:])
     commit = subprocess.run(["git", "-C", str(tree), "rev-parse", "--short", "HEAD"], capture_output=True,
                             text=True).stdout.strip()
-    return {"tree": name, "path": str(tree), "commit": commit, "network": str(network), "cpu_s_per_run": round(cpu / runs, 4),
+    return {"tree": name, "path": str(tree), "commit": commit, "network": str(network),
+            "cpu_s_per_run": round(cpu / runs, 4),
             "cpu_s": round(cpu, 2), "wall_s": round(wall, 2), "runs": runs, "failed": failed,
             "runs_per_hour": round(runs / wall * 3600.0), "workers": args.workers, "traffic": args.traffic,
             "seeds": args.seeds, "cpus": os.cpu_count(), "load_average_before": round(load_before, 2),
@@ -164,7 +164,8 @@ def main() -> int:
                         "(e.g. old code on the new network, to tell the network's cost from the code's)")
     p.add_argument("--rounds", type=int, default=4, help="A/B rounds (each tree once per round)")
     p.add_argument("--record", type=Path, help="A/B: append each JSON line to this file")
-    p.add_argument("--smoke", action="store_true", help="1 seed, the linear function, 10 vehicles, the two batches in a "
+    p.add_argument("--smoke", action="store_true",
+                   help="1 seed, the linear function, 10 vehicles, the two batches in a "
                    "temporary folder: checks that it runs, measures nothing worth keeping")
     args = p.parse_args()
     if args.smoke:

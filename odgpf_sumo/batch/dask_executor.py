@@ -15,14 +15,19 @@ at the same paths (a shared file system).
 
 from __future__ import annotations
 
+import socket
 import threading
 import uuid
 from pathlib import Path
-from typing import Callable
+from typing import TYPE_CHECKING, Any, Callable
+from urllib.parse import urlsplit
 
 from odgpf_sumo.batch.child import WORKER_DIED, ChildDied, SimulationChild
 from odgpf_sumo.batch.tasks import BatchSpec, WarmUp, describe_error, failed_row
 from odgpf_sumo.errors import UserError
+
+if TYPE_CHECKING:  # for the annotations only: distributed is the optional [distributed] extra
+    import distributed
 
 Row = dict[str, object]
 
@@ -36,7 +41,7 @@ class _SimulationHost:
         self.lock = threading.Lock()
         self.child: SimulationChild | None = None
 
-    def call(self, task: tuple, timeout_s: float) -> object:
+    def call(self, task: tuple, timeout_s: float) -> Any:
         with self.lock:
             if self.child is None or not self.child.alive():
                 self.child = SimulationChild()
@@ -69,7 +74,7 @@ def dask_run(spec: BatchSpec, seed: int, function: str, warm: WarmUp) -> Row:
 
 def _import_distributed():
     try:
-        import distributed
+        import distributed  # noqa: PLC0415  (the optional [distributed] extra, only with --scheduler)
     except ImportError:
         raise UserError('--scheduler needs dask.distributed: pip install ".[distributed]"') from None
     return distributed
@@ -89,7 +94,7 @@ def _flatten(data: dict, prefix: str = "") -> dict[str, object]:
 def load_security_file(path: str | Path) -> dict[str, object]:
     """``--dask-security FILE``: a YAML file in the format of Dask's config (``distributed: comm: tls:
     ca-file: ..., client: {cert: ..., key: ...}``), as Dask's dotted keys; UserError where it is not."""
-    import yaml
+    import yaml  # noqa: PLC0415  (comes with dask, the optional [distributed] extra)
 
     name = f"--dask-security {path}"
     try:
@@ -139,7 +144,7 @@ def _security(address: str, distributed, security_file: str | Path | None = None
         raise UserError(f"--scheduler {address}: ucx:// is not supported here; use tcp:// or tls://")
     if scheme not in ("tls", "wss"):
         raise UserError(f"--scheduler {address}: unknown protocol {scheme}:// (tcp:// or tls://)")
-    import dask
+    import dask  # noqa: PLC0415  (the optional [distributed] extra, only with --scheduler)
 
     settings = load_security_file(security_file) if security_file is not None else {}
     with dask.config.set(settings):
@@ -158,9 +163,6 @@ def _security(address: str, distributed, security_file: str | Path | None = None
 def _reachable(address: str) -> None:
     """A plain TCP connect to the scheduler's port first, so that an unreachable one fails at once and
     leaves no half-made Client behind (whose clean-up would stall for 20 s)."""
-    import socket
-    from urllib.parse import urlsplit
-
     try:
         parts = urlsplit(address if "://" in address else f"tcp://{address}")
         host, port = parts.hostname, parts.port or 8786
@@ -182,7 +184,7 @@ class DaskExecutor:
     def __init__(self, address: str, security_file: str | Path | None = None) -> None:
         self.address = address
         self.security_file = security_file
-        self.client = None
+        self.client: distributed.Client | None = None
 
     def open(self) -> "DaskExecutor":
         distributed = _import_distributed()
@@ -204,6 +206,8 @@ class DaskExecutor:
         """Submit every warm-up and run; ``on_row`` gets each row as it arrives."""
         distributed = _import_distributed()
         client = self.client
+        if client is None:
+            raise RuntimeError("DaskExecutor.run before open")
         token = uuid.uuid4().hex[:8]  # task keys unique to this submission
         spec_future = client.scatter(spec, broadcast=True, hash=False)
         runs = {}
@@ -225,7 +229,7 @@ class DaskExecutor:
                     row = future.result()
                 except distributed.KilledWorker:  # the Dask worker itself died, again and again
                     row = failed_row(spec, seed, function, f"{WORKER_DIED} (dask: KilledWorker)")
-                except Exception as exc:  # noqa: BLE001 - recorded, the batch goes on
+                except Exception as exc:  # recorded, the batch goes on
                     row = failed_row(spec, seed, function, describe_error(exc))
                 on_row(row)
                 left[seed] -= 1

@@ -13,6 +13,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from odgpf_sumo.config.bounds import MAX_LENGTH_M, Sign, bounded, check_fields, check_value, field_bounds
+from odgpf_sumo.config.tomlio import enum_member
 from odgpf_sumo.errors import ConfigError
 
 
@@ -75,8 +76,6 @@ class ObstacleConfig:
 
 
 def _member(name: str, kind: type[enum.Enum], value: Any) -> Any:
-    from odgpf_sumo.config.tomlio import enum_member
-
     return enum_member(f"obstacle {name}", kind, value)
 
 

@@ -137,8 +137,15 @@ def classify(scene: Scene) -> Collision:
     """The ``Collision`` of ``scene`` (rule: module docstring and docs/method.md)."""
     ego, other = scene.ego, scene.other
     ux, uy = math.cos(scene.lane_heading_rad), math.sin(scene.lane_heading_rad)
-    along = lambda m: m.x_m * ux + m.y_m * uy  # noqa: E731
-    across = lambda m: -m.x_m * uy + m.y_m * ux  # noqa: E731
+
+    def along(m: Motion) -> np.ndarray:
+        out: np.ndarray = m.x_m * ux + m.y_m * uy
+        return out
+
+    def across(m: Motion) -> np.ndarray:
+        out: np.ndarray = -m.x_m * uy + m.y_m * ux
+        return out
+
     s_e, s_o, n_e, n_o = along(ego), along(other), across(ego), across(other)
     lane_change = _lane_change(other, n_o, scene)
     braked = _max_deceleration(other.speed_mps, scene.step_s) >= BRAKE_MPS2
@@ -257,7 +264,8 @@ def _on_line(segment: np.ndarray, x: float, y: float) -> bool:
     """Whether (x, y) is within half the lane's width of the segment's line (extended along it)."""
     ax, ay, bx, by, half = segment[:5]
     length = math.hypot(bx - ax, by - ay)
-    return abs((-(x - ax) * (by - ay) + (y - ay) * (bx - ax)) / length) <= half
+    out: bool = abs((-(x - ax) * (by - ay) + (y - ay) * (bx - ax)) / length) <= half
+    return out
 
 
 def lane_frame(segments: np.ndarray, ego_pose: tuple[float, float, float], other_pose: tuple[float, float, float],

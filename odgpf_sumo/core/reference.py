@@ -19,13 +19,19 @@ The helpers run the compiled kernels on inputs the per-step path never sees:
 
 from __future__ import annotations
 
+from typing import Sequence
+
 import numpy as np
+import numpy.typing as npt
 
 from odgpf_sumo.config import AttractiveKind, FieldConfig, MinimumRule, TieSide, WidthMargin
 from odgpf_sumo.core.geometry import Boxes, box_corners, boxes_overlap, pair_gap
 from odgpf_sumo.core.lidar import BeamTable, Obstacles, cast_rays_table
 from odgpf_sumo.core.minimum import TIE_HEADING_DEG, TIE_RTOL
 from odgpf_sumo.core.potential import SQRT_E, width_margin_m
+
+XY = Sequence[float] | np.ndarray
+"""A point or a vector (x, y)."""
 
 
 def _point_segment_distance(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -34,7 +40,8 @@ def _point_segment_distance(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.n
     denom = np.maximum(np.einsum("...d,...d->...", ab, ab), 1e-18)
     t = np.clip(np.einsum("...d,...d->...", p - a, ab) / denom, 0.0, 1.0)
     closest = a + t[..., None] * ab
-    return np.linalg.norm(p - closest, axis=-1)
+    out: np.ndarray = np.linalg.norm(p - closest, axis=-1)
+    return out
 
 
 def outline_gaps_reference(one: Boxes, others: Boxes) -> np.ndarray:
@@ -69,7 +76,8 @@ def outline_gaps(one: Boxes, others: Boxes) -> np.ndarray:
                               0.5 * float(others.width_m[i])) for i in range(len(others))], dtype=float)
 
 
-def cast_rays(origin_xy, heading_rad: float, angles_deg, boxes: Boxes, range_m: float) -> np.ndarray:
+def cast_rays(origin_xy: XY, heading_rad: float, angles_deg: npt.ArrayLike, boxes: Boxes,
+              range_m: float) -> np.ndarray:
     """The compiled caster for beams in any order: range of each beam to the nearest box [m], at most ``range_m``.
 
     A sensor inside a box reads 0. The beams are wrapped to [-180, 180) and sorted
@@ -85,7 +93,7 @@ def cast_rays(origin_xy, heading_rad: float, angles_deg, boxes: Boxes, range_m: 
     return ranges
 
 
-def _cull(origin_xy: np.ndarray, boxes: Boxes, range_m: float) -> Boxes:
+def _cull(origin_xy: XY, boxes: Boxes, range_m: float) -> Boxes:
     """Drop boxes whose bounding circle lies wholly beyond the range."""
     if len(boxes) == 0:
         return boxes
@@ -94,7 +102,8 @@ def _cull(origin_xy: np.ndarray, boxes: Boxes, range_m: float) -> Boxes:
     return boxes.select(dist - radius <= range_m)
 
 
-def cast_rays_reference(origin_xy, heading_rad: float, angles_deg: np.ndarray, boxes: Boxes, range_m: float) -> np.ndarray:
+def cast_rays_reference(origin_xy: XY, heading_rad: float, angles_deg: np.ndarray,
+                        boxes: Boxes, range_m: float) -> np.ndarray:
     """Range of every beam to the nearest box [m], capped at ``range_m``.
 
     Slab intersection of all beams with all boxes at once, in each box's own frame.
@@ -122,7 +131,8 @@ def cast_rays_reference(origin_xy, heading_rad: float, angles_deg: np.ndarray, b
     t_exit = np.fmin(np.fmax(tx1, tx2), np.fmax(ty1, ty2))
     hit = (t_exit >= t_enter) & (t_exit >= 0.0)
     t = np.where(hit, np.maximum(t_enter, 0.0), np.inf)
-    return np.minimum(ranges, t.min(axis=0))
+    out: np.ndarray = np.minimum(ranges, t.min(axis=0))
+    return out
 
 
 def cluster_returns_reference(
@@ -177,20 +187,26 @@ def half_width_deg(obstacles: Obstacles, track_width_m: float, width_margin: Wid
     margin = width_margin_m(track_width_m, width_margin)
     d = np.maximum(obstacles.distance_m, 1e-3)
     # (d tan(phi/2) + margin) / d, with the d cancelled
-    return np.rad2deg(np.arctan(np.tan(np.deg2rad(0.5 * obstacles.sweep_deg)) + margin / d))
+    out: np.ndarray = np.rad2deg(np.arctan(np.tan(np.deg2rad(0.5 * obstacles.sweep_deg)) + margin / d))
+    return out
 
 
 def attractive_reference(kind: AttractiveKind, delta_deg: np.ndarray, cfg: FieldConfig) -> np.ndarray:
     """Eqs. 6-9 with ``np.power`` as written; ``potential.attractive`` is compared with it."""
     a = np.abs(delta_deg)
+    out: np.ndarray
     if kind is AttractiveKind.LINEAR:
-        return cfg.gamma_linear * a
+        out = cfg.gamma_linear * a
+        return out
     if kind is AttractiveKind.PARABOLA:
-        return cfg.gamma_parabola * a * a
+        out = cfg.gamma_parabola * a * a
+        return out
     if kind is AttractiveKind.EXPONENTIAL:
-        return np.power(cfg.gamma_exponential, a)
+        out = np.power(cfg.gamma_exponential, a)
+        return out
     if kind is AttractiveKind.MODIFIED:
-        return cfg.gamma_modified_linear * a + np.power(cfg.gamma_modified_exponential, a)
+        out = cfg.gamma_modified_linear * a + np.power(cfg.gamma_modified_exponential, a)
+        return out
     raise ValueError(f"unknown attractive function {kind!r}")
 
 
@@ -204,7 +220,8 @@ def repulsive_reference(
     sigma = half_width_deg(obstacles, track_width_m, width_margin)[:, None]
     height = (np.maximum(range_m - obstacles.distance_m, 0.0) * SQRT_E)[:, None]
     diff = obstacles.centre_deg[:, None] - theta_deg[None, :]
-    return (height * np.exp(-(diff * diff) / (2.0 * sigma * sigma))).sum(axis=0)
+    out: np.ndarray = (height * np.exp(-(diff * diff) / (2.0 * sigma * sigma))).sum(axis=0)
+    return out
 
 
 def _refine_reference(theta: np.ndarray, total: np.ndarray, i: int) -> float:
@@ -260,7 +277,7 @@ def choose_reference(theta_deg: np.ndarray, total: np.ndarray, target_deg: float
     return _refine_reference(theta, total, i), global_min
 
 
-def ttc_reference(one: Boxes, v_one_xy, others: Boxes, vx_mps: np.ndarray, vy_mps: np.ndarray,
+def ttc_reference(one: Boxes, v_one_xy: XY, others: Boxes, vx_mps: np.ndarray, vy_mps: np.ndarray,
                   horizon_s: float) -> np.ndarray:
     """Time to collision of box ``one`` moving at the world vector ``v_one_xy`` to each of ``others``
     moving at (vx, vy) [s]: 0 on overlap, inf when they never touch within ``horizon_s``. Shape (n,).

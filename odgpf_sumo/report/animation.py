@@ -19,6 +19,7 @@ import math
 import sys
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING, Callable
 
 import numpy as np
 
@@ -26,11 +27,21 @@ from odgpf_sumo.config import Config, load_config
 from odgpf_sumo.core.bicycle import BicycleState
 from odgpf_sumo.core.controller import target_bearing_deg
 from odgpf_sumo.core.encounters import Role
+from odgpf_sumo.core.functions import resolve_functions
 from odgpf_sumo.core.geometry import Boxes
+from odgpf_sumo.core.perception import Perception
 from odgpf_sumo.errors import UserError
 from odgpf_sumo.report.figures import palette
 from odgpf_sumo.report.trajectories import Track, frame_times, tracks
+from odgpf_sumo.sumo.network import read_road_network
 from odgpf_sumo.version import recorded_provenance, sha256_of
+
+if TYPE_CHECKING:  # matplotlib's types, for the annotations only: matplotlib loads when drawing
+    from matplotlib.artist import Artist
+    from matplotlib.axes import Axes
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Polygon
+    from matplotlib.text import Text
 
 VIEW_MARGIN_M = 8.0
 ROW_HEIGHT_IN = 2.0
@@ -44,17 +55,17 @@ class _Panel:
     """One function's row: its axes, moving artists and per-frame data."""
 
     track: Track
-    road_ax: object
-    field_ax: object
-    artists: list
-    boxes: list
-    path_line: object
-    returns: object
-    heading: object
-    field_line: object
-    chosen: object
-    label: object
-    polygon_factory: object = None
+    road_ax: Axes
+    field_ax: Axes
+    artists: list[Artist]
+    boxes: list[tuple[Polygon | None, str | None]]
+    path_line: Line2D
+    returns: Line2D
+    heading: Line2D
+    field_line: Line2D
+    chosen: Line2D
+    label: Text
+    polygon_factory: Callable[[str], Polygon] | None = None
 
 
 def _corners(x, y, yaw, length, width) -> np.ndarray:
@@ -94,7 +105,7 @@ def _equal_limits(fig, ax, bounds) -> None:
 
 
 def _draw_road(ax, road, bounds) -> None:
-    from matplotlib.collections import PolyCollection
+    from matplotlib.collections import PolyCollection  # noqa: PLC0415  (matplotlib: loaded when drawing)
 
     x0, x1, y0, y1 = bounds
     polys = []
@@ -111,7 +122,7 @@ def _draw_road(ax, road, bounds) -> None:
 
 
 def _panels(fig, tracks_: list[Track], road, config: Config) -> list[_Panel]:
-    from matplotlib.patches import Polygon
+    from matplotlib.patches import Polygon  # noqa: PLC0415  (matplotlib: loaded when drawing)
 
     colors = palette(t.function for t in tracks_)
     grid = fig.add_gridspec(len(tracks_), 2, width_ratios=(4.2, 1.0), left=0.01, right=0.99,
@@ -155,9 +166,6 @@ class _Sensing:
     """The core's perception for one function, re-run on a stored pose."""
 
     def __init__(self, function: str, config: Config) -> None:
-        from odgpf_sumo.core.functions import resolve_functions
-        from odgpf_sumo.core.perception import Perception
-
         self.perception = Perception.of(resolve_functions([function])[0], config)
         self.config = config
 
@@ -187,6 +195,7 @@ def _update(panel: _Panel, sensing: _Sensing, i: int, history: list) -> None:
         if patch is None or patch_role != role:
             if patch is not None:
                 patch.remove()
+            assert panel.polygon_factory is not None  # set by _panels, with the panel
             patch = panel.polygon_factory(role)
             panel.boxes[k] = (patch, role)
         patch.set_xy(_corners(x[k], y[k], yaw[k], length[k], width[k]))
@@ -219,12 +228,10 @@ def _update(panel: _Panel, sensing: _Sensing, i: int, history: list) -> None:
 def frames(results_dir: Path, function: str | None = None, fps: float | None = None, width_in: float = WIDTH_IN,
            dpi: int = DPI):
     """(frame times [s], a generator of RGB frames as uint8 arrays (h, w, 3))."""
-    import matplotlib
+    import matplotlib  # noqa: PLC0415  (matplotlib: loaded when drawing)
 
     matplotlib.use("Agg", force=False)
-    import matplotlib.pyplot as plt
-
-    from odgpf_sumo.sumo.network import read_road_network
+    import matplotlib.pyplot as plt  # noqa: PLC0415  (after choosing the Agg backend)
 
     results_dir = Path(results_dir)
     if not (results_dir / "config.toml").is_file():
@@ -276,9 +283,10 @@ def network_of(results_dir: Path) -> Path:
         path = Path(str(table["network"]))
     else:
         lines = config_toml.read_text().splitlines()
-        path = next((Path(ln[len("# network: "):].strip()) for ln in lines if ln.startswith("# network: ")), None)
-        if path is None:
+        named = next((Path(ln[len("# network: "):].strip()) for ln in lines if ln.startswith("# network: ")), None)
+        if named is None:
             raise UserError(f"{config_toml} does not name its network ([provenance] network)")
+        path = named
     if not path.is_file():
         raise UserError(f"the run's network {path} is not there any more")
     if table.get("network_sha256") and sha256_of(path) != table["network_sha256"]:
@@ -300,7 +308,7 @@ def render(results_dir: Path, out: Path | None = None, function: str | None = No
         raise UserError(f"{out}: the animation's file must end in .gif or .mp4")
     if suffix == ".mp4":
         try:
-            import imageio_ffmpeg  # noqa: F401
+            import imageio_ffmpeg  # noqa: F401, PLC0415  (the optional [video] extra: checked before drawing)
         except ImportError:
             raise UserError("MP4 needs imageio-ffmpeg: pip install 'odgpf-sumo[video]' (or write a .gif)") from None
     times, generated = frames(results_dir, function, fps, width_in, dpi)
@@ -312,7 +320,7 @@ def render(results_dir: Path, out: Path | None = None, function: str | None = No
 
 
 def _write_gif(out: Path, generated, fps: float) -> None:
-    from PIL import Image
+    from PIL import Image  # noqa: PLC0415  (Pillow, matplotlib's dependency: loaded when writing a GIF)
 
     images, palette_image = [], None
     for rgb in generated:
@@ -330,7 +338,7 @@ def _write_gif(out: Path, generated, fps: float) -> None:
 
 
 def _write_mp4(out: Path, generated, fps: float) -> None:
-    import imageio_ffmpeg
+    import imageio_ffmpeg  # noqa: PLC0415  (the optional [video] extra)
 
     writer = None
     tmp = out.with_name(out.stem + ".part.mp4")

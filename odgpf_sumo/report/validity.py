@@ -4,7 +4,7 @@ are the lines a user reads."""
 
 from __future__ import annotations
 
-from typing import Iterable, Mapping
+from typing import Any, Iterable, Mapping
 
 from odgpf_sumo.core.collisions import CollisionType
 from odgpf_sumo.sim.metrics import Summary
@@ -43,7 +43,7 @@ def _collision_text(summary: Summary) -> str:
     return text
 
 
-def collision_warnings(rows: Iterable[Mapping[str, object]]) -> list[str]:
+def collision_warnings(rows: Iterable[Mapping[str, Any]]) -> list[str]:
     """One line per function with collisions among the finished runs: how many, by type and initiator."""
     finished = [r for r in rows if r.get("status", "ok") == "ok"]
     by_function: dict[str, dict[tuple[str, str], int]] = {}
@@ -62,7 +62,7 @@ def collision_warnings(rows: Iterable[Mapping[str, object]]) -> list[str]:
     return found
 
 
-def traffic_warnings(rows: Iterable[Mapping[str, object]]) -> list[str]:
+def traffic_warnings(rows: Iterable[Mapping[str, Any]]) -> list[str]:
     """A warning when no finished run in traffic ever had a traffic vehicle within lidar range, and one when
     traffic stood between the ego and the scenario's obstacle as it appeared (``ahead_at_start``)."""
     finished = [r for r in rows if r.get("status", "ok") == "ok"]

@@ -24,7 +24,7 @@ from odgpf_sumo.core.path import StraightPath
 from odgpf_sumo.core.road import Lane, RoadNetwork
 from odgpf_sumo.core.road_area import RoadArea
 from odgpf_sumo.errors import ScenarioError
-from odgpf_sumo.sumo.simulation import OBSTACLE_ID
+from odgpf_sumo.sumo.simulation import OBSTACLE_ID, OBSTACLE_TYPE, LaneSpot
 
 ON_ROAD_TOLERANCE_M = 0.05
 """An obstacle's outline may reach this far off the drivable area [m] (lane shapes are drawn to 1 cm)."""
@@ -159,7 +159,8 @@ def place_obstacles(road: RoadNetwork, stretch, ego_start_m: float, path: Straig
                 step = 1 if (ob.cut_in_from is Side.LEFT) != road.lefthand else -1
                 start = [ln for ln in edge_lanes if ln.index == lane.index + step]
                 if not start:
-                    raise ScenarioError(f"{name}: no lane on its {ob.cut_in_from.value} to cut in from on edge {edge_id}")
+                    raise ScenarioError(f"{name}: no lane on its {ob.cut_in_from.value} "
+                                        f"to cut in from on edge {edge_id}")
                 tx, ty, _ = _point(lane, pos, lateral)  # where it ends, ``lateral`` left of the target's centre
                 pos = _project(start[0], tx, ty)[0]
                 sx, sy, _ = _point(start[0], pos, lateral)  # where it starts: as far off its own lane's centre
@@ -231,8 +232,6 @@ def add_obstacles(sim, placed: tuple[PlacedObstacle, ...], body, *, moving: bool
     these ids) to ``sim``; their ids. ``warm_up``: those that ``waits_in_warm_up``, the moving ones among them
     parked where they start (a traffic warm-up's stand-ins, which ``start_moving`` sets driving). The first
     parked one is added exactly as the paper's obstacle always was."""
-    from odgpf_sumo.sumo.simulation import OBSTACLE_TYPE, LaneSpot
-
     ids = []
     for i, ob in enumerate(placed):
         if moving is not None and ob.moving != moving:
@@ -267,8 +266,6 @@ def start_moving(sim, placed: tuple[PlacedObstacle, ...], body) -> tuple[str, ..
     is inserted at its start as on an empty road, after the traffic that would keep SUMO from inserting it
     there at its speed is removed (``Simulation.clear_for_insertion``: on its lane, overlapping, or too
     close behind or ahead for the speeds), and the traffic within INSERT_CLEARANCE_M of its box."""
-    from odgpf_sumo.sumo.simulation import LaneSpot
-
     keep = tuple(ob.vehicle_id for ob in placed)
     removed: tuple[str, ...] = ()
     late = []
@@ -292,8 +289,6 @@ def make_room(sim, placed: tuple[PlacedObstacle, ...], ids: tuple[str, ...]) -> 
     warm-up began, e.g. a random trip departing there), remove what keeps it out (``clear_for_insertion`` as a
     parked car, and the vehicles waiting on its edge ahead of it); the ids removed (none when all are in).
     The obstacle, still waiting, goes in at the next step."""
-    from odgpf_sumo.sumo.simulation import LaneSpot
-
     missing = set(sim.missing(ids))
     keep = tuple(ob.vehicle_id for ob in placed)
     removed: tuple[str, ...] = ()
@@ -324,6 +319,14 @@ def set_laterals(sim, placed: tuple[PlacedObstacle, ...], ids: tuple[str, ...]) 
             sim.set_lateral(ob.vehicle_id, ob.lateral_m)
 
 
+def _cut_in_window(ob: PlacedObstacle) -> tuple[float, float]:
+    """(start, duration) [s] of the cut-in of ``ob``, an obstacle that cuts in (its ``cut_in_at_s`` is set)."""
+    at_s = ob.config.cut_in_at_s
+    if at_s is None:
+        raise ValueError(f"{ob.vehicle_id} does not cut in")
+    return at_s, ob.config.cut_in_duration_s
+
+
 class CutIns:
     """The cut-ins of a run: each step, an obstacle whose ``cut_in_at_s`` has come moves across towards
     its target lane (a smooth, cosine-shaped lateral move over ``cut_in_duration_s``) and changes lane
@@ -338,10 +341,10 @@ class CutIns:
 
     def step(self, sim, t_s: float) -> None:
         for ob in self.todo:
-            cfg = ob.config
-            if t_s < cfg.cut_in_at_s:
+            at_s, duration_s = _cut_in_window(ob)
+            if t_s < at_s:
                 continue
-            f = min(1.0, (t_s - cfg.cut_in_at_s) / cfg.cut_in_duration_s)
+            f = min(1.0, (t_s - at_s) / duration_s)
             across = ob.lateral_m + ob.cut_in_shift_m * 0.5 * (1.0 - math.cos(math.pi * f))  # in the start lane
             if ob.vehicle_id not in self.changed and abs(across - ob.cut_in_shift_m) < abs(across):
                 self.changed.add(ob.vehicle_id)
@@ -350,4 +353,4 @@ class CutIns:
                 sim.set_lateral(ob.vehicle_id, across - ob.cut_in_shift_m)
             else:
                 sim.set_lateral(ob.vehicle_id, across)
-        self.todo = [ob for ob in self.todo if t_s < ob.config.cut_in_at_s + ob.config.cut_in_duration_s]
+        self.todo = [ob for ob in self.todo if t_s < sum(_cut_in_window(ob))]  # before its start + duration

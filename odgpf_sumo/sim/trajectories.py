@@ -49,7 +49,7 @@ class Trajectories:
                 "width_m": self.width_m}
 
 
-def _wrap_deg(a: np.ndarray) -> np.ndarray:
+def _wrap_deg(a: float | np.ndarray) -> np.ndarray:
     return (np.asarray(a) + 180.0) % 360.0 - 180.0
 
 
@@ -124,7 +124,8 @@ class TrajectoryLog:
             empty = np.zeros(0)
             return Trajectories(empty, (), (), empty, empty, empty, empty, empty, empty)
         cols = list(zip(*rows))
-        f = lambda i: np.asarray(cols[i], dtype=float)  # noqa: E731
+        def f(i):
+            return np.asarray(cols[i], dtype=float)
         return Trajectories(f(0), tuple(cols[1]), tuple(cols[2]), f(3), f(4), f(5), f(6), f(7), f(8))
 
     @staticmethod
@@ -133,7 +134,7 @@ class TrajectoryLog:
         by_id: dict[str, list[int]] = {}
         for j in pending:
             by_id.setdefault(rows[j][1], []).append(j)
-        later = {}
+        later: dict[str, list[tuple[int, float]]] = {}
         for j, r in enumerate(rows):
             if r[1] in by_id and r[2] is Role.TRAFFIC and not math.isnan(r[6]):
                 later.setdefault(r[1], []).append((j, r[6]))

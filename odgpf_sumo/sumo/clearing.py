@@ -3,11 +3,11 @@ ego or an obstacle from its spot (``Simulation`` inherits these; they run once p
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from odgpf_sumo.core.geometry import Boxes, boxes_overlap
+from odgpf_sumo.core.geometry import Boxes, boxes_overlap, min_outline_gap
 from odgpf_sumo.errors import ScenarioError
 from odgpf_sumo.sumo import frames
 
@@ -18,7 +18,8 @@ if TYPE_CHECKING:
 class Clearing:
     """``Simulation``'s methods that find and remove vehicles in the way (``self._conn``: its connection)."""
 
-    _conn = None
+    _conn: Any = None
+    """The libsumo module or a TraCI connection (neither has type information)."""
 
     def overlapping(self, zone: Boxes, keep: tuple[str, ...]) -> tuple[str, ...]:
         """The vehicles but ``keep`` whose box overlaps ``zone`` (one box), in sorted id order. Once per run:
@@ -46,14 +47,13 @@ class Clearing:
 
     def remove_near(self, box: Boxes, clearance_m: float, keep: tuple[str, ...]) -> tuple[str, ...]:
         """Remove every vehicle but ``keep`` whose outline is within ``clearance_m`` of ``box``'s (one box) [m]."""
-        from odgpf_sumo.core.geometry import min_outline_gap
-
         v = self._conn.vehicle
         ids = sorted(set(v.getIDList()) - set(keep))
         removed = []
         x, y, yaw = float(box.x_m[0]), float(box.y_m[0]), float(box.yaw_rad[0])
         for i in ids:
-            cx, cy, cyaw = frames.sumo_to_pose(*v.getPosition(i), v.getAngle(i), v.getLength(i))
+            fx, fy = v.getPosition(i)
+            cx, cy, cyaw = frames.sumo_to_pose(fx, fy, v.getAngle(i), v.getLength(i))
             other = Boxes.of(float(cx), float(cy), float(cyaw), v.getLength(i), v.getWidth(i))
             if min_outline_gap(x, y, yaw, float(box.length_m[0]), float(box.width_m[0]), other) <= clearance_m:
                 removed.append(i)
@@ -67,15 +67,14 @@ class Clearing:
         within ``horizon_s``, sampled every ``step_s``, both holding their headings and speeds (``box`` driving
         ``speed_mps`` along its yaw, each vehicle SUMO's speed along its angle); their ids, in sorted id order.
         Measured in ``box``'s moving frame: the vehicle's box at its relative displacement at each sample."""
-        from odgpf_sumo.core.geometry import min_outline_gap
-
         v = self._conn.vehicle
         x, y, yaw = float(box.x_m[0]), float(box.y_m[0]), float(box.yaw_rad[0])
         t = np.arange(0.0, horizon_s + 0.5 * step_s, step_s)
         own_vx, own_vy = speed_mps * np.cos(yaw), speed_mps * np.sin(yaw)
         removed = []
         for i in sorted(set(v.getIDList()) - set(keep)):
-            cx, cy, cyaw = frames.sumo_to_pose(*v.getPosition(i), v.getAngle(i), v.getLength(i))
+            fx, fy = v.getPosition(i)
+            cx, cy, cyaw = frames.sumo_to_pose(fx, fy, v.getAngle(i), v.getLength(i))
             speed = v.getSpeed(i)
             rx, ry = speed * np.cos(cyaw) - own_vx, speed * np.sin(cyaw) - own_vy
             n = len(t)

@@ -17,9 +17,10 @@ import contextlib
 import io
 import os
 import subprocess
+import sys
 import tempfile
 from enum import Enum
-from typing import Sequence
+from typing import Any, Iterator, Sequence
 
 from odgpf_sumo.errors import UserError
 from odgpf_sumo.sumo.launch import sumo_binary
@@ -59,10 +60,10 @@ def check_backend(backend: Backend) -> None:
         raise SumoStartError("--gui needs a display: none is set (DISPLAY); run under xvfb-run or use --traci")
 
 
-def start(backend: Backend, args: Sequence[str]):
+def start(backend: Backend, args: Sequence[str]) -> Any:
     """Start SUMO with ``args`` and return the connection object (the libsumo module, or a TraCI connection)."""
     if backend is Backend.LIBSUMO:
-        import libsumo
+        import libsumo  # noqa: PLC0415  (the chosen backend only: libsumo costs ~0.26 s CPU to import)
 
         with libsumo_refusal("start"):
             libsumo.start([sumo_binary(), *args])
@@ -72,12 +73,10 @@ def start(backend: Backend, args: Sequence[str]):
 
 
 @contextlib.contextmanager
-def libsumo_refusal(what: str):
+def libsumo_refusal(what: str) -> Iterator[None]:
     """Around libsumo's start or load: SUMO's own stderr (its ``Error: ...`` lines, printed before libsumo
     raises) is held in a file; a refusal becomes SumoStartError with SUMO's reason, and what SUMO said
     otherwise (warnings) goes on to stderr. Once per start or load, never per step."""
-    import sys
-
     try:
         sys.stderr.flush()
         saved = os.dup(2)
@@ -89,7 +88,7 @@ def libsumo_refusal(what: str):
     failed = None
     try:
         yield
-    except Exception as exc:  # noqa: BLE001 - libsumo raises TraCIException (or FatalTraCIError)
+    except Exception as exc:  # libsumo raises TraCIException (or FatalTraCIError)
         failed = exc
     finally:
         os.dup2(saved, 2)
@@ -111,10 +110,11 @@ def libsumo_refusal(what: str):
     raise SumoStartError(f"SUMO refused to {what}: {reason}") from None
 
 
-def _start_traci(binary: str, args: list[str]):
-    import traci
-    import traci.constants
-    from sumolib.miscutils import getFreeSocketPort
+def _start_traci(binary: str, args: list[str]) -> Any:
+    # the chosen backend only: a libsumo run does not pay traci's import (~0.17 s CPU)
+    import traci  # noqa: PLC0415  (the chosen backend only)
+    import traci.constants  # noqa: PLC0415  (the chosen backend only)
+    from sumolib.miscutils import getFreeSocketPort  # noqa: PLC0415  (with traci, the chosen backend only)
 
     errors = tempfile.TemporaryFile(mode="w+b")
     port = getFreeSocketPort()
@@ -127,7 +127,7 @@ def _start_traci(binary: str, args: list[str]):
     try:
         with contextlib.redirect_stdout(io.StringIO()):
             conn = traci.connect(port, numRetries=CONNECT_RETRIES, proc=process, waitBetweenRetries=CONNECT_WAIT_S)
-    except Exception:  # noqa: BLE001 - traci raises TraCIException or FatalTraCIError
+    except Exception:  # traci raises TraCIException or FatalTraCIError
         if process.poll() is None:
             process.kill()
         process.wait()
