@@ -244,6 +244,10 @@ class ControllerDriver:
         self._command = command
         return Plan(gap, len(obstacles), math.nan, target)
 
+    def command(self, state: BicycleState, chosen_deg: float) -> Command:
+        """The last ``plan``'s command (the controller's ``step``; ``chosen_deg`` is NaN: no heading picked)."""
+        return self._command
+
     def act(self, state: BicycleState, chosen_deg: float) -> BicycleState:
         """The ego one step on under the last ``plan``'s command (``chosen_deg`` is NaN: no heading picked)."""
         return step(state, self._command, self.config.vehicle, self._dt_s)

@@ -65,12 +65,16 @@ class Driver:
             self._seen = (others, velocities)
         return Plan(min_gap, n_obstacles, chosen, target)
 
-    def act(self, state: BicycleState, chosen_deg: float) -> BicycleState:
-        """The ego's state one step on, steering to ``chosen_deg`` (relative) at the scenario's speed (or at the
-        speed law's acceleration)."""
+    def command(self, state: BicycleState, chosen_deg: float) -> Command:
+        """The command that steers to ``chosen_deg`` (relative) at the scenario's speed (or at the speed law's
+        acceleration). Advances the timing's and the speed law's state: call it once per step."""
         command = (command_for(chosen_deg, state, self._speed_mps, self._controller, self._vehicle)
                    if self.timed is None else self.timed.command(chosen_deg, state, self._speed_mps))
         if self.speed is not None:
             accel = self.speed.accel(state, chosen_deg, self._controller.speed_gain_per_s, *self._seen)
             command = Command(command.steer_rad, accel)
-        return step(state, command, self._vehicle, self._dt_s)
+        return command
+
+    def act(self, state: BicycleState, chosen_deg: float) -> BicycleState:
+        """The ego's state one step on under ``command(state, chosen_deg)``."""
+        return step(state, self.command(state, chosen_deg), self._vehicle, self._dt_s)

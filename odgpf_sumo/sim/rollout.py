@@ -1,0 +1,301 @@
+"""The one step loop: the ego driven through a ``core.world.World`` (SUMO's or the kinematic one), step by step.
+
+Every run goes through ``Rollout``: the SUMO episode (sim/episode.py ``run_episode``), the placement's dry run
+(sim/manoeuvre.py) and the pure-core run (sim/core_run.py). Each step ``k`` it senses (``World.observe``),
+plans (the driver's ``plan``), records a row of metrics.TIMESERIES_COLUMNS, decides whether the run ends
+(metrics.run_ends: a collision, the goal line, standing still, the last step), and then, if it goes on,
+integrates the ego under a command (``core.bicycle.step``) and advances the world to ``t = (k + 1) dt``.
+
+It can be stepped from outside (a Gymnasium environment, issue 20)::
+
+    rollout = Rollout(world, driver, course, config)   # or sim.driver.prepare_run(...).rollout
+    view = rollout.reset()                # step 0 sensed, planned and recorded; no command yet
+    while not rollout.done:
+        view = rollout.step()             # None: the run's own driver decides, exactly as run_scenario does
+        # rollout.step(Command(steer_rad, accel_mps2)) overrides the driver for this step
+    result = rollout.finish()             # sim.episode.EpisodeResult, as run_episode returns
+
+``rollout.run()`` does all of that. Stepping with ``step(rollout.driver_command())`` gives the trajectory of
+``step()``: the driver's command is computed at most once per step and kept (its timing and speed law hold
+state). ``observation()`` builds the step's ``core.control.Observation`` only when asked, so an ODG-PF run
+builds none.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, replace
+from typing import NamedTuple
+
+import numpy as np
+
+from odgpf_sumo.config import Config
+from odgpf_sumo.core.bicycle import BicycleState, Command, slip_angle_rad, step
+from odgpf_sumo.core.boundaries import CarriagewayEdges
+from odgpf_sumo.core.control import ControllerDriver, Observation
+from odgpf_sumo.core.drive import Driver, Plan
+from odgpf_sumo.core.encounters import ROLE_OBSTACLE, Role, contact_side, encounter_kernel, role_codes
+from odgpf_sumo.core.geometry import Boxes
+from odgpf_sumo.core.lidar import Obstacles
+from odgpf_sumo.core.path import StraightPath
+from odgpf_sumo.core.potential import Field
+from odgpf_sumo.core.road_area import RoadArea, road_check
+from odgpf_sumo.core.ttc import ttc_kernel
+from odgpf_sumo.core.world import World
+from odgpf_sumo.sim.collision import classify_run
+from odgpf_sumo.sim.metrics import (
+    TIMESERIES_COLUMNS,
+    Contact,
+    EndReason,
+    Recorder,
+    RunOutcome,
+    StillTimer,
+    run_ends,
+    summarize,
+    timeseries_row,
+)
+from odgpf_sumo.sim.trajectories import Trajectories
+
+
+@dataclass(frozen=True)
+class EpisodeResult:
+    """Everything one run produced."""
+
+    function: str
+    summary: dict[str, object]
+    timeseries: np.ndarray
+    """Rows of metrics.TIMESERIES_COLUMNS."""
+    initial_field: Field | None
+    """The total field at t = 0; None for a user controller (core.control: it has no field)."""
+    initial_obstacles: Obstacles
+    obstacle_boxes: Boxes
+    """Every other vehicle's box at t = 0."""
+    mean_vehicles_in_network: float = math.nan
+    """Vehicles in SUMO's network, ego and obstacle included, averaged over the run's steps [-]."""
+    trajectories: Trajectories | None = None
+    """Every vehicle's trajectory (trajectories.csv), or None when not asked for."""
+
+
+class Course(NamedTuple):
+    """Where a run drives: its path, its road and who the scenario's obstacles are."""
+
+    path: StraightPath
+    road_area: RoadArea | None = None
+    """The road for the per-step road checks (None: not checked, the columns read 0)."""
+    lane_width_m: float = math.inf
+    """The goal counts as reached only within this of the path [m]."""
+    obstacle_ids: frozenset[str] = frozenset()
+    """The scenario's obstacles' ids: every other vehicle is traffic."""
+
+
+class StepView(NamedTuple):
+    """One step of a rollout, after sensing, planning and recording (before its command)."""
+
+    k: int
+    t_s: float
+    state: BicycleState
+    """The ego at ``t_s``."""
+    plan: Plan
+    """The driver's plan (gap, clusters, chosen heading, target) for this state."""
+    row: tuple
+    """This step's row of metrics.TIMESERIES_COLUMNS."""
+    done: bool
+    """Whether the run ended at this step (no further ``step``)."""
+    end_reason: EndReason | None
+    """Why it ended (None while it goes on)."""
+
+
+class Rollout:
+    """One run of ``driver`` (``core.control.driver_for``'s) through ``world`` on ``course``.
+
+    ``reset()`` senses, plans and records step 0 and returns its ``StepView``; each ``step(command=None)``
+    moves the ego one step (under ``command``, a ``core.bicycle.Command``, or the driver's own when None) and
+    the world to the next step's time, then senses, plans and records that step. ``done`` / ``end_reason``
+    say whether and why it ended; ``finish()`` gives the ``EpisodeResult``. ``trajectories``: build every
+    vehicle's trajectory in ``finish`` (where the world logs them)."""
+
+    def __init__(self, world: World, driver: Driver | ControllerDriver, course: Course, config: Config,
+                 trajectories: bool = True) -> None:
+        self.world, self.driver, self.course, self.config = world, driver, course, config
+        self._trajectories = trajectories
+        veh, scen, dt = config.vehicle, config.scenario, config.simulation.step_length_s
+        self._veh, self._dt = veh, dt
+        self.max_steps = int(math.ceil(scen.max_time_s / dt)) + 1
+        self._goal_line_m = course.path.length_m - scen.goal_tolerance_m
+        area = course.road_area
+        self._road_arrays = (area.segments, area.joints, area.junction_xy, area.junction_start) if area else None
+        self._half = (0.5 * veh.length_m, 0.5 * veh.width_m)
+        self._range_m = float(config.lidar.range_m)
+        self._started = False
+
+    # -- the steppable API ---------------------------------------------------------------------------------
+    def reset(self, state: BicycleState | None = None) -> StepView:
+        """Start the run with the ego at ``state`` (default: the path's start at the scenario's speed): step 0
+        sensed, planned and recorded. Once per rollout."""
+        if self._started:
+            raise RuntimeError("a Rollout runs once; make a new one")
+        self._started = True
+        path = self.course.path
+        self.state = state or BicycleState(path.x0_m, path.y0_m, path.heading_rad, self.config.scenario.speed_mps)
+        self.k = 0
+        self.rec = Recorder(self.max_steps)
+        self._still = StillTimer(self.config.scenario.stopped_end_s, self._dt)
+        self.collided = self.sumo_collided = self.at_goal = self.stopped = False
+        self.done, self.end_reason = False, None
+        self._vehicle_count = self._in_range_steps = 0
+        self._gap_obstacle = self._gap_traffic = self._min_ttc = math.inf
+        self._min_ttc_role = self._contact = None
+        self._last_ids, self._roles = None, np.zeros(0, dtype=np.int64)
+        self._time_to_goal = math.nan
+        if self.world.view is not None:
+            self.world.view.begin(self.driver.name)
+        return self._sense()
+
+    def step(self, command: Command | None = None) -> StepView:
+        """Move the ego one step under ``command`` (None: the driver's, as ``driver_command``), the world to the
+        next step's time; sense, plan and record that step."""
+        if self.done or not self._started:
+            raise RuntimeError("step() before reset() or after the run ended")
+        if command is None:
+            command = self.driver_command()
+        self.state = step(self.state, command, self._veh, self._dt)
+        self.k += 1
+        self.world.advance(self.state, round(self.k * self._dt, 9))
+        return self._sense()
+
+    def driver_command(self) -> Command:
+        """What the run's own driver commands now (the ODG-PF policy, or the user controller's): computed once
+        per step and kept, so asking again, or stepping with it, does not advance its state twice."""
+        if self._command is None:
+            self._command = self.driver.command(self.state, self.plan.chosen_deg)
+        return self._command
+
+    def observation(self) -> Observation:
+        """This step's ``core.control.Observation`` (plain data; the lidar is scanned again for its ranges)."""
+        state, seen, path = self.state, self.seen, self.course.path
+        lidar = self.driver.perception.lidar
+        ranges = lidar.ranges(state.x_m, state.y_m, state.yaw_rad, seen.boxes)
+        return Observation(self.k, self.t_s, state, path, self.plan.target_deg, seen.boxes, ranges, lidar.angles_deg,
+                           lidar.obstacles(ranges), self.plan.min_gap_m, self._edges(), seen.velocities_xy)
+
+    def run(self, state: BicycleState | None = None) -> EpisodeResult:
+        """The whole run under the driver (``reset``, ``step()`` until done, ``finish``)."""
+        self.reset(state)
+        while not self.done:
+            self.step()
+        return self.finish()
+
+    def finish(self) -> EpisodeResult:
+        """The run's result (``reset`` and the steps done); the view (GUI) ends."""
+        if self.world.view is not None:
+            self.world.view.end()
+        rec, cfg, driver = self.rec, self.config, self.driver
+        # the run ends at the goal line, but it reached the goal only near the path (within one lane width)
+        reached = self.at_goal and abs(rec.column("path_offset_m")[-1]) <= self.course.lane_width_m
+        initial_field = self._initial_field if isinstance(driver, Driver) else None  # a user controller: none
+        initial_min = initial_field.global_min_deg if initial_field is not None else math.nan
+        outcome = RunOutcome(reached, self.collided, self.sumo_collided,
+                             self._time_to_goal if reached else math.nan, initial_min, self._dt, self._gap_obstacle,
+                             self._gap_traffic, self._in_range_steps, self._contact, self.at_goal, self.stopped,
+                             self._min_ttc_role, cfg.metrics.ttc_threshold_s)
+        summary = summarize(driver.name, rec, outcome, self._veh.max_lat_acc_mps2)
+        series = rec.array().copy()
+        log = getattr(self.world, "log", None)
+        paths = (log.build(series, TIMESERIES_COLUMNS, self.course.path, self._veh, cfg.lidar)
+                 if self._trajectories and log is not None else None)
+        return EpisodeResult(driver.name, summary, series, initial_field, self._initial_obstacles,
+                             self._initial_boxes, self._vehicle_count / len(rec), paths)
+
+    # -- one step's sensing, planning and recording ---------------------------------------------------------
+    def _sense(self) -> StepView:
+        k, state, world, driver, path = self.k, self.state, self.world, self.driver, self.course.path
+        t = round(k * self._dt, 9)  # no 3.5500000000000003 in the CSV
+        self.t_s, self._command = t, None
+        self._vehicle_count += world.vehicle_count()
+        self.seen = seen = world.observe()
+        others, ids, ego_pose = seen.boxes, seen.ids, seen.ego_pose
+        self.plan = plan = driver.plan(k, state, path, others, seen.velocities_xy)
+        min_gap, n_obstacles, chosen, target = plan
+        perception = driver.perception
+        if k == 0:
+            _, self._initial_obstacles, self._initial_field = perception.detailed(state.x_m, state.y_m,
+                                                                                  state.yaw_rad, others, target)
+            self._initial_boxes = others
+        view = world.view
+        if view is not None:
+            view.show(perception.lidar.origin(state.x_m, state.y_m, state.yaw_rad),
+                      state.yaw_rad + math.radians(chosen), perception.lidar.returns_xy(state.x_m, state.y_m, state.yaw_rad, others))
+        if ids != self._last_ids:  # the same vehicles as the step before (the usual case): the same roles
+            self._roles = role_codes(ids, self.course.obstacle_ids)
+            self._last_ids = ids
+        roles, veh = self._roles, self._veh
+        half_length, half_width = self._half
+        nearest, ttc = -1, math.inf
+        beta = slip_angle_rad(state.steer_rad, veh)  # Eq. 2: the TTC's ego velocity and the recorded slip
+        if ids:  # core.encounters.encounters, without its wrapper (one compiled call per step)
+            ox, oy = perception.lidar.origin(state.x_m, state.y_m, state.yaw_rad)
+            g_obs, g_tr, nearest, in_range = encounter_kernel(
+                state.x_m, state.y_m, state.yaw_rad, half_length, half_width, others.x_m, others.y_m,
+                others.yaw_rad, others.length_m, others.width_m, roles, ox, oy, self._range_m)
+            self._gap_obstacle, self._gap_traffic = min(self._gap_obstacle, g_obs), min(self._gap_traffic, g_tr)
+            self._in_range_steps += bool(in_range)
+            # every other vehicle, each holding its velocity and heading (core.ttc); the ego's velocity is its
+            # centre's: the speed along the heading plus the slip angle
+            ttc, holder = ttc_kernel(
+                state.x_m, state.y_m, state.yaw_rad, half_length, half_width, state.speed_mps * math.cos(beta),
+                state.speed_mps * math.sin(beta), others.x_m, others.y_m, others.yaw_rad, others.length_m,
+                others.width_m, seen.speed_mps, seen.lateral_speed_mps, self.config.metrics.ttc_horizon_s)
+            if ttc < self._min_ttc:
+                self._min_ttc = ttc
+                self._min_ttc_role = Role.OBSTACLE if roles[holder] == ROLE_OBSTACLE else Role.TRAFFIC
+        # core.road_area.RoadArea.check, without its wrapper; (0, False, False) where no road is known
+        road = (road_check(*self._road_arrays, state.x_m, state.y_m, state.yaw_rad, half_length, half_width)
+                if self._road_arrays else (0.0, False, False))
+        self.sumo_collided |= world.ego_collided()
+        # our exact outline check decides; SUMO's lane-based check ignores lateral position and reports
+        # rear-end "collisions" between side-by-side cars (kept as sumo_reported_collision)
+        self.collided |= min_gap <= 0.0
+        sumo_error = math.hypot(ego_pose[0] - state.x_m, ego_pose[1] - state.y_m) if ego_pose else math.nan
+        row, s = timeseries_row(t, state, path, chosen, min_gap, n_obstacles, sumo_error, road, ttc, beta,
+                                self.config.metrics.lateral_acceleration)
+        self.rec.append(row)
+        self.stopped = self._still.update(state.speed_mps)
+        ends, self.at_goal = run_ends(self.collided, s, self._goal_line_m, k, self.max_steps, self.stopped)
+        if ends:
+            self.done = True
+            if self.collided:
+                self._contact = self._touch(others, ids, roles, nearest)
+            self._time_to_goal = t if self.at_goal else math.nan
+            self.end_reason = self._reason()
+        return StepView(k, t, state, plan, row, self.done, self.end_reason)
+
+    def _reason(self) -> EndReason:
+        reached = self.at_goal and abs(self.rec.column("path_offset_m")[-1]) <= self.course.lane_width_m
+        return RunOutcome(reached, self.collided, False, math.nan, math.nan, crossed_goal=self.at_goal,
+                          stopped=self.stopped).end_reason
+
+    def _touch(self, others: Boxes, ids, roles, nearest: int) -> Contact | None:
+        """Who the ego touched (the box with the smallest gap), with which part of its outline and, where the
+        world logs the others' last second, what kind of collision it was."""
+        if nearest < 0:
+            return None
+        state = self.state
+        ego = Boxes.of(state.x_m, state.y_m, state.yaw_rad, self._veh.length_m, self._veh.width_m)
+        role = Role.OBSTACLE if roles[nearest] == ROLE_OBSTACLE else Role.TRAFFIC
+        contact = Contact(ids[nearest], role, contact_side(ego, others.select(np.arange(len(others)) == nearest)))
+        frames = self.world.frames
+        if frames is None:
+            return contact
+        return replace(contact, collision=classify_run(
+            frames, self.rec.array(), TIMESERIES_COLUMNS, contact.vehicle_id, contact.role, self.course.path,
+            self._veh, self.course.road_area, self.course.lane_width_m, self._dt))
+
+    def _edges(self) -> CarriagewayEdges | None:
+        """The carriageway's edges for an Observation, as a user controller gets them (``driver_for``)."""
+        if isinstance(self.driver, ControllerDriver):
+            return self.driver.edges
+        if not hasattr(self, "_observed_edges"):
+            area, path, cfg = self.course.road_area, self.course.path, self.config
+            reach = cfg.vehicle.length_m + cfg.controller.lookahead_m
+            self._observed_edges = CarriagewayEdges.along(area, path, reach, reach) if area is not None else None
+        return self._observed_edges
