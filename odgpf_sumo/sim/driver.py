@@ -14,8 +14,9 @@ from pathlib import Path
 from typing import Sequence
 
 from odgpf_sumo.config import AttractiveKind, Config, lane_change_duration_in
-from odgpf_sumo.sim.episode import EpisodeResult, place_ego, place_vehicles, run_episode
+from odgpf_sumo.sim.episode import EpisodeResult, episode_rollout, place_ego, place_vehicles
 from odgpf_sumo.sim.obstacles import start_moving
+from odgpf_sumo.sim.rollout import Rollout
 from odgpf_sumo.sim.scenario import Placement
 from odgpf_sumo.sim.traffic import DEMAND_MARGIN_S, clear_start, traffic_ahead_at_start, warm_up, warmup_begin_s
 from odgpf_sumo.sumo.launch import fcd_args, sumo_args
@@ -123,6 +124,49 @@ def warm_up_seed(sim: Simulation, setup: RunSetup, seed: int, state_file: Path) 
     return warm_up(sim, setup.sumo_args(seed, step), setup.placement, setup.config, setup.begin_s, state_file)
 
 
+@dataclass(frozen=True)
+class PreparedRun:
+    """One function's run set up in SUMO and not yet driven (``prepare_run``): step it, or ``run()`` it."""
+
+    rollout: Rollout
+    """The run's ``sim.rollout.Rollout`` (SUMO's world, the function's driver, the placement's course, the ego's
+    start): ``reset()``, ``step(command=None)`` ... ``finish()``."""
+    removed_at_start: int = 0
+    """Traffic vehicles removed for the ego's start and for the moving obstacles inserted (``FunctionRun``) [-]."""
+    ahead_at_start: int = 0
+    """Traffic vehicles between the ego and the first obstacle of its direction as it appeared [-]."""
+
+    def run(self) -> FunctionRun:
+        """The run driven by its own driver to its end, as ``run_functions`` does."""
+        return FunctionRun(self.rollout.run(), self.removed_at_start, ahead_at_start=self.ahead_at_start)
+
+
+def prepare_run(sim: Simulation, setup: RunSetup, seed: int, function, state_file: Path | None = None,
+                trajectories: bool = True, warmup_s: float = math.nan) -> PreparedRun:
+    """One run of ``function`` in ``seed``'s conditions set up exactly as ``run_functions`` sets it up, up to the
+    first step: SUMO (re)loaded in ``sim`` (started on first use), the obstacles and the ego placed.
+
+    Without traffic (``setup.demand`` None): a fresh simulation and ``place_vehicles``. With traffic:
+    ``state_file`` holds the seed's warm-up (``warm_up_seed(sim, setup, seed, state_file)``, which returns
+    ``warmup_s``; once per seed, any number of runs load it): the state is loaded, the start cleared
+    (``sim.traffic.clear_start``), the moving obstacles set driving, the traffic ahead counted and the ego placed.
+    ``trajectories``: ``finish`` builds every vehicle's trajectory (a batch's runs do only with
+    --keep-trajectories)."""
+    config, placement = setup.config, setup.placement
+    if setup.demand is None:
+        sim.reset(setup.run_args(seed, _label(function)))
+        state = place_vehicles(sim, placement, config)
+        return PreparedRun(episode_rollout(sim, placement, function, config, trajectories, state))
+    if state_file is None:
+        raise ValueError("a run in traffic starts from its seed's warm-up: give the state_file of warm_up_seed")
+    sim.reset(setup.run_args(seed, _label(function), state_file, short=setup.short_demand(warmup_s)))
+    removed = clear_start(sim, placement, config)
+    removed += start_moving(sim, placement.obstacles, config.vehicle)
+    ahead = traffic_ahead_at_start(sim, placement, config)
+    state = place_ego(sim, placement, config)
+    return PreparedRun(episode_rollout(sim, placement, function, config, trajectories, state), len(removed), ahead)
+
+
 def run_from_state(sim: Simulation, setup: RunSetup, seed: int, kind: AttractiveKind, state_file: Path,
                    trajectories: bool = True, warmup_s: float = math.nan) -> FunctionRun:
     """One run of ``kind`` from the warm-up saved in ``state_file``: the traffic vehicles in the ego's start
@@ -130,20 +174,12 @@ def run_from_state(sim: Simulation, setup: RunSetup, seed: int, kind: Attractive
     it appears. ``trajectories``: also build every vehicle's trajectory (a batch's runs do only with
     --keep-trajectories). ``warmup_s``: how long the state's warm-up ran (``warm_up_seed``), so that the run goes
     on the same trips (NaN: the whole demand)."""
-    sim.reset(setup.run_args(seed, _label(kind), state_file, short=setup.short_demand(warmup_s)))
-    removed = clear_start(sim, setup.placement, setup.config)
-    removed += start_moving(sim, setup.placement.obstacles, setup.config.vehicle)
-    ahead = traffic_ahead_at_start(sim, setup.placement, setup.config)
-    state = place_ego(sim, setup.placement, setup.config)
-    return FunctionRun(run_episode(sim, setup.placement, kind, setup.config, state, trajectories), len(removed),
-                       ahead_at_start=ahead)
+    return prepare_run(sim, setup, seed, kind, state_file, trajectories, warmup_s).run()
 
 
 def run_on_empty_road(sim: Simulation, setup: RunSetup, seed: int, kind: AttractiveKind) -> FunctionRun:
     """One run of ``kind`` with no traffic."""
-    sim.reset(setup.run_args(seed, _label(kind)))
-    state = place_vehicles(sim, setup.placement, setup.config)
-    return FunctionRun(run_episode(sim, setup.placement, kind, setup.config, state))
+    return prepare_run(sim, setup, seed, kind).run()
 
 
 def run_functions(setup: RunSetup, kinds: Sequence[AttractiveKind], seed: int | None = None,
@@ -165,4 +201,4 @@ def run_functions(setup: RunSetup, kinds: Sequence[AttractiveKind], seed: int | 
             sim.close()
 
 
-__all__ = ["FunctionRun", "RunSetup", "run_functions"]
+__all__ = ["FunctionRun", "PreparedRun", "RunSetup", "prepare_run", "run_functions", "warm_up_seed"]

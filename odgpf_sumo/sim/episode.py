@@ -53,12 +53,14 @@ def place_ego(sim: Simulation, placement: Placement, config: Config) -> BicycleS
 
 
 def episode_rollout(sim: Simulation, placement: Placement, function, config: Config,
-                    trajectories: bool = True) -> Rollout:
-    """The ``Rollout`` (sim/rollout.py) of ``function`` in ``sim``, in which ``place_vehicles`` (or ``place_ego``)
-    has just run: SUMO's world, the driver ``driver_for`` builds, the placement's course."""
+                    trajectories: bool = True, start: BicycleState | None = None) -> Rollout:
+    """The ``Rollout`` (sim/rollout.py) of ``function`` (an ``AttractiveKind``, a user function or a
+    ``core.control.UserController``) in ``sim``, in which ``place_vehicles`` (or ``place_ego``) has just run and
+    returned ``start``: SUMO's world, the driver ``driver_for`` builds, the placement's course."""
     area, path = placement.road_area, placement.path
     driver = driver_for(function, config, CarriagewayEdges.for_run(area, path, config), area, path)
-    return Rollout(SumoWorld(sim, placement, config.vehicle), driver, course_of(placement), config, trajectories)
+    return Rollout(SumoWorld(sim, placement, config.vehicle), driver, course_of(placement), config, trajectories,
+                   start)
 
 
 def course_of(placement: Placement) -> Course:
@@ -73,4 +75,4 @@ def run_episode(sim: Simulation, placement: Placement, kind: AttractiveKind, con
     ``sim`` holds a simulation in which ``place_vehicles`` (or ``place_ego``) has just run.
     ``trajectories``: also build every vehicle's trajectory (sim.trajectories).
     """
-    return episode_rollout(sim, placement, kind, config, trajectories).run(state)
+    return episode_rollout(sim, placement, kind, config, trajectories, state).run()

@@ -115,8 +115,10 @@ class Rollout:
     vehicle's trajectory in ``finish`` (where the world logs them)."""
 
     def __init__(self, world: World, driver: Driver | ControllerDriver, course: Course, config: Config,
-                 trajectories: bool = True) -> None:
+                 trajectories: bool = True, start: BicycleState | None = None) -> None:
         self.world, self.driver, self.course, self.config = world, driver, course, config
+        self.start = start
+        """The ego's start (None: the path's start at the scenario's speed)."""
         self._trajectories = trajectories
         veh, scen, dt = config.vehicle, config.scenario, config.simulation.step_length_s
         self._veh, self._dt = veh, dt
@@ -130,12 +132,13 @@ class Rollout:
 
     # -- the steppable API ---------------------------------------------------------------------------------
     def reset(self, state: BicycleState | None = None) -> StepView:
-        """Start the run with the ego at ``state`` (default: the path's start at the scenario's speed): step 0
-        sensed, planned and recorded. Once per rollout."""
+        """Start the run with the ego at ``state`` (default: ``start``, else the path's start at the scenario's
+        speed): step 0 sensed, planned and recorded, no command yet. Once per rollout (a new run: a new one)."""
         if self._started:
             raise RuntimeError("a Rollout runs once; make a new one")
         self._started = True
         path = self.course.path
+        state = state or self.start
         self.state = state or BicycleState(path.x0_m, path.y0_m, path.heading_rad, self.config.scenario.speed_mps)
         self.k = 0
         self.rec = Recorder(self.max_steps)
@@ -223,8 +226,9 @@ class Rollout:
             self._initial_boxes = others
         view = world.view
         if view is not None:
-            view.show(perception.lidar.origin(state.x_m, state.y_m, state.yaw_rad),
-                      state.yaw_rad + math.radians(chosen), perception.lidar.returns_xy(state.x_m, state.y_m, state.yaw_rad, others))
+            lidar = perception.lidar
+            view.show(lidar.origin(state.x_m, state.y_m, state.yaw_rad), state.yaw_rad + math.radians(chosen),
+                      lidar.returns_xy(state.x_m, state.y_m, state.yaw_rad, others))
         if ids != self._last_ids:  # the same vehicles as the step before (the usual case): the same roles
             self._roles = role_codes(ids, self.course.obstacle_ids)
             self._last_ids = ids
