@@ -27,10 +27,12 @@ import numpy as np
 
 from odgpf_sumo.config import AttractiveKind, Config, VehicleConfig
 from odgpf_sumo.config.obstacles import Direction, ObstacleConfig, Side
-from odgpf_sumo.core.bicycle import BicycleState
 from odgpf_sumo.core.control import driver_for
 from odgpf_sumo.core.geometry import Boxes, box_corners
 from odgpf_sumo.core.path import StraightPath
+from odgpf_sumo.core.world import KinematicObstacle, KinematicWorld
+from odgpf_sumo.sim.obstacles import obstacle_id
+from odgpf_sumo.sim.rollout import Course, Rollout
 
 ONCOMING_LANE_M = 3.5
 """The dry run puts an oncoming lane's centre, and a cut-in's start lane, this far beside the path's [m]."""
@@ -55,42 +57,49 @@ class Manoeuvre:
         return max(0.0, self.left_m - left_room_m), max(0.0, self.right_m - right_room_m)
 
 
+def dry_run_world(obstacles: Sequence[ObstacleConfig], vehicle: VehicleConfig) -> KinematicWorld:
+    """The scenario's obstacles laid out on the empty plane of the dry run (the module's docstring): each
+    ``distance_m`` along +x and ``offset_m`` left of the path (an oncoming one ONCOMING_LANE_M further left,
+    facing -x when it moves), moving at its speed; a cut-in starts ONCOMING_LANE_M to its ``cut_in_from`` side
+    and moves onto its line (``core.world.cut_in_progress``). Its ids are the SUMO run's (``obstacle_id``)."""
+    found = []
+    for i, ob in enumerate(obstacles):
+        oncoming = ob.direction is Direction.ONCOMING
+        length, width = ob.size(vehicle)
+        v = ob.speed_mps * (-1.0 if oncoming else 1.0)
+        side = (1.0 if ob.cut_in_from is Side.LEFT else -1.0) * ONCOMING_LANE_M
+        found.append(KinematicObstacle(obstacle_id(i), float(ob.distance_m),
+                                       ob.offset_m + (ONCOMING_LANE_M if oncoming else 0.0),
+                                       math.pi if v < 0 else 0.0, float(length), float(width), v, 0.0,
+                                       ob.cut_in_at_s, ob.cut_in_duration_s, (0.0, side)))
+    return KinematicWorld(found)
+
+
+def dry_run(function, config: Config) -> Rollout:
+    """The dry run of ``function`` (not yet started): the one step loop through ``dry_run_world`` along a straight
+    path from the origin along +x to the goal, with no road (``driver_for`` without edges)."""
+    path = StraightPath(0.0, 0.0, 0.0, config.scenario.goal_distance_m)
+    world = dry_run_world(config.scenario.obstacles, config.vehicle)
+    return Rollout(world, driver_for(function, config), Course(path, obstacle_ids=frozenset(world.ids)), config,
+                   trajectories=False)
+
+
 def dry_run_reach(function, config: Config) -> tuple[float, float]:
-    """(left, right) reach of the ego's outline from the obstacle's lane centre [m] for one function."""
-    scen, veh, dt = config.scenario, config.vehicle, config.simulation.step_length_s
-    path = StraightPath(0.0, 0.0, 0.0, scen.goal_distance_m)
-    obs = scen.obstacles
-    ref = next((ob.offset_m for ob in obs if ob.direction is Direction.SAME), 0.0)
-    sizes = np.array([ob.size(veh) for ob in obs], dtype=float)
-    x0 = np.array([ob.distance_m for ob in obs], dtype=float)
-    y1 = np.array([ob.offset_m + (ONCOMING_LANE_M if ob.direction is Direction.ONCOMING else 0.0) for ob in obs])
-    v = np.array([ob.speed_mps * (-1.0 if ob.direction is Direction.ONCOMING else 1.0) for ob in obs])
-    yaw = np.where(v < 0, math.pi, 0.0)
-    cut = [(i, ob) for i, ob in enumerate(obs) if ob.cut_in_at_s is not None]
-    side = {i: (1.0 if ob.cut_in_from is Side.LEFT else -1.0) * ONCOMING_LANE_M for i, ob in cut}
-    moving = bool(np.any(v != 0.0)) or bool(cut)
-    if len(obs) == 1 and not moving:  # the paper's case, as it always was
-        obstacle = Boxes.of(x0[0], y1[0], 0.0, sizes[0, 0], sizes[0, 1])
-    driver = driver_for(function, config)
-    velocities = None
-    state = BicycleState(0.0, 0.0, 0.0, scen.speed_mps)
+    """(left, right) reach of the ego's outline from the obstacle's lane centre [m] for one function: the
+    farthest its corners come to either side over every step of its ``dry_run`` (to the run's end: a
+    collision, the goal line, standing still or the last step)."""
+    veh = config.vehicle
+    ref = next((ob.offset_m for ob in config.scenario.obstacles if ob.direction is Direction.SAME), 0.0)
+    rollout = dry_run(function, config)
+    rollout.reset()
     low = high = 0.0
-    for k in range(int(math.ceil(scen.max_time_s / dt)) + 1):
-        if len(obs) > 1 or moving:
-            t = k * dt
-            y = y1.copy()
-            for i, ob in cut:
-                f = min(1.0, max(0.0, (t - ob.cut_in_at_s) / ob.cut_in_duration_s))
-                y[i] += side[i] * (1.0 - 0.5 * (1.0 - math.cos(math.pi * f)))
-            obstacle = Boxes(x0 + v * t, y, yaw, sizes[:, 0], sizes[:, 1])
-            velocities = (lambda: (v, np.zeros_like(v))) if moving else None  # a cut-in's lateral motion left out
+    while True:
+        state = rollout.state
         corners = box_corners(Boxes.of(state.x_m, state.y_m, state.yaw_rad, veh.length_m, veh.width_m))[0]
         low, high = min(low, float(corners[:, 1].min())), max(high, float(corners[:, 1].max()))
-        gap, _, chosen, _ = driver.plan(k, state, path, obstacle, velocities)
-        if gap <= 0.0 or state.x_m >= path.length_m - scen.goal_tolerance_m:
-            break
-        state = driver.act(state, chosen)
-    return high - ref, ref - low
+        if rollout.done:
+            return high - ref, ref - low
+        rollout.step()
 
 
 MIRROR_TOLERANCE_M = 1e-6

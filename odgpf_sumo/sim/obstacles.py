@@ -16,15 +16,14 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-import numpy as np
-
 from odgpf_sumo.config.obstacles import Direction, ObstacleConfig, Side
 from odgpf_sumo.core.geometry import Boxes, boxes_overlap
 from odgpf_sumo.core.path import StraightPath
 from odgpf_sumo.core.road import Lane, RoadNetwork
 from odgpf_sumo.core.road_area import RoadArea
+from odgpf_sumo.core.world import cut_in_progress
 from odgpf_sumo.errors import ScenarioError
-from odgpf_sumo.sumo.simulation import OBSTACLE_ID
+from odgpf_sumo.sumo.simulation import OBSTACLE_ID, OBSTACLE_TYPE, LaneSpot
 
 ON_ROAD_TOLERANCE_M = 0.05
 """An obstacle's outline may reach this far off the drivable area [m] (lane shapes are drawn to 1 cm)."""
@@ -159,7 +158,8 @@ def place_obstacles(road: RoadNetwork, stretch, ego_start_m: float, path: Straig
                 step = 1 if (ob.cut_in_from is Side.LEFT) != road.lefthand else -1
                 start = [ln for ln in edge_lanes if ln.index == lane.index + step]
                 if not start:
-                    raise ScenarioError(f"{name}: no lane on its {ob.cut_in_from.value} to cut in from on edge {edge_id}")
+                    raise ScenarioError(f"{name}: no lane on its {ob.cut_in_from.value} to cut in from on edge "
+                                        f"{edge_id}")
                 tx, ty, _ = _point(lane, pos, lateral)  # where it ends, ``lateral`` left of the target's centre
                 pos = _project(start[0], tx, ty)[0]
                 sx, sy, _ = _point(start[0], pos, lateral)  # where it starts: as far off its own lane's centre
@@ -200,15 +200,6 @@ def check_clear_of(placed: tuple[PlacedObstacle, ...], ego: Boxes) -> None:
             raise ScenarioError(f"obstacle {i + 1} overlaps the ego where it starts")
 
 
-def obstacle_boxes(placed: tuple[PlacedObstacle, ...]) -> Boxes:
-    """The obstacles' boxes where they start."""
-    if not placed:
-        return Boxes.empty()
-    return Boxes(np.array([p.x_m for p in placed]), np.array([p.y_m for p in placed]),
-                 np.array([p.yaw_rad for p in placed]), np.array([p.length_m for p in placed]),
-                 np.array([p.width_m for p in placed]))
-
-
 class _Body:
     """An obstacle's size, as Simulation's vehicle types take it."""
 
@@ -231,8 +222,6 @@ def add_obstacles(sim, placed: tuple[PlacedObstacle, ...], body, *, moving: bool
     these ids) to ``sim``; their ids. ``warm_up``: those that ``waits_in_warm_up``, the moving ones among them
     parked where they start (a traffic warm-up's stand-ins, which ``start_moving`` sets driving). The first
     parked one is added exactly as the paper's obstacle always was."""
-    from odgpf_sumo.sumo.simulation import OBSTACLE_TYPE, LaneSpot
-
     ids = []
     for i, ob in enumerate(placed):
         if moving is not None and ob.moving != moving:
@@ -267,8 +256,6 @@ def start_moving(sim, placed: tuple[PlacedObstacle, ...], body) -> tuple[str, ..
     is inserted at its start as on an empty road, after the traffic that would keep SUMO from inserting it
     there at its speed is removed (``Simulation.clear_for_insertion``: on its lane, overlapping, or too
     close behind or ahead for the speeds), and the traffic within INSERT_CLEARANCE_M of its box."""
-    from odgpf_sumo.sumo.simulation import LaneSpot
-
     keep = tuple(ob.vehicle_id for ob in placed)
     removed: tuple[str, ...] = ()
     late = []
@@ -292,8 +279,6 @@ def make_room(sim, placed: tuple[PlacedObstacle, ...], ids: tuple[str, ...]) -> 
     warm-up began, e.g. a random trip departing there), remove what keeps it out (``clear_for_insertion`` as a
     parked car, and the vehicles waiting on its edge ahead of it); the ids removed (none when all are in).
     The obstacle, still waiting, goes in at the next step."""
-    from odgpf_sumo.sumo.simulation import LaneSpot
-
     missing = set(sim.missing(ids))
     keep = tuple(ob.vehicle_id for ob in placed)
     removed: tuple[str, ...] = ()
@@ -326,7 +311,8 @@ def set_laterals(sim, placed: tuple[PlacedObstacle, ...], ids: tuple[str, ...]) 
 
 class CutIns:
     """The cut-ins of a run: each step, an obstacle whose ``cut_in_at_s`` has come moves across towards
-    its target lane (a smooth, cosine-shaped lateral move over ``cut_in_duration_s``) and changes lane
+    its target lane (a smooth, cosine-shaped lateral move over ``cut_in_duration_s``: core.world.cut_in_progress)
+    and changes lane
     where it is nearer the target lane's centre than its own. Empty (and free) without cut-ins."""
 
     def __init__(self, placed: tuple[PlacedObstacle, ...]) -> None:
@@ -341,8 +327,8 @@ class CutIns:
             cfg = ob.config
             if t_s < cfg.cut_in_at_s:
                 continue
-            f = min(1.0, (t_s - cfg.cut_in_at_s) / cfg.cut_in_duration_s)
-            across = ob.lateral_m + ob.cut_in_shift_m * 0.5 * (1.0 - math.cos(math.pi * f))  # in the start lane
+            # in the start lane's frame; the one cut-in law (the dry run's kinematic world moves by it too)
+            across = ob.lateral_m + ob.cut_in_shift_m * cut_in_progress(t_s, cfg.cut_in_at_s, cfg.cut_in_duration_s)
             if ob.vehicle_id not in self.changed and abs(across - ob.cut_in_shift_m) < abs(across):
                 self.changed.add(ob.vehicle_id)
                 sim.set_lateral(ob.vehicle_id, across - ob.cut_in_shift_m, ob.cut_in_lane_index)
