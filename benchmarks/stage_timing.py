@@ -43,7 +43,7 @@ STAGES = (
     ("sense_and_plan", "odgpf_sumo.core.perception", "Perception.step"),
     ("sumo_collisions", "odgpf_sumo.sumo.simulation", "Simulation.in_collision"),
     ("steering_command", "odgpf_sumo.core.drive|odgpf_sumo.sim.episode", "command_for"),
-    ("bicycle_step", "odgpf_sumo.core.drive|odgpf_sumo.sim.episode", "step"),
+    ("bicycle_step", "odgpf_sumo.sim.rollout|odgpf_sumo.core.drive|odgpf_sumo.sim.episode", "step"),
     ("move_ego", "odgpf_sumo.sumo.simulation", "Simulation.move"),
     ("record_row", "odgpf_sumo.sim.metrics", "Recorder.append"),
 )
@@ -51,7 +51,8 @@ STAGES = (
 alternatives, and the first module that has the first attribute found is timed. Since baf45f0 the episode
 reaches the target bearing, the steering command and the bicycle step through the core's driver
 (``odgpf_sumo.core.drive``), which binds them at import: the timers wrap them there (the names in
-``odgpf_sumo.sim.episode`` are for the trees before it)."""
+``odgpf_sumo.sim.episode`` are for the trees before it). Since the one step loop (issue 22, item 2) the bicycle
+step is the loop's own call, in ``odgpf_sumo.sim.rollout``."""
 
 
 def _resolve(module_names: str, attrs: str):

@@ -34,7 +34,8 @@ def sumo_side(bench, name: str, args: list[str], sumo_steps: int = 1143) -> dict
     which shows how much SUMO slows down when its data no longer sits in the cache.
     """
     from odgpf_sumo.core.lidar import Lidar
-    from odgpf_sumo.sim.episode import CONTEXT_MARGIN_M, obstacle_spot
+    from odgpf_sumo.sim.episode import CONTEXT_MARGIN_M
+    from odgpf_sumo.sim.obstacles import add_obstacles
     from odgpf_sumo.sumo.simulation import OBSTACLE_ID
 
     scene = lidar_scene(bench)
@@ -55,7 +56,7 @@ def sumo_side(bench, name: str, args: list[str], sumo_steps: int = 1143) -> dict
         return total / sumo_steps / 1e3
 
     def obstacle(sim):
-        sim.add_parked(OBSTACLE_ID, obstacle_spot(bench.placement), bench.config.vehicle)
+        add_obstacles(sim, bench.placement.obstacles, bench.config.vehicle)
 
     def subscribed(sim):
         obstacle(sim)

@@ -14,11 +14,12 @@ from pathlib import Path
 from typing import Sequence
 
 from odgpf_sumo.config import AttractiveKind, Config, lane_change_duration_in
+from odgpf_sumo.sim.context import RunContext
 from odgpf_sumo.sim.episode import EpisodeResult, episode_rollout, place_ego, place_vehicles
 from odgpf_sumo.sim.obstacles import start_moving
 from odgpf_sumo.sim.rollout import Rollout
 from odgpf_sumo.sim.scenario import Placement
-from odgpf_sumo.sim.traffic import DEMAND_MARGIN_S, clear_start, traffic_ahead_at_start, warm_up, warmup_begin_s
+from odgpf_sumo.sim.traffic import DEMAND_MARGIN_S, warmup_begin_s
 from odgpf_sumo.sumo.launch import fcd_args, sumo_args
 from odgpf_sumo.sumo.simulation import Simulation
 from odgpf_sumo.sumo.traffic import Demand
@@ -62,6 +63,11 @@ class RunSetup:
                          lateral_resolution_m=lateral, lane_change_duration_s=duration)
 
     @property
+    def context(self) -> RunContext:
+        """The placement with the configuration's sections its runs read (sim.context.RunContext)."""
+        return RunContext.of(self.placement, self.config)
+
+    @property
     def begin_s(self) -> float:
         """The warm-up's begin: the demand's, aligned down to the warm-up step (sim.traffic.warmup_begin_s)."""
         return warmup_begin_s(self.demand.begin_s, self.config.traffic.warmup_step_s)
@@ -89,12 +95,12 @@ class FunctionRun:
     result: EpisodeResult
     removed_at_start: int = 0
     """Traffic vehicles removed from the ego's start zone, or within START_CLEARANCE_M of its box, when it
-    appeared or in its first START_HORIZON_S (``sim.traffic.clear_start``) [-]."""
+    appeared or in its first START_HORIZON_S (``sim.context.RunContext.clear_start``) [-]."""
     warmup_s: float = math.nan
     """How long its seed's traffic warmed up [s] (NaN: no traffic, or not known here)."""
     ahead_at_start: int = 0
     """Traffic vehicles standing in the ego's lane between it and the scenario's first obstacle of its direction
-    as it appeared (``sim.traffic.traffic_ahead_at_start``) [-]."""
+    as it appeared (``sim.context.RunContext.traffic_ahead_at_start``) [-]."""
 
     @property
     def mean_vehicles(self) -> float:
@@ -117,11 +123,11 @@ def warm_up_seed(sim: Simulation, setup: RunSetup, seed: int, state_file: Path) 
     again from its start on the whole demand, which gives it the state it always had."""
     step, fixed_s = setup.config.traffic.warmup_step_s, setup.config.traffic.warmup_s
     if setup.short_demand(fixed_s):
-        warmup_s = warm_up(sim, setup.sumo_args(seed, step, short=True), setup.placement, setup.config,
-                           setup.begin_s, state_file, fixed_only=True)
+        warmup_s = setup.context.warm_up(sim, setup.sumo_args(seed, step, short=True), setup.begin_s, state_file,
+                                         fixed_only=True)
         if warmup_s is not None and setup.short_demand(warmup_s):
             return warmup_s
-    return warm_up(sim, setup.sumo_args(seed, step), setup.placement, setup.config, setup.begin_s, state_file)
+    return setup.context.warm_up(sim, setup.sumo_args(seed, step), setup.begin_s, state_file)
 
 
 @dataclass(frozen=True)
@@ -149,7 +155,7 @@ def prepare_run(sim: Simulation, setup: RunSetup, seed: int, function, state_fil
     Without traffic (``setup.demand`` None): a fresh simulation and ``place_vehicles``. With traffic:
     ``state_file`` holds the seed's warm-up (``warm_up_seed(sim, setup, seed, state_file)``, which returns
     ``warmup_s``; once per seed, any number of runs load it): the state is loaded, the start cleared
-    (``sim.traffic.clear_start``), the moving obstacles set driving, the traffic ahead counted and the ego placed.
+    (``RunContext.clear_start``), the moving obstacles set driving, the traffic ahead counted and the ego placed.
     ``trajectories``: ``finish`` builds every vehicle's trajectory (a batch's runs do only with
     --keep-trajectories)."""
     config, placement = setup.config, setup.placement
@@ -160,9 +166,10 @@ def prepare_run(sim: Simulation, setup: RunSetup, seed: int, function, state_fil
     if state_file is None:
         raise ValueError("a run in traffic starts from its seed's warm-up: give the state_file of warm_up_seed")
     sim.reset(setup.run_args(seed, _label(function), state_file, short=setup.short_demand(warmup_s)))
-    removed = clear_start(sim, placement, config)
+    context = setup.context
+    removed = context.clear_start(sim)
     removed += start_moving(sim, placement.obstacles, config.vehicle)
-    ahead = traffic_ahead_at_start(sim, placement, config)
+    ahead = context.traffic_ahead_at_start(sim)
     state = place_ego(sim, placement, config)
     return PreparedRun(episode_rollout(sim, placement, function, config, trajectories, state), len(removed), ahead)
 

@@ -8,26 +8,19 @@ from odgpf_sumo.core.bicycle import BicycleState
 from odgpf_sumo.core.boundaries import CarriagewayEdges
 from odgpf_sumo.core.control import driver_for
 from odgpf_sumo.sim.obstacles import add_obstacles, set_laterals
-from odgpf_sumo.sim.rollout import Course, EpisodeResult, Rollout
+from odgpf_sumo.sim.rollout import EpisodeResult, Rollout, course_of
 from odgpf_sumo.sim.scenario import Placement
 from odgpf_sumo.sim.sumo_world import SumoWorld
-from odgpf_sumo.sumo.simulation import EGO_ID, OBSTACLE_ID, LaneSpot, Simulation
+from odgpf_sumo.sumo.simulation import EGO_ID, LaneSpot, Simulation
 
 CONTEXT_MARGIN_M = 20.0
 """The context subscription reaches this much beyond d_max [m]: SUMO measures it
 between front bumpers, the lidar from its mount point to the nearest outline."""
 
 
-def obstacle_spot(placement: Placement) -> LaneSpot:
-    return LaneSpot(placement.edge_id, placement.lane_index, placement.obstacle_lane_pos_m)
-
-
 def place_vehicles(sim: Simulation, placement: Placement, config: Config) -> BicycleState:
     """Add the obstacles and the ego, put the ego on its start pose; return that pose."""
-    if placement.obstacles:
-        add_obstacles(sim, placement.obstacles, config.vehicle)
-    else:
-        sim.add_parked(OBSTACLE_ID, obstacle_spot(placement), config.vehicle)
+    add_obstacles(sim, placement.obstacles, config.vehicle)
     return place_ego(sim, placement, config)
 
 
@@ -61,11 +54,6 @@ def episode_rollout(sim: Simulation, placement: Placement, function, config: Con
     driver = driver_for(function, config, CarriagewayEdges.for_run(area, path, config), area, path)
     return Rollout(SumoWorld(sim, placement, config.vehicle), driver, course_of(placement), config, trajectories,
                    start)
-
-
-def course_of(placement: Placement) -> Course:
-    """Where a placed scenario's run drives (sim.rollout.Course)."""
-    return Course(placement.path, placement.road_area, placement.lane_width_m, frozenset(placement.obstacle_ids))
 
 
 def run_episode(sim: Simulation, placement: Placement, kind: AttractiveKind, config: Config,

@@ -88,6 +88,11 @@ class Course(NamedTuple):
     """The scenario's obstacles' ids: every other vehicle is traffic."""
 
 
+def course_of(placement) -> Course:
+    """Where a placed scenario's run drives (``sim.scenario.Placement``'s path, road, lane width and obstacles)."""
+    return Course(placement.path, placement.road_area, placement.lane_width_m, frozenset(placement.obstacle_ids))
+
+
 class StepView(NamedTuple):
     """One step of a rollout, after sensing, planning and recording (before its command)."""
 
@@ -129,6 +134,7 @@ class Rollout:
         self._half = (0.5 * veh.length_m, 0.5 * veh.width_m)
         self._range_m = float(config.lidar.range_m)
         self._started = False
+        self.done, self.end_reason = False, None
 
     # -- the steppable API ---------------------------------------------------------------------------------
     def reset(self, state: BicycleState | None = None) -> StepView:

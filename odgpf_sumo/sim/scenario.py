@@ -7,6 +7,7 @@ road model for the longest straight stretch where it fits.
 from __future__ import annotations
 
 import math
+import xml.etree.ElementTree as ET
 from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Sequence
@@ -36,18 +37,14 @@ ROAD_AREA_MARGIN_M = 40.0
 
 @dataclass(frozen=True)
 class Placement:
-    """The paper's scenario placed on a network lane (all in SUMO's x/y frame, metres).
-
-    The obstacle stands on the lane centre at ``obstacle_lane_pos_m`` (its centre);
-    the ego starts at the start of ``path``, which runs parallel to the lane.
+    """The scenario placed on a network lane (all in SUMO's x/y frame, metres): the ego starts at the start of
+    ``path``, which runs parallel to the lane; ``obstacles`` stand where ``sim.obstacles.place_obstacles`` put them.
     """
 
     lane_id: str
     edge_id: str
     lane_index: int
     ego_start_lane_pos_m: float
-    obstacle_lane_pos_m: float
-    obstacle_xy_m: tuple[float, float]
     path: StraightPath
     auto_chosen: bool
     route_edges: tuple[str, ...] = ()
@@ -60,15 +57,15 @@ class Placement:
     fit: "Fit | None" = None
     """How the stretch holds the manoeuvre (None: not judged)."""
     obstacles: tuple = ()
-    """Every obstacle of the scenario on the road (sim.obstacles.PlacedObstacle); the first is the one
-    ``obstacle_lane_pos_m`` and ``obstacle_xy_m`` describe."""
+    """Every obstacle of the scenario on the road (sim.obstacles.PlacedObstacle), at least one once placed (the
+    first is the reference obstacle, ``reference_obstacle``); empty only while the stretch is being chosen."""
     note: str = ""
     """Why the placement is not the configured one ('' when it is, or none was configured)."""
 
     @property
     def obstacle_ids(self) -> tuple[str, ...]:
         """SUMO ids of the scenario's obstacles: every other vehicle is traffic (the roles come from this set)."""
-        return tuple(ob.vehicle_id for ob in self.obstacles) or ("obstacle",)
+        return tuple(ob.vehicle_id for ob in self.obstacles)
 
     @property
     def fit_warning(self) -> str:
@@ -155,7 +152,8 @@ def _within_chord(points) -> bool:
     chord = math.hypot(x1 - x0, y1 - y0)
     if chord <= 1e-9:
         return False
-    return all(abs((x1 - x0) * (y - y0) - (y1 - y0) * (x - x0)) / chord <= STRAIGHT_TOLERANCE_M for x, y in points[1:-1])
+    return all(abs((x1 - x0) * (y - y0) - (y1 - y0) * (x - x0)) / chord <= STRAIGHT_TOLERANCE_M
+               for x, y in points[1:-1])
 
 
 def _required_span(scenario: ScenarioConfig, vehicle: VehicleConfig) -> tuple[float, float]:
@@ -203,7 +201,8 @@ def stretch_fit(area: RoadArea, stretch: Stretch, ego_start_m: float, behind_m: 
     s0, s1 = ego_start_m - behind_m, ego_start_m + ahead_m
     n = max(1, int(math.ceil((s1 - s0) / ROOM_STATION_M)))
     mid_x, mid_y = stretch.xy_at(0.5 * (s0 + s1))
-    near = area.near(mid_x, mid_y, 0.5 * (s1 - s0) / stretch.scale + ROAD_AREA_MARGIN_M).carriageway(stretch.heading_rad)
+    near = area.near(mid_x, mid_y, 0.5 * (s1 - s0) / stretch.scale + ROAD_AREA_MARGIN_M)
+    near = near.carriageway(stretch.heading_rad)
     left = right = math.inf
     for i in range(n + 1):
         x, y = stretch.xy_at(s0 + (s1 - s0) * i / n)
@@ -218,14 +217,11 @@ def _placement(stretch: Stretch, ego_start: float, scenario: ScenarioConfig, aut
     ref = reference_obstacle(scenario)
     path_x0, path_y0 = stretch.xy_at(ego_start, -ref.offset_m)
     path = StraightPath(path_x0, path_y0, stretch.heading_rad, scenario.goal_distance_m)
-    obstacle_pos = ego_start + ref.distance_m
     return Placement(
         lane_id=stretch.lane_id,
         edge_id=stretch.edge_id,
         lane_index=stretch.lane_index,
         ego_start_lane_pos_m=ego_start,
-        obstacle_lane_pos_m=obstacle_pos,
-        obstacle_xy_m=stretch.xy_at(obstacle_pos),
         path=path,
         auto_chosen=auto,
         fit=fit,
@@ -339,8 +335,6 @@ def place_for(road: RoadNetwork, config: Config, functions: Sequence, route_file
 
 def demand_edges(route_files: Sequence[Path]) -> frozenset[str]:
     """Every edge that a route, or a trip's or flow's first or last edge, in ``route_files`` names."""
-    import xml.etree.ElementTree as ET
-
     edges: set[str] = set()
     for path in route_files:
         try:
@@ -374,7 +368,5 @@ def _with_route(road: RoadNetwork, placement: Placement, scenario: ScenarioConfi
     placed = place_obstacles(road, stretch, placement.ego_start_lane_pos_m, path, scenario.obstacles, vehicle,
                              scenario.max_time_s, area)
     check_clear_of(placed, Boxes.of(path.x0_m, path.y0_m, path.heading_rad, vehicle.length_m, vehicle.width_m))
-    first = placed[0]
     return replace(placement, route_edges=road.straight_route(placement.edge_id, need),
-                   lane_width_m=road.lane(placement.lane_id).width_m, road_area=area, obstacles=placed,
-                   obstacle_lane_pos_m=first.lane_pos_m, obstacle_xy_m=(first.x_m, first.y_m))
+                   lane_width_m=road.lane(placement.lane_id).width_m, road_area=area, obstacles=placed)

@@ -8,10 +8,12 @@ import pytest
 
 from odgpf_sumo.config import AttractiveKind, load_config
 from odgpf_sumo.core.geometry import Boxes, min_outline_gap
+from odgpf_sumo.sim.context import RunContext
 from odgpf_sumo.sim.driver import SCENARIO_VEHICLES, RunSetup, run_from_state, run_functions, warm_up_seed
-from odgpf_sumo.sim.episode import obstacle_spot, place_ego, place_vehicles
+from odgpf_sumo.sim.episode import place_ego, place_vehicles
+from odgpf_sumo.sim.obstacles import add_obstacles
 from odgpf_sumo.sim.scenario import place_scenario
-from odgpf_sumo.sim.traffic import START_CLEARANCE_M, build_demand, clear_start, start_box, start_zone
+from odgpf_sumo.sim.traffic import START_CLEARANCE_M, build_demand
 from odgpf_sumo.sumo import frames
 from odgpf_sumo.sumo.launch import sumo_args
 from odgpf_sumo.sumo.network import read_road_network
@@ -50,8 +52,8 @@ def test_warm_up_fills_the_network_to_about_n(setup, session, tmp_path):
 def test_traffic_passes_the_parked_obstacle_by_changing_lanes(setup, session):
     conn = session.reset(setup.sumo_args(1, 1.0)).raw
     placement = setup.placement
-    session.add_parked(OBSTACLE_ID, obstacle_spot(placement), setup.config.vehicle)
-    edge, obstacle_pos = placement.edge_id, placement.obstacle_lane_pos_m
+    add_obstacles(session, placement.obstacles, setup.config.vehicle)
+    edge, obstacle_pos = placement.edge_id, placement.obstacles[0].lane_pos_m
     behind, moved_over, passed = set(), set(), set()
     for _ in range(300):
         conn.simulationStep()
@@ -68,7 +70,7 @@ def test_traffic_passes_the_parked_obstacle_by_changing_lanes(setup, session):
                     passed.add(v)
     assert len(passed) >= 1
     assert conn.vehicle.getLanePosition(OBSTACLE_ID) == pytest.approx(
-        placement.obstacle_lane_pos_m + 0.5 * setup.config.vehicle.length_m)
+        placement.obstacles[0].lane_pos_m + 0.5 * setup.config.vehicle.length_m)
 
 
 def test_traffic_brakes_behind_the_ego(setup, session, network_dir):
@@ -99,14 +101,14 @@ def test_traffic_brakes_behind_the_ego(setup, session, network_dir):
 def test_vehicles_in_the_start_zone_are_removed(setup, session, network_dir):
     config, placement = setup.config, setup.placement
     conn = session.reset(sumo_args(network_dir / "square_crossroad.net.xml", 0.05, 0)).raw
-    session.add_parked(OBSTACLE_ID, obstacle_spot(placement), config.vehicle)
+    add_obstacles(session, placement.obstacles, config.vehicle)
     conn.route.add("r", [placement.edge_id])
     # 'inside' stands 8 m behind the ego's start (within clear_behind_m = 15 m), 'beside' in the next lane
     front = placement.ego_start_lane_pos_m - 8.0
     for vid, lane in (("inside", placement.lane_index), ("beside", placement.lane_index - 1)):
         conn.vehicle.add(vid, "r", depart="now", departLane=str(lane), departPos=repr(front), departSpeed="0")
     conn.simulationStep()
-    removed = session.remove_overlapping(start_zone(placement, config), (OBSTACLE_ID,))
+    removed = session.remove_overlapping(RunContext.of(placement, config).start_zone(), (OBSTACLE_ID,))
     assert removed == ("inside",)
     assert set(conn.vehicle.getIDList()) == {"beside", OBSTACLE_ID}
     place_ego(session, placement, config)
@@ -119,7 +121,7 @@ def test_vehicles_within_the_start_clearance_are_removed_too(setup, session, net
     config, placement = setup.config, setup.placement
     path, half_width = placement.path, 0.5 * config.vehicle.width_m
     conn = session.reset(sumo_args(network_dir / "square_crossroad.net.xml", 0.05, 0)).raw
-    session.add_parked(OBSTACLE_ID, obstacle_spot(placement), config.vehicle)
+    add_obstacles(session, placement.obstacles, config.vehicle)
     conn.route.add("r", [placement.edge_id])
     lanes = {"inside": placement.lane_index, "near": placement.lane_index - 1, "far": placement.lane_index - 2}
     for vid, lane in lanes.items():
@@ -132,7 +134,7 @@ def test_vehicles_within_the_start_clearance_are_removed_too(setup, session, net
         x, y = path.point_at(0.0, -(half_width + gap + 0.5 * conn.vehicle.getWidth(vid)))
         session.move(vid, x, y, path.heading_rad, conn.vehicle.getLength(vid))
     conn.simulationStep()
-    ego = start_box(placement, config)
+    ego = RunContext.of(placement, config).start_box()
     for vid, gap in (("near", 0.5), ("far", 3.0)):
         x, y = conn.vehicle.getPosition(vid)
         cx, cy, yaw = frames.sumo_to_pose(x, y, conn.vehicle.getAngle(vid), conn.vehicle.getLength(vid))
@@ -140,7 +142,7 @@ def test_vehicles_within_the_start_clearance_are_removed_too(setup, session, net
         assert min_outline_gap(float(ego.x_m[0]), float(ego.y_m[0]), float(ego.yaw_rad[0]), config.vehicle.length_m,
                                config.vehicle.width_m, other) == pytest.approx(gap, abs=1e-6)
     assert START_CLEARANCE_M == 2.0
-    assert clear_start(session, placement, config) == ("inside", "near")
+    assert RunContext.of(placement, config).clear_start(session) == ("inside", "near")
     assert set(conn.vehicle.getIDList()) == {"far", OBSTACLE_ID}
 
 
@@ -174,7 +176,7 @@ def test_the_lidar_sees_every_vehicle_in_range(setup, session, tmp_path):
     state = tmp_path / "s5.xml"
     warm_up_seed(session, setup, 5, state)
     conn = session.reset(setup.sumo_args(5, setup.config.simulation.step_length_s, state)).raw
-    session.remove_overlapping(start_zone(setup.placement, setup.config), (OBSTACLE_ID,))
+    session.remove_overlapping(RunContext.of(setup.placement, setup.config).start_zone(), (OBSTACLE_ID,))
     ego = place_ego(session, setup.placement, setup.config)
     boxes, _ = session.read_surroundings(EGO_ID)
     range_m = setup.config.lidar.range_m
@@ -228,7 +230,7 @@ def test_a_car_on_the_obstacles_spot_as_the_warm_up_begins_makes_way(tmp_path):
     overrides = {"scenario": {"obstacle_distance_m": 25.0, "obstacle_offset_m": 0.0, "goal_distance_m": 50.0,
                               "max_time_s": 4.0}}
     placement = prepare(network, functions=["linear"], overrides=overrides).placement
-    front = placement.obstacle_lane_pos_m + 2.0
+    front = placement.obstacles[0].lane_pos_m + 2.0
     routes = tmp_path / "squatter.rou.xml"
     routes.write_text(f"""<routes><vehicle id="squatter" depart="0" departPos="{front}" departSpeed="0">
   <route edges="{placement.edge_id}"/><stop lane="{placement.edge_id}_0" endPos="{front}" duration="100000"/>

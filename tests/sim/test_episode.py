@@ -52,7 +52,8 @@ def test_the_lidar_sees_the_parked_obstacle_from_the_start(results, setup):
         # the obstacle's near face is 20 - 4.79/2 = 17.605 m ahead of the ego's centre
         assert r.initial_obstacles.distance_m[0] == pytest.approx(17.605, abs=0.01)
         assert len(r.obstacle_boxes) == 1
-        assert (r.obstacle_boxes.x_m[0], r.obstacle_boxes.y_m[0]) == pytest.approx(placement.obstacle_xy_m)
+        first = placement.obstacles[0]
+        assert (r.obstacle_boxes.x_m[0], r.obstacle_boxes.y_m[0]) == pytest.approx((first.x_m, first.y_m))
 
 
 def test_descending_to_the_nearest_minimum_makes_the_linear_function_crash(setup):

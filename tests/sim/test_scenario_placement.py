@@ -47,7 +47,7 @@ def test_a_straight_lane_of_many_vertices_is_one_stretch_and_the_obstacle_is_whe
     assert (st.start_m, st.end_m) == pytest.approx((0.0, 200.0))
     road = RoadNetwork((_lane("s_0", pts),), edge_length_m={"s": 200.0})
     p = place_scenario(road, ScenarioConfig(lane="s_0", ego_start_m=50.0, obstacle_offset_m=0.5), VehicleConfig())
-    assert p.obstacle_xy_m == pytest.approx((70.0, 0.0))
+    assert (p.obstacles[0].x_m, p.obstacles[0].y_m) == pytest.approx((70.0, 0.0))
     assert p.path.y0_m == pytest.approx(-0.5)  # the path 0.5 m right of the obstacle's lane centre
 
 

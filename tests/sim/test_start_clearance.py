@@ -85,9 +85,10 @@ def test_the_car_that_closed_seed_14s_passing_side_in_the_sublane_model_goes_at_
     the side the ego passes the obstacle on. The start clearance of the moment leaves t198; its first second
     does not."""
     from odgpf_sumo.config import load_config
+    from odgpf_sumo.sim.context import RunContext
     from odgpf_sumo.sim.driver import RunSetup, warm_up_seed
     from odgpf_sumo.sim.scenario import place_scenario
-    from odgpf_sumo.sim.traffic import build_demand, clear_start, start_box, start_zone
+    from odgpf_sumo.sim.traffic import build_demand
     from odgpf_sumo.sumo.network import read_road_network
 
     config = load_config(network_dir / "scenario.toml")
@@ -100,14 +101,14 @@ def test_the_car_that_closed_seed_14s_passing_side_in_the_sublane_model_goes_at_
     try:
         warm_up_seed(sim, setup, 14, tmp_path / "state.xml")
         sim.reset(setup.run_args(14, "linear", tmp_path / "state.xml"))
-        assert "t198" not in sim.overlapping(start_zone(placement, config), placement.obstacle_ids)
+        assert "t198" not in sim.overlapping(RunContext.of(placement, config).start_zone(), placement.obstacle_ids)
         x, y, yaw, speed = sim.poses(["t198"])[0]
         conn = sim.raw.vehicle
-        ego = start_box(placement, config)
+        ego = RunContext.of(placement, config).start_box()
         gap = min_outline_gap(float(ego.x_m[0]), float(ego.y_m[0]), float(ego.yaw_rad[0]), config.vehicle.length_m,
                               config.vehicle.width_m, Boxes.of(x, y, yaw, conn.getLength("t198"), conn.getWidth("t198")))
         assert START_CLEARANCE_M < gap < START_CLEARANCE_M + 1.0 and speed > 14.0  # just outside, fast
-        assert clear_start(sim, placement, config) == ("t198",)
+        assert RunContext.of(placement, config).clear_start(sim) == ("t198",)
         assert "t211" in sim.vehicle_ids()  # the oncoming car passes 1.7 m beside a straight-driving ego: it stays
     finally:
         sim.close()

@@ -11,9 +11,10 @@ import pytest
 from conftest import ROOT
 
 from odgpf_sumo.config import AttractiveKind, load_config
+from odgpf_sumo.sim.context import RunContext
 from odgpf_sumo.sim.driver import RunSetup, run_from_state, run_functions, warm_up_seed
 from odgpf_sumo.sim.scenario import place_scenario
-from odgpf_sumo.sim.traffic import build_demand, nearby_radius_m, traffic_near
+from odgpf_sumo.sim.traffic import build_demand
 from odgpf_sumo.sumo.network import read_road_network
 from odgpf_sumo.sumo.simulation import OBSTACLE_ID, Nearby, Simulation
 
@@ -54,13 +55,14 @@ def test_traffic_near_is_the_ego_s_stretch_or_lidar_range_of_its_start(network_d
     far_x, far_y = path.point_at(-300.0)
 
     def near(x, y, edge_id, lane_pos, vid="t1"):
-        return traffic_near(placement, config, (Nearby(vid, x, y, edge_id, lane_pos),))
+        return RunContext.of(placement, config).traffic_near((Nearby(vid, x, y, edge_id, lane_pos),))
 
-    assert not traffic_near(placement, config, ())
+    assert not RunContext.of(placement, config).traffic_near(())
     # the obstacle itself does not count, even on the stretch
-    assert not near(*placement.obstacle_xy_m, edge, placement.obstacle_lane_pos_m, vid=OBSTACLE_ID)
+    first = placement.obstacles[0]
+    assert not near(first.x_m, first.y_m, edge, first.lane_pos_m, vid=OBSTACLE_ID)
     # by the placement's set of ids, not the prefix: a route vehicle named "obstacle_bus" there is traffic
-    assert near(*placement.obstacle_xy_m, edge, placement.obstacle_lane_pos_m, vid="obstacle_bus")
+    assert near(first.x_m, first.y_m, edge, first.lane_pos_m, vid="obstacle_bus")
     # on the ego's edge, from the rear of its start box to the goal
     assert near(far_x, far_y, edge, start - 2.0) and near(far_x, far_y, edge, start + path.length_m)
     assert not near(far_x, far_y, edge, start - 3.0) and not near(far_x, far_y, edge, start + path.length_m + 1.0)
@@ -68,12 +70,12 @@ def test_traffic_near_is_the_ego_s_stretch_or_lidar_range_of_its_start(network_d
     # anywhere within lidar range of the start
     assert near(*path.point_at(-69.0), "elsewhere", 0.0) and near(*path.point_at(0.0, 69.0), "elsewhere", 0.0)
     assert not near(*path.point_at(-71.0), "elsewhere", 0.0)
-    assert nearby_radius_m(placement, config) >= 20.0 + config.lidar.range_m  # the obstacle 20 m ahead
+    assert RunContext.of(placement, config).nearby_radius_m() >= 20.0 + config.lidar.range_m  # the obstacle 20 m ahead
 
 
 def _nearby_now(sim: Simulation, placement, config) -> tuple[Nearby, ...]:
     """Every vehicle near the obstacle at this moment (a subscription's first results come at once)."""
-    radius = nearby_radius_m(placement, config)
+    radius = RunContext.of(placement, config).nearby_radius_m()
     sim.subscribe_nearby(OBSTACLE_ID, radius)
     found = sim.nearby(OBSTACLE_ID)
     sim.unsubscribe_nearby(OBSTACLE_ID, radius)
@@ -87,11 +89,11 @@ def test_the_warm_up_goes_on_until_traffic_is_near_the_ego(network_dir, placemen
     used = warm_up_seed(session, auto, SPARSE_SEED, tmp_path / "auto.xml")
     assert 300.0 < used < auto.config.traffic.warmup_max_s
     assert session.time_s == used  # random traffic begins at 0
-    assert traffic_near(placement, auto.config, _nearby_now(session, placement, auto.config))
+    assert RunContext.of(placement, auto.config).traffic_near(_nearby_now(session, placement, auto.config))
     # one step earlier no traffic was near: a fixed warm-up of that length sees none
     before = _setup(network_dir, placement, cache, vehicles=SPARSE, warmup_s=used - 1.0, warmup_until_traffic=False)
     assert warm_up_seed(session, before, SPARSE_SEED, tmp_path / "before.xml") == used - 1.0
-    assert not traffic_near(placement, auto.config, _nearby_now(session, placement, auto.config))
+    assert not RunContext.of(placement, auto.config).traffic_near(_nearby_now(session, placement, auto.config))
     # a fixed warm-up stops at warmup_s, and warmup_max_s bounds the wait
     fixed = _setup(network_dir, placement, cache, vehicles=SPARSE, warmup_until_traffic=False)
     assert warm_up_seed(session, fixed, SPARSE_SEED, tmp_path / "fixed.xml") == 300.0

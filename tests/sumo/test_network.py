@@ -48,7 +48,7 @@ def test_committed_scenario_is_placed_as_configured(network_dir: Path):
     assert (p.lane_id, p.auto_chosen) == (cfg.scenario.lane, False)
     # eastbound lane: the ego starts 50 m along it, 0.5 m to the right (south) of its centre
     assert p.path.x0_m == pytest.approx(x0 + 50.0) and p.path.y0_m == pytest.approx(y0 - 0.5)
-    assert p.obstacle_xy_m == pytest.approx((x0 + 70.0, y0))
+    assert (p.obstacles[0].x_m, p.obstacles[0].y_m) == pytest.approx((x0 + 70.0, y0))
     assert p.path.goal_xy == pytest.approx((x0 + 120.0, y0 - 0.5))
 
 
