@@ -161,8 +161,13 @@ class Rollout:
         return self._sense()
 
     def step(self, command: Command | None = None) -> StepView:
-        """Move the ego one step under ``command`` (None: the driver's, as ``driver_command``), the world to the
-        next step's time; sense, plan and record that step."""
+        """Move the ego one step under ``command`` (None: the driver's, as ``driver_command``) through
+        ``core.bicycle.step`` (the vehicle's steering-rate, steering and acceleration limits; speed never
+        negative), the world to the next step's time ``round((k + 1) dt, 9)``; sense, plan and record that step.
+
+        With an overriding ``command`` the driver's own is not computed unless ``driver_command`` was called
+        for this step, so its stateful parts (the timing's integral and steering lag, the speed law's last command)
+        advance only on the steps where it commands or is asked. RuntimeError before ``reset`` or once done."""
         if self.done or not self._started:
             raise RuntimeError("step() before reset() or after the run ended")
         if command is None:
