@@ -25,7 +25,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, replace
-from typing import NamedTuple
+from typing import Generator, NamedTuple
 
 import numpy as np
 
@@ -129,12 +129,9 @@ class Rollout:
         self._veh, self._dt = veh, dt
         self.max_steps = int(math.ceil(scen.max_time_s / dt)) + 1
         self._goal_line_m = course.path.length_m - scen.goal_tolerance_m
-        area = course.road_area
-        self._road_arrays = (area.segments, area.joints, area.junction_xy, area.junction_start) if area else None
-        self._half = (0.5 * veh.length_m, 0.5 * veh.width_m)
-        self._range_m = float(config.lidar.range_m)
         self._started = False
         self.done, self.end_reason = False, None
+        self._contact: Contact | None = None
 
     # -- the steppable API ---------------------------------------------------------------------------------
     def reset(self, state: BicycleState | None = None) -> StepView:
@@ -145,20 +142,13 @@ class Rollout:
         self._started = True
         path = self.course.path
         state = state or self.start
-        self.state = state or BicycleState(path.x0_m, path.y0_m, path.heading_rad, self.config.scenario.speed_mps)
-        self.k = 0
+        state = state or BicycleState(path.x0_m, path.y0_m, path.heading_rad, self.config.scenario.speed_mps)
         self.rec = Recorder(self.max_steps)
-        self._still = StillTimer(self.config.scenario.stopped_end_s, self._dt)
-        self.collided = self.sumo_collided = self.at_goal = self.stopped = False
-        self.done, self.end_reason = False, None
-        self._vehicle_count = self._in_range_steps = 0
-        self._gap_obstacle = self._gap_traffic = self._min_ttc = math.inf
-        self._min_ttc_role = self._contact = None
-        self._last_ids, self._roles = None, np.zeros(0, dtype=np.int64)
-        self._time_to_goal = math.nan
         if self.world.view is not None:
             self.world.view.begin(self.driver.name)
-        return self._sense()
+        self._steps = self._loop(state)
+        next(self._steps)
+        return self._view()
 
     def step(self, command: Command | None = None) -> StepView:
         """Move the ego one step under ``command`` (None: the driver's, as ``driver_command``) through
@@ -170,12 +160,8 @@ class Rollout:
         advance only on the steps where it commands or is asked. RuntimeError before ``reset`` or once done."""
         if self.done or not self._started:
             raise RuntimeError("step() before reset() or after the run ended")
-        if command is None:
-            command = self.driver_command()
-        self.state = step(self.state, command, self._veh, self._dt)
-        self.k += 1
-        self.world.advance(self.state, round(self.k * self._dt, 9))
-        return self._sense()
+        self._steps.send(self.driver_command() if command is None else command)
+        return self._view()
 
     def driver_command(self) -> Command:
         """What the run's own driver commands now (the ODG-PF policy, or the user controller's): computed once
@@ -195,99 +181,125 @@ class Rollout:
     def run(self, state: BicycleState | None = None) -> EpisodeResult:
         """The whole run under the driver (``reset``, ``step()`` until done, ``finish``)."""
         self.reset(state)
-        while not self.done:
-            self.step()
+        steps, driver = self._steps, self.driver
+        while not self.done:  # step() without its checks and its StepView: the same calls
+            steps.send(driver.command(self.state, self.plan.chosen_deg))
         return self.finish()
 
     def finish(self) -> EpisodeResult:
-        """The run's result (``reset`` and the steps done); the view (GUI) ends."""
+        """The run's result (``reset`` and the steps done, normally to the end); the view (GUI) ends."""
         if self.world.view is not None:
             self.world.view.end()
         rec, cfg, driver = self.rec, self.config, self.driver
+        (vehicle_count, gap_obstacle, gap_traffic, in_range_steps, min_ttc_role, collided, sumo_collided, at_goal,
+         stopped) = self._tally
         # the run ends at the goal line, but it reached the goal only near the path (within one lane width)
-        reached = self.at_goal and abs(rec.column("path_offset_m")[-1]) <= self.course.lane_width_m
+        reached = at_goal and abs(rec.column("path_offset_m")[-1]) <= self.course.lane_width_m
         initial_field = self._initial_field if isinstance(driver, Driver) else None  # a user controller: none
         initial_min = initial_field.global_min_deg if initial_field is not None else math.nan
-        outcome = RunOutcome(reached, self.collided, self.sumo_collided,
-                             self._time_to_goal if reached else math.nan, initial_min, self._dt, self._gap_obstacle,
-                             self._gap_traffic, self._in_range_steps, self._contact, self.at_goal, self.stopped,
-                             self._min_ttc_role, cfg.metrics.ttc_threshold_s)
+        time_to_goal = self.t_s if reached else math.nan
+        outcome = RunOutcome(reached, collided, sumo_collided, time_to_goal, initial_min, self._dt, gap_obstacle,
+                             gap_traffic, in_range_steps, self._contact, at_goal, stopped, min_ttc_role,
+                             cfg.metrics.ttc_threshold_s)
         summary = summarize(driver.name, rec, outcome, self._veh.max_lat_acc_mps2)
         series = rec.array().copy()
         log = getattr(self.world, "log", None)
         paths = (log.build(series, TIMESERIES_COLUMNS, self.course.path, self._veh, cfg.lidar)
                  if self._trajectories and log is not None else None)
         return EpisodeResult(driver.name, summary, series, initial_field, self._initial_obstacles,
-                             self._initial_boxes, self._vehicle_count / len(rec), paths)
+                             self._initial_boxes, vehicle_count / len(rec), paths)
 
-    # -- one step's sensing, planning and recording ---------------------------------------------------------
-    def _sense(self) -> StepView:
-        k, state, world, driver, path = self.k, self.state, self.world, self.driver, self.course.path
-        t = round(k * self._dt, 9)  # no 3.5500000000000003 in the CSV
-        self.t_s, self._command = t, None
-        self._vehicle_count += world.vehicle_count()
-        self.seen = seen = world.observe()
-        others, ids, ego_pose = seen.boxes, seen.ids, seen.ego_pose
-        self.plan = plan = driver.plan(k, state, path, others, seen.velocities_xy)
-        min_gap, n_obstacles, chosen, target = plan
+    # -- the loop ------------------------------------------------------------------------------------------
+    def _view(self) -> StepView:
+        return StepView(self.k, self.t_s, self.state, self.plan, self.row, self.done, self.end_reason)
+
+    def _loop(self, state: BicycleState) -> Generator[None, Command, None]:
+        """The steps, from ``state``: each senses, plans, records and decides the end, then (unless it ended)
+        yields for the step's command, integrates the ego and advances the world. A generator, so that its
+        tallies stay locals (the cost of a step is the loop's, not an object's attributes)."""
+        world, driver, course, cfg, rec = self.world, self.driver, self.course, self.config, self.rec
+        path, obstacle_ids, veh, dt, max_steps = course.path, course.obstacle_ids, self._veh, self._dt, self.max_steps
         perception = driver.perception
-        if k == 0:
-            _, self._initial_obstacles, self._initial_field = perception.detailed(state.x_m, state.y_m,
-                                                                                  state.yaw_rad, others, target)
-            self._initial_boxes = others
+        lidar = perception.lidar
+        half_length, half_width = 0.5 * veh.length_m, 0.5 * veh.width_m
+        range_m, horizon_s = float(cfg.lidar.range_m), cfg.metrics.ttc_horizon_s
+        reading = cfg.metrics.lateral_acceleration
+        area = course.road_area
+        road_arrays = (area.segments, area.joints, area.junction_xy, area.junction_start) if area else None
+        on_road = (0.0, False, False)  # (off_road_m, on_forbidden_lane, wrong_way) where no road is known
+        goal_line_m = self._goal_line_m
+        still = StillTimer(cfg.scenario.stopped_end_s, dt)
+        collided = sumo_collided = at_goal = stopped = False
+        vehicle_count = in_range_steps = 0
+        gap_obstacle = gap_traffic = min_ttc = math.inf
+        min_ttc_role = None
+        last_ids, roles = None, np.zeros(0, dtype=np.int64)
         view = world.view
-        if view is not None:
-            lidar = perception.lidar
-            view.show(lidar.origin(state.x_m, state.y_m, state.yaw_rad), state.yaw_rad + math.radians(chosen),
-                      lidar.returns_xy(state.x_m, state.y_m, state.yaw_rad, others))
-        if ids != self._last_ids:  # the same vehicles as the step before (the usual case): the same roles
-            self._roles = role_codes(ids, self.course.obstacle_ids)
-            self._last_ids = ids
-        roles, veh = self._roles, self._veh
-        half_length, half_width = self._half
-        nearest, ttc = -1, math.inf
-        beta = slip_angle_rad(state.steer_rad, veh)  # Eq. 2: the TTC's ego velocity and the recorded slip
-        if ids:  # core.encounters.encounters, without its wrapper (one compiled call per step)
-            ox, oy = perception.lidar.origin(state.x_m, state.y_m, state.yaw_rad)
-            g_obs, g_tr, nearest, in_range = encounter_kernel(
-                state.x_m, state.y_m, state.yaw_rad, half_length, half_width, others.x_m, others.y_m,
-                others.yaw_rad, others.length_m, others.width_m, roles, ox, oy, self._range_m)
-            self._gap_obstacle, self._gap_traffic = min(self._gap_obstacle, g_obs), min(self._gap_traffic, g_tr)
-            self._in_range_steps += bool(in_range)
-            # every other vehicle, each holding its velocity and heading (core.ttc); the ego's velocity is its
-            # centre's: the speed along the heading plus the slip angle
-            ttc, holder = ttc_kernel(
-                state.x_m, state.y_m, state.yaw_rad, half_length, half_width, state.speed_mps * math.cos(beta),
-                state.speed_mps * math.sin(beta), others.x_m, others.y_m, others.yaw_rad, others.length_m,
-                others.width_m, seen.speed_mps, seen.lateral_speed_mps, self.config.metrics.ttc_horizon_s)
-            if ttc < self._min_ttc:
-                self._min_ttc = ttc
-                self._min_ttc_role = Role.OBSTACLE if roles[holder] == ROLE_OBSTACLE else Role.TRAFFIC
-        # core.road_area.RoadArea.check, without its wrapper; (0, False, False) where no road is known
-        road = (road_check(*self._road_arrays, state.x_m, state.y_m, state.yaw_rad, half_length, half_width)
-                if self._road_arrays else (0.0, False, False))
-        self.sumo_collided |= world.ego_collided()
-        # our exact outline check decides; SUMO's lane-based check ignores lateral position and reports
-        # rear-end "collisions" between side-by-side cars (kept as sumo_reported_collision)
-        self.collided |= min_gap <= 0.0
-        sumo_error = math.hypot(ego_pose[0] - state.x_m, ego_pose[1] - state.y_m) if ego_pose else math.nan
-        row, s = timeseries_row(t, state, path, chosen, min_gap, n_obstacles, sumo_error, road, ttc, beta,
-                                self.config.metrics.lateral_acceleration)
-        self.rec.append(row)
-        self.stopped = self._still.update(state.speed_mps)
-        ends, self.at_goal = run_ends(self.collided, s, self._goal_line_m, k, self.max_steps, self.stopped)
-        if ends:
-            self.done = True
-            if self.collided:
-                self._contact = self._touch(others, ids, roles, nearest)
-            self._time_to_goal = t if self.at_goal else math.nan
-            self.end_reason = self._reason()
-        return StepView(k, t, state, plan, row, self.done, self.end_reason)
+        for k in range(max_steps):
+            t = round(k * dt, 9)  # no 3.5500000000000003 in the CSV
+            vehicle_count += world.vehicle_count()
+            seen = world.observe()
+            others, ids, ego_pose = seen.boxes, seen.ids, seen.ego_pose
+            plan = driver.plan(k, state, path, others, seen.velocities_xy)
+            min_gap, n_obstacles, chosen, target = plan
+            if k == 0:
+                _, self._initial_obstacles, self._initial_field = perception.detailed(
+                    state.x_m, state.y_m, state.yaw_rad, others, target)
+                self._initial_boxes = others
+            if view is not None:
+                view.show(lidar.origin(state.x_m, state.y_m, state.yaw_rad), state.yaw_rad + math.radians(chosen),
+                          lidar.returns_xy(state.x_m, state.y_m, state.yaw_rad, others))
+            if ids != last_ids:  # the same vehicles as the step before (the usual case): the same roles
+                roles = role_codes(ids, obstacle_ids)
+                last_ids = ids
+            nearest, ttc = -1, math.inf
+            beta = slip_angle_rad(state.steer_rad, veh)  # Eq. 2: the TTC's ego velocity and the recorded slip
+            if ids:  # core.encounters.encounters, without its wrapper (one compiled call per step)
+                ox, oy = lidar.origin(state.x_m, state.y_m, state.yaw_rad)
+                g_obs, g_tr, nearest, in_range = encounter_kernel(
+                    state.x_m, state.y_m, state.yaw_rad, half_length, half_width, others.x_m, others.y_m,
+                    others.yaw_rad, others.length_m, others.width_m, roles, ox, oy, range_m)
+                gap_obstacle, gap_traffic = min(gap_obstacle, g_obs), min(gap_traffic, g_tr)
+                in_range_steps += bool(in_range)
+                # every other vehicle, each holding its velocity and heading (core.ttc); the ego's velocity is
+                # its centre's: the speed along the heading plus the slip angle
+                ttc, holder = ttc_kernel(
+                    state.x_m, state.y_m, state.yaw_rad, half_length, half_width, state.speed_mps * math.cos(beta),
+                    state.speed_mps * math.sin(beta), others.x_m, others.y_m, others.yaw_rad, others.length_m,
+                    others.width_m, seen.speed_mps, seen.lateral_speed_mps, horizon_s)
+                if ttc < min_ttc:
+                    min_ttc, min_ttc_role = ttc, Role.OBSTACLE if roles[holder] == ROLE_OBSTACLE else Role.TRAFFIC
+            # core.road_area.RoadArea.check, without its wrapper
+            road = (road_check(*road_arrays, state.x_m, state.y_m, state.yaw_rad, half_length, half_width)
+                    if road_arrays else on_road)
+            sumo_collided |= world.ego_collided()
+            # our exact outline check decides; SUMO's lane-based check ignores lateral position and reports
+            # rear-end "collisions" between side-by-side cars (kept as sumo_reported_collision)
+            collided |= min_gap <= 0.0
+            sumo_error = math.hypot(ego_pose[0] - state.x_m, ego_pose[1] - state.y_m) if ego_pose else math.nan
+            row, s = timeseries_row(t, state, path, chosen, min_gap, n_obstacles, sumo_error, road, ttc, beta, reading)
+            rec.append(row)
+            stopped = still.update(state.speed_mps)
+            ends, at_goal = run_ends(collided, s, goal_line_m, k, max_steps, stopped)
+            self.k, self.t_s, self.state, self.seen, self.plan, self.row, self._command = (
+                k, t, state, seen, plan, row, None)
+            self._tally = (vehicle_count, gap_obstacle, gap_traffic, in_range_steps, min_ttc_role, collided,
+                           sumo_collided, at_goal, stopped)
+            if ends:
+                if collided:
+                    self._contact = self._touch(others, ids, roles, nearest)
+                self.done, self.end_reason = True, self._reason()
+                yield
+                return
+            command = yield
+            state = step(state, command, veh, dt)
+            world.advance(state, round((k + 1) * dt, 9))
 
     def _reason(self) -> EndReason:
-        reached = self.at_goal and abs(self.rec.column("path_offset_m")[-1]) <= self.course.lane_width_m
-        return RunOutcome(reached, self.collided, False, math.nan, math.nan, crossed_goal=self.at_goal,
-                          stopped=self.stopped).end_reason
+        _, _, _, _, _, collided, _, at_goal, stopped = self._tally
+        reached = at_goal and abs(self.rec.column("path_offset_m")[-1]) <= self.course.lane_width_m
+        return RunOutcome(reached, collided, False, math.nan, math.nan, crossed_goal=at_goal,
+                          stopped=stopped).end_reason
 
     def _touch(self, others: Boxes, ids, roles, nearest: int) -> Contact | None:
         """Who the ego touched (the box with the smallest gap), with which part of its outline and, where the
