@@ -13,7 +13,7 @@ It can be stepped from outside (a Gymnasium environment, issue 20)::
     while not rollout.done:
         view = rollout.step()             # None: the run's own driver decides, exactly as run_scenario does
         # rollout.step(Command(steer_rad, accel_mps2)) overrides the driver for this step
-    result = rollout.finish()             # sim.episode.EpisodeResult, as run_episode returns
+    result = rollout.finish()             # EpisodeResult (here; sim.episode re-exports it), as run_episode returns
 
 ``rollout.run()`` does all of that. Stepping with ``step(rollout.driver_command())`` gives the trajectory of
 ``step()``: the driver's command is computed at most once per step and kept (its timing and speed law hold
@@ -117,7 +117,12 @@ class Rollout:
     moves the ego one step (under ``command``, a ``core.bicycle.Command``, or the driver's own when None) and
     the world to the next step's time, then senses, plans and records that step. ``done`` / ``end_reason``
     say whether and why it ended; ``finish()`` gives the ``EpisodeResult``. ``trajectories``: build every
-    vehicle's trajectory in ``finish`` (where the world logs them)."""
+    vehicle's trajectory in ``finish`` (where the world logs them).
+
+    After ``reset`` and each ``step`` these hold the current step: ``k``, ``t_s``, ``state`` (the ego,
+    ``core.bicycle.BicycleState``), ``plan`` (``core.drive.Plan``), ``seen`` (what ``World.observe`` returned:
+    the others' boxes, ids, speeds; plain numpy, no SUMO objects), ``row`` (its TIMESERIES_COLUMNS row),
+    ``rec`` (the ``metrics.Recorder`` of every row so far), ``done``, ``end_reason``."""
 
     def __init__(self, world: World, driver: Driver | ControllerDriver, course: Course, config: Config,
                  trajectories: bool = True, start: BicycleState | None = None) -> None:

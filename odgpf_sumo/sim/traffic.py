@@ -5,7 +5,7 @@ begin and lets traffic run ``warmup_s`` around it, at SUMO's default step of
 1 s (``warmup_step_s``: twenty times fewer steps than the runs' 0.05 s). With
 ``warmup_until_traffic`` (``--warmup auto``) it then goes on step by step until
 a traffic vehicle is on the ego's stretch (its edge, from its start to its goal)
-or within lidar range of its start (``traffic_near``), at most until
+or within lidar range of its start (``sim.context.RunContext.traffic_near``), at most until
 ``warmup_max_s``; the vehicles around the obstacle are read from one context
 subscription, ended before the state is saved. SUMO then saves its state
 (random number generators included) and the runs load it into a simulation
@@ -22,6 +22,9 @@ time off the grid of its step never enters (SUMO could not insert the
 obstacle): the warm-up therefore begins at the demand's begin aligned down to
 a multiple of ``warmup_step_s`` (``warmup_begin_s``), e.g. 57600 s for a
 demand whose earliest departure is 57600.2 s with 1 s steps.
+
+The warm-up, the start clearance and the count of traffic ahead are methods of a placed scenario's run,
+``sim.context.RunContext``; this module holds the demand and the constants.
 """
 
 from __future__ import annotations
