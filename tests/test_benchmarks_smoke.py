@@ -39,6 +39,7 @@ EXPECTED: dict[str, tuple[str, ...]] = {
     "studies/batch_profile.py": ("tree", "runs", "worker_total_s", "parent_total_s"),
     "studies/lateral_steps.py": ("traffic_steps", "max_across_road_m", "steps_across_1m", "collided_in_first_2_s"),
     "studies/lateral_tables.py": (),
+    "studies/loop_ab.py": ("kind", "old_us_per_step", "new_us_per_step", "median_ratio_new_over_old"),
     "studies/speed_laws.py": (),
 }
 """Each benchmark script, and the keys of the first JSON line it prints to stdout (none: not a JSON printer)."""

@@ -150,7 +150,9 @@ class PreparedRun:
 def prepare_run(sim: Simulation, setup: RunSetup, seed: int, function, state_file: Path | None = None,
                 trajectories: bool = True, warmup_s: float = math.nan) -> PreparedRun:
     """One run of ``function`` in ``seed``'s conditions set up exactly as ``run_functions`` sets it up, up to the
-    first step: SUMO (re)loaded in ``sim`` (started on first use), the obstacles and the ego placed.
+    first step: SUMO (re)loaded in ``sim`` (started on first use), the obstacles and the ego placed. ``setup``
+    as ``run_scenario`` makes it: ``api.inputs.prepare(...).run_setup(cache_dir)``; ``function``: an
+    ``AttractiveKind``, a user function or a ``core.control.UserController``.
 
     Without traffic (``setup.demand`` None): a fresh simulation and ``place_vehicles``. With traffic:
     ``state_file`` holds the seed's warm-up (``warm_up_seed(sim, setup, seed, state_file)``, which returns
