@@ -152,7 +152,7 @@ class Rollout:
         if self.world.view is not None:
             self.world.view.begin(self.driver.name)
         self._steps = self._loop(state)
-        next(self._steps)
+        self._advance(None)
         return self._view()
 
     def step(self, command: Command | None = None) -> StepView:
@@ -165,7 +165,7 @@ class Rollout:
         advance only on the steps where it commands or is asked. RuntimeError before ``reset`` or once done."""
         if self.done or not self._started:
             raise RuntimeError("step() before reset() or after the run ended")
-        self._steps.send(self.driver_command() if command is None else command)
+        self._advance(self.driver_command() if command is None else command)
         return self._view()
 
     def driver_command(self) -> Command:
@@ -186,9 +186,9 @@ class Rollout:
     def run(self, state: BicycleState | None = None) -> EpisodeResult:
         """The whole run under the driver (``reset``, ``step()`` until done, ``finish``)."""
         self.reset(state)
-        steps, driver = self._steps, self.driver
+        advance, driver = self._advance, self.driver
         while not self.done:  # step() without its checks and its StepView: the same calls
-            steps.send(driver.command(self.state, self.plan.chosen_deg))
+            advance(driver.command(self.state, self.plan.chosen_deg))
         return self.finish()
 
     def finish(self) -> EpisodeResult:
@@ -215,6 +215,15 @@ class Rollout:
                              self._initial_boxes, vehicle_count / len(rec), paths)
 
     # -- the loop ------------------------------------------------------------------------------------------
+    def _advance(self, command: Command | None) -> None:
+        """The loop on to its next step under ``command`` (None: the first step). The generator returns when the
+        run ends, and is dropped then: its frame holds the rollout, a cycle that would keep every step's
+        frames and boxes alive until the garbage collector came by."""
+        try:
+            self._steps.send(command)
+        except StopIteration:
+            self._steps = None
+
     def _view(self) -> StepView:
         return StepView(self.k, self.t_s, self.state, self.plan, self.row, self.done, self.end_reason)
 
@@ -294,7 +303,6 @@ class Rollout:
                 if collided:
                     self._contact = self._touch(others, ids, roles, nearest)
                 self.done, self.end_reason = True, self._reason()
-                yield
                 return
             command = yield
             state = step(state, command, veh, dt)

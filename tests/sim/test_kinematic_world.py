@@ -3,7 +3,9 @@ cut-in law SUMO's cut-ins share, and the step loop through it (sim/rollout.py) s
 
 from __future__ import annotations
 
+import gc
 import math
+import weakref
 from dataclasses import replace
 
 import numpy as np
@@ -130,3 +132,17 @@ def test_an_overriding_command_in_the_kinematic_world():
     assert view.state.x_m == pytest.approx(0.5 * (5.0 + view.state.speed_mps) * dt, abs=1e-12)
     with pytest.raises(RuntimeError):
         dry_run(AttractiveKind.LINEAR, cfg).step()  # before reset
+
+
+def test_a_finished_rollout_is_freed_at_once():
+    """No reference cycle is left (the loop's generator is dropped at the end): a run's steps and boxes go with
+    the rollout, not at the garbage collector's next pass."""
+    gc.disable()
+    try:
+        rollout = dry_run(AttractiveKind.LINEAR, _cut_in_config())
+        rollout.run()
+        ref = weakref.ref(rollout)
+        del rollout
+        assert ref() is None
+    finally:
+        gc.enable()
