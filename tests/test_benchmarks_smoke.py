@@ -72,7 +72,8 @@ def test_benchmark_smoke(script, tmp_path):
 
 
 def test_stage_timing_names_resolve():
-    """Every stage the per-stage timers wrap exists in the package (the names moved once: core/drive.py)."""
+    """Every stage the per-stage timers wrap exists in the package, where the loop calls it (the names moved to
+    core/drive.py, then the bicycle step to the one step loop, sim/rollout.py)."""
     sys.path.insert(0, str(BENCHMARKS))
     try:
         from stage_timing import STAGES, _resolve
@@ -81,6 +82,7 @@ def test_stage_timing_names_resolve():
     for _, module, attr in STAGES:
         owner, leaf = _resolve(module, attr)
         assert callable(getattr(owner, leaf))
-    drive = [_resolve(m, a)[0].__name__ for n, m, a in STAGES if n in ("target_bearing", "steering_command",
-                                                                      "bicycle_step")]
-    assert drive == ["odgpf_sumo.core.drive"] * 3
+    drive = {n: _resolve(m, a)[0].__name__ for n, m, a in STAGES if n in ("target_bearing", "steering_command",
+                                                                          "bicycle_step")}
+    assert drive == {"target_bearing": "odgpf_sumo.core.drive", "steering_command": "odgpf_sumo.core.drive",
+                     "bicycle_step": "odgpf_sumo.sim.rollout"}
