@@ -28,7 +28,8 @@ from step_overhead import LEVELS, Bench
 
 from odgpf_sumo.core.geometry import Boxes
 from odgpf_sumo.core.lidar import Lidar
-from odgpf_sumo.sim.episode import CONTEXT_MARGIN_M, obstacle_spot
+from odgpf_sumo.sim.episode import CONTEXT_MARGIN_M
+from odgpf_sumo.sim.obstacles import add_obstacles
 from odgpf_sumo.sumo.simulation import OBSTACLE_ID
 
 
@@ -58,7 +59,7 @@ def sumo_side(bench, name: str, args: list[str], sumo_steps: int = 1143) -> dict
         return total / sumo_steps / 1e3
 
     def obstacle(sim):
-        sim.add_parked(OBSTACLE_ID, obstacle_spot(bench.placement), bench.config.vehicle)
+        add_obstacles(sim, bench.placement.obstacles, bench.config.vehicle)
 
     def subscribed(sim):
         obstacle(sim)

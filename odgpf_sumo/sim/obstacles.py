@@ -16,13 +16,12 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-import numpy as np
-
 from odgpf_sumo.config.obstacles import Direction, ObstacleConfig, Side
 from odgpf_sumo.core.geometry import Boxes, boxes_overlap
 from odgpf_sumo.core.path import StraightPath
 from odgpf_sumo.core.road import Lane, RoadNetwork
 from odgpf_sumo.core.road_area import RoadArea
+from odgpf_sumo.core.world import cut_in_progress
 from odgpf_sumo.errors import ScenarioError
 from odgpf_sumo.sumo.simulation import OBSTACLE_ID, OBSTACLE_TYPE, LaneSpot
 
@@ -201,15 +200,6 @@ def check_clear_of(placed: tuple[PlacedObstacle, ...], ego: Boxes) -> None:
             raise ScenarioError(f"obstacle {i + 1} overlaps the ego where it starts")
 
 
-def obstacle_boxes(placed: tuple[PlacedObstacle, ...]) -> Boxes:
-    """The obstacles' boxes where they start."""
-    if not placed:
-        return Boxes.empty()
-    return Boxes(np.array([p.x_m for p in placed]), np.array([p.y_m for p in placed]),
-                 np.array([p.yaw_rad for p in placed]), np.array([p.length_m for p in placed]),
-                 np.array([p.width_m for p in placed]))
-
-
 class _Body:
     """An obstacle's size, as Simulation's vehicle types take it."""
 
@@ -329,7 +319,8 @@ def _cut_in_window(ob: PlacedObstacle) -> tuple[float, float]:
 
 class CutIns:
     """The cut-ins of a run: each step, an obstacle whose ``cut_in_at_s`` has come moves across towards
-    its target lane (a smooth, cosine-shaped lateral move over ``cut_in_duration_s``) and changes lane
+    its target lane (a smooth, cosine-shaped lateral move over ``cut_in_duration_s``: core.world.cut_in_progress)
+    and changes lane
     where it is nearer the target lane's centre than its own. Empty (and free) without cut-ins."""
 
     def __init__(self, placed: tuple[PlacedObstacle, ...]) -> None:
@@ -344,8 +335,8 @@ class CutIns:
             at_s, duration_s = _cut_in_window(ob)
             if t_s < at_s:
                 continue
-            f = min(1.0, (t_s - at_s) / duration_s)
-            across = ob.lateral_m + ob.cut_in_shift_m * 0.5 * (1.0 - math.cos(math.pi * f))  # in the start lane
+            # in the start lane's frame; the one cut-in law (the dry run's kinematic world moves by it too)
+            across = ob.lateral_m + ob.cut_in_shift_m * cut_in_progress(t_s, at_s, duration_s)
             if ob.vehicle_id not in self.changed and abs(across - ob.cut_in_shift_m) < abs(across):
                 self.changed.add(ob.vehicle_id)
                 sim.set_lateral(ob.vehicle_id, across - ob.cut_in_shift_m, ob.cut_in_lane_index)
