@@ -9,9 +9,10 @@ import pytest
 
 PACKAGE = Path(__file__).resolve().parents[1] / "odgpf_sumo"
 
-LAYERS = {"core": 1, "sumo": 2, "sim": 3, "report": 4, "batch": 5, "api": 6, "studies": 7, "cli": 7}
+LAYERS = {"core": 1, "sumo": 2, "sim": 3, "report": 4, "batch": 5, "api": 6, "studies": 7, "cli": 7, "env": 7}
 """Rank of each layer: a module may import its own layer and those below it. Layers of one rank stand side by
-side and import neither each other: the studies (sweeps, searches) and the command line both sit on the API."""
+side and import neither each other: the studies (sweeps, searches), the command line and the Gymnasium environment
+all sit on the API."""
 SHARED = {"config", "errors", "atomic", "version"}
 """Top-level modules and the config package, which every layer may import; they import only each other."""
 ENTRY = {"__init__", "__main__"}

@@ -191,11 +191,12 @@ def place(network: NetworkInput, config: Config, functions: tuple[AttractiveFunc
 def prepare(network: str | Path, *, functions: Any = None, traffic: int | None = None,
             traffic_file: str | Path | Iterable[str | Path] | None = None, seed: int | None = None,
             config: Config | str | Path | None = None, overrides: Mapping[str, Mapping[str, Any]] | None = None,
-            for_workers: bool = False, controllers: Any = None) -> Prepared:
+            for_workers: bool = False, controllers: Any = None, scenario: str | None = None) -> Prepared:
     """The API's arguments, resolved and checked, in this order: the network, its scenario.toml or
-    ``config``, ``overrides``, then ``seed``, ``traffic``/``traffic_file`` and ``functions``."""
+    ``config`` (with ``scenario``, a catalogue scenario's name, on top, as ``--scenario``), ``overrides``, then
+    ``seed``, ``traffic``/``traffic_file`` and ``functions``."""
     net = resolve_network(network)
-    cfg, config_dir = base_config(net, config)
+    cfg, config_dir = base_config(net, config, scenario)
     cfg = apply_overrides(cfg, overrides)
     cfg = apply_seed(cfg, seed)
     cfg = apply_traffic(cfg, net, config_dir, traffic, traffic_file)

@@ -1,0 +1,93 @@
+"""The environment's adapter onto the project's one step loop (``sim.rollout.Rollout``), made steppable.
+
+``SumoStepper`` opens each episode's run as ``run_scenario`` does (``sim.driver``: the seed's empty road, or its
+traffic warmed up once and saved, then the start cleared and the ego placed) and steps the same ``Rollout``
+that ``run_episode`` runs to its end. Nothing of the loop is copied here: a step is ``Rollout.step``.
+"""
+
+from __future__ import annotations
+
+import tempfile
+from pathlib import Path
+from typing import NamedTuple
+
+from odgpf_sumo.core.bicycle import Command
+from odgpf_sumo.core.control import Observation
+from odgpf_sumo.sim.driver import RunSetup
+from odgpf_sumo.sim.metrics import EndReason
+from odgpf_sumo.sumo.connection import Backend
+from odgpf_sumo.sumo.simulation import Simulation
+
+
+class EpisodeEnd(NamedTuple):
+    """How an episode ended, for Gymnasium: ``reason`` (summary.csv's ``end_reason``, or ``off_road``) and whether
+    it is a terminal state (``terminated``) or a cut (``truncated``)."""
+
+    reason: str
+    terminated: bool
+
+
+OFF_ROAD_END = EpisodeEnd("off_road", True)
+"""The environment's own end (``EnvConfig.end_off_road``): the ego's outline left the drivable area."""
+
+_ENDS = {EndReason.GOAL: True, EndReason.GOAL_OFF_PATH: True, EndReason.COLLISION: True,
+         EndReason.TIMEOUT: False, EndReason.STOPPED: False}
+"""The loop's ends: the goal line (on the path or off it) and a collision are terminal; the maximum time and
+standing still for ``[scenario] stopped_end_s`` cut the episode (truncated)."""
+
+
+def end_of(reason: EndReason) -> EpisodeEnd:
+    """The episode's end of the loop's ``reason``."""
+    return EpisodeEnd(reason.value, _ENDS[reason])
+
+
+class SumoStepper:
+    """One SUMO simulation (started at the first ``start``, reloaded for each) and the current run's ``Rollout``.
+
+    ``setup``: the run's ``RunSetup`` (``api.inputs.Prepared.run_setup``); ``function``: the ODG-PF function whose
+    driver the rollout holds; ``work_dir``: where each seed's warmed-up traffic state is saved (kept, so that a
+    second episode of a seed does not warm it up again)."""
+
+    def __init__(self, setup: RunSetup, function, work_dir: Path, backend: Backend = Backend.LIBSUMO) -> None:
+        self.setup, self.function, self.backend = setup, function, backend
+        self.work_dir = Path(work_dir)
+        self.sim: Simulation | None = None
+        self.rollout = None
+        self._warm: dict[int, tuple[Path, float]] = {}
+        self._states: tempfile.TemporaryDirectory | None = None
+
+    def start(self, seed: int):
+        """Open ``seed``'s run and sense, plan and record its first step (``Rollout.reset``'s ``StepView``)."""
+        if self.sim is None:
+            self.sim = Simulation(backend=self.backend)
+        self.rollout = self._open_rollout(seed)
+        return self.rollout.reset()
+
+    def step(self, command: Command | None):
+        return self.rollout.step(command)
+
+    def driver_command(self) -> Command:
+        return self.rollout.driver_command()
+
+    def observation(self) -> Observation:
+        return self.rollout.observation()
+
+    def finish(self):
+        """The run's ``sim.episode.EpisodeResult`` (its summary row, its timeseries)."""
+        return self.rollout.finish()
+
+    def close(self) -> None:
+        self.rollout = None
+        if self.sim is not None:
+            self.sim.close()
+            self.sim = None
+        if self._states is not None:
+            self._states.cleanup()
+            self._states = None
+
+    def _open_rollout(self, seed: int):
+        """``seed``'s run, set up in ``self.sim`` as ``sim.driver.run_functions`` sets it up, as a Rollout."""
+        raise NotImplementedError("the steppable loop (sim.rollout.Rollout, branch world-loop) has not landed")
+
+
+__all__ = ["OFF_ROAD_END", "EpisodeEnd", "SumoStepper", "end_of"]
