@@ -9,6 +9,7 @@ paper's controller is one more policy of the environment.
 
 from __future__ import annotations
 
+import copy
 import math
 import tempfile
 import weakref
@@ -97,9 +98,9 @@ class AvoidanceEnv(gymnasium.Env):
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
         """Start an episode on SUMO seed ``seed`` (the traffic's and SUMO's; default: the configuration's seed
         for the first episode, then the seed after the last one, as a batch's consecutive seeds)."""
-        super().reset(seed=seed)
         if seed is not None and not (isinstance(seed, int) and 0 <= seed <= MAX_SEED):
             raise UserError(f"seed must be an integer from 0 to {MAX_SEED}, got {seed!r}")
+        super().reset(seed=seed)
         run_seed = self._next_seed if seed is None else seed
         self._hold_libsumo()
         self._running = False
@@ -108,7 +109,8 @@ class AvoidanceEnv(gymnasium.Env):
         self._running, self.result = True, None
         row = dict(zip(TIMESERIES_COLUMNS, view.row))
         self._motion = Motion(row["path_s_m"], row["speed_mps"])
-        info = {"seed": run_seed, "metrics": row, "placement": self.placement, "env": self.settings.as_dict()}
+        info = {"seed": run_seed, "metrics": row, "placement": copy.deepcopy(self.placement),
+                "env": self.settings.as_dict()}
         if view.done:  # it cannot move: collided (or at the goal) where it appeared
             self._running = False
             info.update(self._finish(end_of(view.end_reason)))

@@ -23,25 +23,34 @@ SCALARS = ("speed_mps", "steer_rad", "heading_error_rad", "lateral_offset_m", "g
 
 
 def observation_space(config: Config) -> gymnasium.spaces.Dict:
-    """``ranges_m`` (every configured beam, [0, lidar.range_m]), ``speed_mps`` [0, inf), ``steer_rad`` (within
+    """``ranges_m`` (every configured beam, [0, lidar.range_m]), ``speed_mps``, ``steer_rad`` (within
     +-vehicle.max_steer_deg), ``heading_error_rad`` ([-pi, pi], counter-clockwise from the path's heading),
     ``lateral_offset_m`` (left of the path positive), ``goal_distance_m`` (along the path to the goal line,
-    negative past it); each a float64 Box, the scalars of shape (1,)."""
+    negative past it); each a float64 Box, the scalars of shape (1,), bounded by what the ego can reach in an
+    episode (``reach``)."""
     beams = len(beam_angles_deg(config.lidar.fov_deg, config.lidar.resolution_deg))
     steer = math.radians(config.vehicle.max_steer_deg)
-    inf = np.inf
+    top_mps, reach_m = reach(config)
+    goal_line_m = config.scenario.goal_distance_m - config.scenario.goal_tolerance_m
 
     def one(low: float, high: float) -> gymnasium.spaces.Box:
         return gymnasium.spaces.Box(low, high, shape=(1,), dtype=np.float64)
 
     return gymnasium.spaces.Dict({
         "ranges_m": gymnasium.spaces.Box(0.0, float(config.lidar.range_m), shape=(beams,), dtype=np.float64),
-        "speed_mps": one(0.0, inf),
+        "speed_mps": one(0.0, top_mps),
         "steer_rad": one(-steer, steer),
         "heading_error_rad": one(-math.pi, math.pi),
-        "lateral_offset_m": one(-inf, inf),
-        "goal_distance_m": one(-inf, inf),
+        "lateral_offset_m": one(-reach_m, reach_m),
+        "goal_distance_m": one(goal_line_m - reach_m, goal_line_m + reach_m),
     })
+
+
+def reach(config: Config) -> tuple[float, float]:
+    """(the highest speed [m/s], the farthest distance [m]) the ego can reach in one episode: from the scenario's
+    speed at ``[vehicle] max_accel_mps2`` for ``[scenario] max_time_s``; the observation's finite bounds."""
+    v0, a, t = config.scenario.speed_mps, config.vehicle.max_accel_mps2, config.scenario.max_time_s
+    return v0 + a * t, v0 * t + 0.5 * a * t * t
 
 
 def observe(observation: Observation, goal_line_m: float) -> dict[str, np.ndarray]:
@@ -103,5 +112,5 @@ def to_action(command: Command, limits: ActionLimits) -> np.ndarray:
     return np.array([min(1.0, max(-1.0, steer)), min(1.0, max(-1.0, accel))])
 
 
-__all__ = ["SCALARS", "ActionLimits", "action_space", "flat", "observation_space", "observe", "to_action",
+__all__ = ["SCALARS", "ActionLimits", "action_space", "flat", "observation_space", "observe", "reach", "to_action",
            "to_command"]

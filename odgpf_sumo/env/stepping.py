@@ -7,14 +7,14 @@ that ``run_episode`` runs to its end. Nothing of the loop is copied here: a step
 
 from __future__ import annotations
 
-import tempfile
 from pathlib import Path
 from typing import NamedTuple
 
 from odgpf_sumo.core.bicycle import Command
 from odgpf_sumo.core.control import Observation
-from odgpf_sumo.sim.driver import RunSetup
+from odgpf_sumo.sim.driver import RunSetup, prepare_run, warm_up_seed
 from odgpf_sumo.sim.metrics import EndReason
+from odgpf_sumo.sim.rollout import Rollout
 from odgpf_sumo.sumo.connection import Backend
 from odgpf_sumo.sumo.simulation import Simulation
 
@@ -52,9 +52,9 @@ class SumoStepper:
         self.setup, self.function, self.backend = setup, function, backend
         self.work_dir = Path(work_dir)
         self.sim: Simulation | None = None
-        self.rollout = None
+        self.rollout: Rollout | None = None
         self._warm: dict[int, tuple[Path, float]] = {}
-        self._states: tempfile.TemporaryDirectory | None = None
+        """Each seed's saved warm-up and how long it ran (runs in traffic)."""
 
     def start(self, seed: int):
         """Open ``seed``'s run and sense, plan and record its first step (``Rollout.reset``'s ``StepView``)."""
@@ -81,13 +81,19 @@ class SumoStepper:
         if self.sim is not None:
             self.sim.close()
             self.sim = None
-        if self._states is not None:
-            self._states.cleanup()
-            self._states = None
 
-    def _open_rollout(self, seed: int):
-        """``seed``'s run, set up in ``self.sim`` as ``sim.driver.run_functions`` sets it up, as a Rollout."""
-        raise NotImplementedError("the steppable loop (sim.rollout.Rollout, branch world-loop) has not landed")
+    def _open_rollout(self, seed: int) -> Rollout:
+        """``seed``'s run, set up in ``self.sim`` as ``sim.driver.run_functions`` sets it up (``prepare_run``), not
+        yet driven. In traffic the seed's warm-up runs once and is saved in ``work_dir``; its later episodes load
+        it, as a batch's functions do. No trajectories.csv rows are built (the environment returns none)."""
+        setup = self.setup
+        if setup.demand is None:
+            return prepare_run(self.sim, setup, seed, self.function, trajectories=False).rollout
+        if seed not in self._warm:
+            state_file = self.work_dir / f"warmup-{seed}.xml"
+            self._warm[seed] = (state_file, warm_up_seed(self.sim, setup, seed, state_file))
+        state_file, warmup_s = self._warm[seed]
+        return prepare_run(self.sim, setup, seed, self.function, state_file, False, warmup_s).rollout
 
 
 __all__ = ["OFF_ROAD_END", "EpisodeEnd", "SumoStepper", "end_of"]

@@ -38,6 +38,9 @@ def test_the_observation_space_has_every_configured_beam_and_the_vehicle_s_steer
     assert space["ranges_m"].high.max() == 70.0 and space["ranges_m"].low.min() == 0.0
     assert space["steer_rad"].high[0] == pytest.approx(math.radians(35.0))
     assert space["heading_error_rad"].low[0] == -math.pi
+    # the farthest the ego gets in 60 s from 5 m/s at 3 m/s^2: 5 * 60 + 3 * 60^2 / 2 = 5700 m, at 185 m/s
+    assert space["speed_mps"].high[0] == 185.0 and space["lateral_offset_m"].high[0] == 5700.0
+    assert (space["goal_distance_m"].low[0], space["goal_distance_m"].high[0]) == (70.0 - 5700.0, 70.0 + 5700.0)
     # a 90 deg lidar at 1 deg: 91 beams (-45 .. 45 inclusive)
     narrow = replace(Config(), lidar=replace(Config().lidar, fov_deg=90.0, resolution_deg=1.0))
     assert observation_space(narrow)["ranges_m"].shape == (91,)
