@@ -33,6 +33,9 @@ from odgpf_sumo.sumo.connection import Backend
 ENV_ID = "odgpf_sumo/Avoidance-v0"
 """The registered id (``gymnasium.make("odgpf_sumo.env:odgpf_sumo/Avoidance-v0")`` imports this package first)."""
 
+AGENT = "agent"
+"""The summary row's ``function`` of an episode: the agent's actions drove it (whatever they were)."""
+
 _LIBSUMO_HOLDER: weakref.ref | None = None
 """The environment of this process that holds its libsumo simulation (libsumo: one simulation per process)."""
 
@@ -149,9 +152,10 @@ class AvoidanceEnv(gymnasium.Env):
     # -- beyond Gymnasium ------------------------------------------------------------------------------------
     def driver_action(self) -> np.ndarray:
         """The action of the run's own ODG-PF driver now (``Rollout.driver_command`` mapped into the action Box):
-        stepping with it drives the ego as ``run_scenario`` does."""
-        if not self._running:
-            raise RuntimeError("no episode is running: call reset()")
+        stepping with it drives the ego as ``run_scenario`` does. Zeros once the episode has ended (so that
+        ``AsyncVectorEnv.call("driver_action")`` works while a sub-environment waits for its autoreset)."""
+        if not self._running:  # ended: a vector env's next step resets it and ignores the action
+            return np.zeros(2)
         return to_action(self.stepper.driver_command(), self.limits)
 
     def _observe(self) -> dict[str, np.ndarray]:
@@ -161,6 +165,7 @@ class AvoidanceEnv(gymnasium.Env):
         self.result = self.stepper.finish()
         summary = dict(self.result.summary)
         summary["end_reason"] = end.reason  # "off_road" where the environment ended it (run_scenario never does)
+        summary["function"] = AGENT  # the agent drove, not the function (its name: info["placement"]["method"])
         return {"end_reason": end.reason, "summary": summary}
 
     def _hold_libsumo(self) -> None:
@@ -176,4 +181,4 @@ class AvoidanceEnv(gymnasium.Env):
         _LIBSUMO_HOLDER = weakref.ref(self)
 
 
-__all__ = ["ENV_ID", "AvoidanceEnv", "placement_info"]
+__all__ = ["AGENT", "ENV_ID", "AvoidanceEnv", "placement_info"]

@@ -4,6 +4,10 @@ environment against run_scenario, the off-road end, one libsumo simulation per p
 from __future__ import annotations
 
 import math
+import os
+import subprocess
+import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -18,6 +22,7 @@ from odgpf_sumo.sim.metrics import TIMESERIES_COLUMNS  # noqa: E402
 pytestmark = pytest.mark.sumo
 
 MAKE_ID = f"odgpf_sumo.env:{ENV_ID}"
+ROOT = Path(__file__).resolve().parents[2]
 
 
 @pytest.fixture
@@ -75,10 +80,13 @@ def test_reset_without_a_seed_takes_the_configured_one_then_the_next(env):
         env.reset(seed=-1)
 
 
-def test_the_odgpf_policy_through_the_environment_is_run_scenario_s_run():
+@pytest.mark.parametrize("traffic", [None, 30], ids=["empty-road", "traffic-30"])
+def test_the_odgpf_policy_through_the_environment_is_run_scenario_s_run(traffic):
     # run_scenario first: libsumo runs one simulation per process, and the environment opens its own
-    reference = odgpf_sumo.run_scenario("square_crossroad", functions=["linear"]).runs[0].result
-    made = gymnasium.make(MAKE_ID, network="square_crossroad", function="linear", env={"end_off_road": False})
+    reference = odgpf_sumo.run_scenario("square_crossroad", functions=["linear"], traffic=traffic,
+                                        seed=4).runs[0].result
+    made = gymnasium.make(MAKE_ID, network="square_crossroad", function="linear", traffic=traffic, seed=4,
+                          env={"end_off_road": False})
     try:
         env = made.unwrapped
         obs, _ = made.reset()
@@ -163,3 +171,50 @@ def test_the_reward_s_progress_is_metres_along_the_path(env):
     assert reward == pytest.approx(info["reward_terms"]["progress"] + info["reward_terms"]["jerk"])
     assert info["reward_terms"]["progress"] == pytest.approx(5.0 * 0.05, rel=1e-9)
     assert math.isfinite(reward)
+
+
+def _example():
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("gym_evaluate", ROOT / "examples" / "gym_evaluate.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_a_policy_as_a_user_controller_drives_as_it_does_through_the_environment(tmp_path, monkeypatch):
+    # the example's "trained" policy, by reference (module:attr) as a batch names it, in run_scenario; then the
+    # same policy through the environment: the same trajectory (every column but desired_heading_deg, which is
+    # ODG-PF's choice in the environment and empty for a controller)
+    monkeypatch.syspath_prepend(str(ROOT / "examples"))
+    reference = odgpf_sumo.run_scenario("square_crossroad", functions=["linear"],
+                                        controllers=["gym_evaluate:Trained"]).runs
+    by_name = {r.function: r.result for r in reference}
+    assert set(by_name) == {"linear", "trained"}
+    policy = _example().trained_policy
+    env = AvoidanceEnv("square_crossroad", env={"end_off_road": False})
+    try:
+        obs, _ = env.reset()
+        while True:
+            obs, _, terminated, truncated, info = env.step(policy(obs))
+            if terminated or truncated:
+                break
+        keep = [i for i, c in enumerate(TIMESERIES_COLUMNS) if c != "desired_heading_deg"]
+        np.testing.assert_allclose(env.result.timeseries[:, keep], by_name["trained"].timeseries[:, keep],
+                                   rtol=0.0, atol=1e-9)
+        assert info["end_reason"] == by_name["trained"].summary["end_reason"]
+    finally:
+        env.close()
+
+
+@pytest.mark.slow
+def test_the_example_evaluates_three_policies_on_async_vector_env():
+    out = subprocess.run([sys.executable, str(ROOT / "examples" / "gym_evaluate.py"), "--episodes", "1", "--vector"],
+                         capture_output=True, text=True, timeout=300, cwd=ROOT,
+                         env={**os.environ, "PYTHONPATH": str(ROOT)})
+    assert out.returncode == 0, out.stderr
+    lines = out.stdout.splitlines()
+    assert lines[0].split()[:2] == ["policy", "episodes"]
+    rows = {line.split()[0]: line.split() for line in lines[1:]}
+    assert set(rows) == {"random", "odgpf", "trained"}
+    assert rows["odgpf"][1] == "1" and "'goal': 1" in " ".join(rows["odgpf"])
