@@ -22,6 +22,7 @@ EXPECTED: dict[str, tuple[str, ...]] = {
     "batch_throughput.py": ("runs_per_hour", "parallel_efficiency", "cpu_share"),
     "compare_results.py": (),
     "episode_cpu.py": ("code", "us_per_step"),
+    "env_step.py": ("kind", "loop_best_us", "env_best_us", "overhead_us_per_step"),
     "lidar_scaling.py": ("kind", "fast_scan_us"),
     "memory_checks.py": ("kind", "traced_peak_kib"),
     "stage_timing.py": ("kind", "us_per_step"),

@@ -82,6 +82,14 @@ class SumoStepper:
             self.sim.close()
             self.sim = None
 
+    def warm_state(self, seed: int) -> tuple[Path, float]:
+        """(the file holding ``seed``'s warmed-up traffic, how long the warm-up ran [s]): ``warm_up_seed`` in
+        ``self.sim`` the first time, then the saved one."""
+        if seed not in self._warm:
+            state_file = self.work_dir / f"warmup-{seed}.xml"
+            self._warm[seed] = (state_file, warm_up_seed(self.sim, self.setup, seed, state_file))
+        return self._warm[seed]
+
     def _open_rollout(self, seed: int) -> Rollout:
         """``seed``'s run, set up in ``self.sim`` as ``sim.driver.run_functions`` sets it up (``prepare_run``), not
         yet driven. In traffic the seed's warm-up runs once and is saved in ``work_dir``; its later episodes load
@@ -89,10 +97,7 @@ class SumoStepper:
         setup = self.setup
         if setup.demand is None:
             return prepare_run(self.sim, setup, seed, self.function, trajectories=False).rollout
-        if seed not in self._warm:
-            state_file = self.work_dir / f"warmup-{seed}.xml"
-            self._warm[seed] = (state_file, warm_up_seed(self.sim, setup, seed, state_file))
-        state_file, warmup_s = self._warm[seed]
+        state_file, warmup_s = self.warm_state(seed)
         return prepare_run(self.sim, setup, seed, self.function, state_file, False, warmup_s).rollout
 
 
