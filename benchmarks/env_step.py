@@ -15,6 +15,8 @@ Each round runs, in turn (A, B, A, B, ...), in one and the same SUMO simulation 
 
 ``time.process_time`` per recorded step (this process, libsumo included), best of the rounds and median;
 ``overhead_us_per_step`` = env - loop (best against best). One JSON line on stdout.
+
+    python benchmarks/env_step.py --table benchmarks/results/env-step.jsonl   # docs/gym.md's table of a record
 """
 
 from __future__ import annotations
@@ -26,11 +28,13 @@ import time
 from pathlib import Path
 
 import odgpf_sumo
-from odgpf_sumo.env import AvoidanceEnv
 from odgpf_sumo.sim.driver import prepare_run
 
+RESULTS = "benchmarks/results/env-step.jsonl"
+"""The committed record docs/gym.md's table is written from (tools/regenerate_docs.py)."""
 
-def loop_run(env: AvoidanceEnv, seed: int, state: tuple[Path, float] | None) -> int:
+
+def loop_run(env, seed: int, state: tuple[Path, float] | None) -> int:
     """run_scenario's run of the env's function on ``seed`` in the env's simulation; its steps."""
     stepper = env.stepper
     if state is None:
@@ -40,7 +44,7 @@ def loop_run(env: AvoidanceEnv, seed: int, state: tuple[Path, float] | None) -> 
     return len(run.run().result.timeseries)
 
 
-def env_run(env: AvoidanceEnv, seed: int) -> int:
+def env_run(env, seed: int) -> int:
     """One episode of the env under its own ODG-PF driver; its recorded steps."""
     env.reset(seed=seed)
     while True:
@@ -49,13 +53,30 @@ def env_run(env: AvoidanceEnv, seed: int) -> int:
             return len(env.result.timeseries)
 
 
+def table(path: Path) -> str:
+    """docs/gym.md's table of the records in ``path`` (one JSON line each)."""
+    rows = [json.loads(line) for line in Path(path).read_text().splitlines() if line.strip()]
+    out = ["| traffic [vehicles] | rounds | steps | loop, best [us/step] | env, best [us/step] | loop, median | "
+           "env, median | env - loop, best [us/step] | env / loop |", "|---|---|---|---|---|---|---|---|---|"]
+    out += [f"| {r['traffic']} | {r['rounds']} | {r['steps']} | {r['loop_best_us']:.1f} | {r['env_best_us']:.1f} | "
+            f"{r['loop_median_us']:.1f} | {r['env_median_us']:.1f} | {r['overhead_us_per_step']:.1f} | "
+            f"{r['ratio']:.2f} |" for r in rows]
+    return "\n".join(out) + "\n"
+
+
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--rounds", type=int, default=6)
     p.add_argument("--traffic", type=int, default=None)
     p.add_argument("--seed", type=int, default=7)
     p.add_argument("--smoke", action="store_true", help="one round: checks that it runs")
+    p.add_argument("--table", type=Path, help="print the Markdown table of a record instead")
     args = p.parse_args()
+    if args.table:
+        print(table(args.table), end="")
+        return
+    from odgpf_sumo.env import AvoidanceEnv  # noqa: PLC0415 - gymnasium (the [gym] extra): table() needs none
+
     rounds = 1 if args.smoke else args.rounds
     env = AvoidanceEnv("square_crossroad", traffic=args.traffic, seed=args.seed, env={"end_off_road": False})
     try:

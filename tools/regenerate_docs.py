@@ -186,6 +186,9 @@ def _script(path: str):
     return module
 
 
+ENV_STEP_RESULTS = "benchmarks/results/env-step.jsonl"
+"""The Gymnasium environment's cost per step against run_scenario's loop (benchmarks/env_step.py), docs/gym.md."""
+
 LATERAL_TABLES = "benchmarks/studies/lateral_tables.py"
 LATERAL_SOURCES = ("benchmarks/results/sublane-cost.jsonl", "benchmarks/results/lateral-steps.jsonl")
 
@@ -260,6 +263,8 @@ def blocks() -> list[Block]:
                      tuple(f"{SPEED_LAW_RESULTS}/{law}/runs.csv" for law in SPEED_LAWS), _speed_laws_block))
     out.append(Block("docs/paper-comparison.md", timing_readings.BEGIN, timing_readings.END, TIMING_LOGS,
                      _timing_block))
+    out.append(Block("docs/gym.md", "<!-- BEGIN env_step -->", "<!-- END env_step -->", (ENV_STEP_RESULTS,),
+                     lambda: _script("benchmarks/env_step.py").table(ROOT / ENV_STEP_RESULTS)))
     for r in RUNS:
         if r.step.startswith("scenario"):
             name = Path(r.keep).name

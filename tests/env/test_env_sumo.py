@@ -218,3 +218,20 @@ def test_the_example_evaluates_three_policies_on_async_vector_env():
     rows = {line.split()[0]: line.split() for line in lines[1:]}
     assert set(rows) == {"random", "odgpf", "trained"}
     assert rows["odgpf"][1] == "1" and "'goal': 1" in " ".join(rows["odgpf"])
+
+
+def test_over_traci_two_environments_share_one_process():
+    # each its own sumo process over a socket: steered to opposite sides, they mirror each other
+    a = AvoidanceEnv("square_crossroad", sumo="traci", env={"end_off_road": False})
+    b = AvoidanceEnv("square_crossroad", sumo="traci", env={"end_off_road": False})
+    try:
+        a.reset(seed=1)
+        b.reset(seed=2)
+        for _ in range(20):
+            obs_a, *_ = a.step([0.2, 0.0])
+            obs_b, *_ = b.step([-0.2, 0.0])
+        assert obs_a["lateral_offset_m"][0] > 0.5
+        assert obs_b["lateral_offset_m"][0] == pytest.approx(-obs_a["lateral_offset_m"][0], abs=1e-9)
+    finally:
+        a.close()
+        b.close()
