@@ -235,3 +235,25 @@ def test_over_traci_two_environments_share_one_process():
     finally:
         a.close()
         b.close()
+
+
+def test_a_catalogue_scenario_with_a_cut_in_runs_as_run_scenario_prepares_it():
+    # scenario= as --scenario (api.inputs.prepare): cut_in's car moves across in SUMO through the environment too
+    from odgpf_sumo.api.inputs import prepare
+    from odgpf_sumo.api.run import run_prepared
+
+    prepared = prepare("square_crossroad", functions=["linear"], scenario="cut_in")
+    reference = run_prepared(prepared, None, "").runs[0].result
+    env = AvoidanceEnv("square_crossroad", scenario="cut_in", env={"end_off_road": False})
+    try:
+        assert env.config.scenario == prepared.config.scenario
+        assert [o.config.cut_in_at_s for o in env.prepared.placement.obstacles] == [2.0]
+        env.reset()
+        while True:
+            _, _, terminated, truncated, info = env.step(env.driver_action())
+            if terminated or truncated:
+                break
+        np.testing.assert_allclose(env.result.timeseries, reference.timeseries, rtol=0.0, atol=1e-9, equal_nan=True)
+        assert info["end_reason"] == reference.summary["end_reason"]
+    finally:
+        env.close()
