@@ -96,10 +96,13 @@ def action_space() -> gymnasium.spaces.Box:
 def to_command(action, limits: ActionLimits) -> Command:
     """The seam's ``Command`` of ``action`` (clipped to [-1, 1]; the bicycle model then limits the steering rate
     and keeps the speed non-negative, as for any controller)."""
-    a = np.asarray(action, dtype=np.float64).reshape(-1)
-    if a.shape != (2,) or not np.all(np.isfinite(a)):
+    try:
+        steer, accel = (float(v) for v in np.ravel(action))
+    except (TypeError, ValueError):
+        steer = accel = math.nan
+    if not (math.isfinite(steer) and math.isfinite(accel)):
         raise ValueError(f"an action is two finite numbers (steering, acceleration), got {action!r}")
-    steer, accel = (min(1.0, max(-1.0, float(v))) for v in a)
+    steer, accel = min(1.0, max(-1.0, steer)), min(1.0, max(-1.0, accel))
     return Command(steer * limits.max_steer_rad,
                    accel * (limits.max_accel_mps2 if accel >= 0.0 else limits.max_decel_mps2))
 
