@@ -29,6 +29,7 @@ from pathlib import Path
 
 import odgpf_sumo
 from odgpf_sumo.sim.driver import prepare_run
+from odgpf_sumo.version import git_commit, tree_clean
 
 RESULTS = "benchmarks/results/env-step.jsonl"
 """The committed record docs/gym.md's table is written from (tools/regenerate_docs.py)."""
@@ -56,9 +57,9 @@ def env_run(env, seed: int) -> int:
 def table(path: Path) -> str:
     """docs/gym.md's table of the records in ``path`` (one JSON line each)."""
     rows = [json.loads(line) for line in Path(path).read_text().splitlines() if line.strip()]
-    out = ["| traffic [vehicles] | rounds | steps | loop, best [us/step] | env, best [us/step] | loop, median | "
-           "env, median | env - loop, best [us/step] | env / loop |", "|---|---|---|---|---|---|---|---|---|"]
-    out += [f"| {r['traffic']} | {r['rounds']} | {r['steps']} | {r['loop_best_us']:.1f} | {r['env_best_us']:.1f} | "
+    out = ["| commit | traffic [vehicles] | rounds | steps | loop, best [us/step] | env, best [us/step] | loop, median | "
+           "env, median | env - loop, best [us/step] | env / loop |", "|---|---|---|---|---|---|---|---|---|---|"]
+    out += [f"| {r.get('commit', '')}{'' if r.get('clean', True) else ' (modified)'} | {r['traffic']} | {r['rounds']} | {r['steps']} | {r['loop_best_us']:.1f} | {r['env_best_us']:.1f} | "
             f"{r['loop_median_us']:.1f} | {r['env_median_us']:.1f} | {r['overhead_us_per_step']:.1f} | "
             f"{r['ratio']:.2f} |" for r in rows]
     return "\n".join(out) + "\n"
@@ -93,6 +94,7 @@ def main() -> None:
         env.close()
     best = {k: min(v) for k, v in times.items()}
     record = {"kind": "env_step", "code": str(Path(odgpf_sumo.__file__).resolve().parents[1]),
+              "commit": git_commit()[:7], "clean": tree_clean(),
               "traffic": args.traffic or 0, "seed": args.seed, "rounds": rounds, "steps": steps,
               "loop_us_per_step": sorted(round(t, 1) for t in times["loop"]),
               "env_us_per_step": sorted(round(t, 1) for t in times["env"]),
