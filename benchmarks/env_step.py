@@ -57,11 +57,13 @@ def env_run(env, seed: int) -> int:
 def table(path: Path) -> str:
     """docs/gym.md's table of the records in ``path`` (one JSON line each)."""
     rows = [json.loads(line) for line in Path(path).read_text().splitlines() if line.strip()]
-    out = ["| commit | traffic [vehicles] | rounds | steps | loop, best [us/step] | env, best [us/step] | loop, median | "
-           "env, median | env - loop, best [us/step] | env / loop |", "|---|---|---|---|---|---|---|---|---|---|"]
-    out += [f"| {r.get('commit', '')}{'' if r.get('clean', True) else ' (modified)'} | {r['traffic']} | {r['rounds']} | {r['steps']} | {r['loop_best_us']:.1f} | {r['env_best_us']:.1f} | "
-            f"{r['loop_median_us']:.1f} | {r['env_median_us']:.1f} | {r['overhead_us_per_step']:.1f} | "
-            f"{r['ratio']:.2f} |" for r in rows]
+    out = ["| commit | traffic [vehicles] | rounds | steps | loop, best [us/step] | env, best [us/step] | "
+           "loop, median | env, median | env - loop, best [us/step] | env / loop |", "|---" * 10 + "|"]
+    for r in rows:
+        commit = r.get("commit", "") + ("" if r.get("clean", True) else " (modified)")
+        out.append(f"| {commit} | {r['traffic']} | {r['rounds']} | {r['steps']} | {r['loop_best_us']:.1f} | "
+                   f"{r['env_best_us']:.1f} | {r['loop_median_us']:.1f} | {r['env_median_us']:.1f} | "
+                   f"{r['overhead_us_per_step']:.1f} | {r['ratio']:.2f} |")
     return "\n".join(out) + "\n"
 
 
