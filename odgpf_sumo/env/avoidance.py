@@ -28,6 +28,7 @@ from odgpf_sumo.env.spaces import ActionLimits, action_space, observation_space,
 from odgpf_sumo.env.stepping import OFF_ROAD_END, EpisodeEnd, SumoStepper, end_of
 from odgpf_sumo.errors import UserError
 from odgpf_sumo.sim.metrics import TIMESERIES_COLUMNS
+from odgpf_sumo.sim.rollout import EpisodeResult
 from odgpf_sumo.sumo.connection import Backend
 
 ENV_ID = "odgpf_sumo/Avoidance-v0"
@@ -86,15 +87,18 @@ class AvoidanceEnv(gymnasium.Env):
         self.goal_line_m = self.prepared.placement.path.length_m - cfg.scenario.goal_tolerance_m
         self.dt_s = cfg.simulation.step_length_s
         self.placement = placement_info(self.prepared)
-        self._own_cache = None if cache_dir is not None else tempfile.TemporaryDirectory(prefix="odgpf-env-")
-        cache = Path(cache_dir) if cache_dir is not None else Path(self._own_cache.name)
+        self._own_cache: tempfile.TemporaryDirectory | None = None
+        if cache_dir is None:
+            self._own_cache = tempfile.TemporaryDirectory(prefix="odgpf-env-")
+            cache_dir = self._own_cache.name
+        cache = Path(cache_dir)
         self.stepper = SumoStepper(self.prepared.run_setup(cache), self.prepared.functions[0], cache, self.backend)
         self._next_seed = cfg.simulation.seed
         self._running = False
         self._motion = Motion(0.0, 0.0)
         self.run_seed: int | None = None
         """The SUMO and traffic seed of the current (or last) episode."""
-        self.result = None
+        self.result: EpisodeResult | None = None
         """The last finished episode's ``EpisodeResult`` (its summary row and timeseries), None before one ends."""
 
     # -- Gymnasium -------------------------------------------------------------------------------------------
@@ -114,9 +118,10 @@ class AvoidanceEnv(gymnasium.Env):
         self._motion = Motion(row["path_s_m"], row["speed_mps"])
         info = {"seed": run_seed, "metrics": row, "placement": copy.deepcopy(self.placement),
                 "env": self.settings.as_dict()}
-        if view.done:  # it cannot move: collided (or at the goal) where it appeared
+        end = end_of(view.end_reason)
+        if end is not None:  # it cannot move: collided (or at the goal) where it appeared
             self._running = False
-            info.update(self._finish(end_of(view.end_reason)))
+            info.update(self._finish(end))
         return self._observe(), info
 
     def step(self, action):
@@ -126,7 +131,7 @@ class AvoidanceEnv(gymnasium.Env):
         row = dict(zip(TIMESERIES_COLUMNS, view.row))
         off_road = row["off_road_m"]
         leaves = self.settings.end_off_road and off_road > self.settings.off_road_tolerance_m
-        end = end_of(view.end_reason) if view.done else (OFF_ROAD_END if leaves else None)
+        end = end_of(view.end_reason) or (OFF_ROAD_END if leaves else None)
         collided = end is not None and end.reason == "collision"
         terms, self._motion = step_reward(self.settings.reward, self._motion, row["path_s_m"], row["speed_mps"],
                                           off_road, collided, leaves, self.dt_s)
@@ -162,8 +167,8 @@ class AvoidanceEnv(gymnasium.Env):
         return observe(self.stepper.observation(), self.goal_line_m)
 
     def _finish(self, end: EpisodeEnd) -> dict[str, Any]:
-        self.result = self.stepper.finish()
-        summary = dict(self.result.summary)
+        self.result = result = self.stepper.finish()
+        summary = dict(result.summary)
         summary["end_reason"] = end.reason  # "off_road" where the environment ended it (run_scenario never does)
         summary["function"] = AGENT  # the agent drove, not the function (its name: info["placement"]["method"])
         return {"end_reason": end.reason, "summary": summary}

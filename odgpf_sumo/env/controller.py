@@ -29,7 +29,8 @@ Policy = Callable[[dict[str, np.ndarray]], np.ndarray]
 class PolicyController:
     """The seam's controller of ``policy`` (a class attribute: ``policy_controller`` sets it)."""
 
-    policy: Policy | None = None
+    policy: Policy
+    """The policy (``policy_controller`` sets it on the class it makes)."""
     name = "policy"
 
     def reset(self, context: ControlContext) -> None:

@@ -14,7 +14,7 @@ from odgpf_sumo.core.bicycle import Command
 from odgpf_sumo.core.control import Observation
 from odgpf_sumo.sim.driver import RunSetup, prepare_run, warm_up_seed
 from odgpf_sumo.sim.metrics import EndReason
-from odgpf_sumo.sim.rollout import Rollout
+from odgpf_sumo.sim.rollout import EpisodeResult, Rollout, StepView
 from odgpf_sumo.sumo.connection import Backend
 from odgpf_sumo.sumo.simulation import Simulation
 
@@ -36,9 +36,9 @@ _ENDS = {EndReason.GOAL: True, EndReason.GOAL_OFF_PATH: True, EndReason.COLLISIO
 standing still for ``[scenario] stopped_end_s`` cut the episode (truncated)."""
 
 
-def end_of(reason: EndReason) -> EpisodeEnd:
-    """The episode's end of the loop's ``reason``."""
-    return EpisodeEnd(reason.value, _ENDS[reason])
+def end_of(reason: EndReason | None) -> EpisodeEnd | None:
+    """The episode's end of the loop's ``reason`` (None while the run goes on)."""
+    return None if reason is None else EpisodeEnd(reason.value, _ENDS[reason])
 
 
 class SumoStepper:
@@ -56,25 +56,34 @@ class SumoStepper:
         self._warm: dict[int, tuple[Path, float]] = {}
         """Each seed's saved warm-up and how long it ran (runs in traffic)."""
 
-    def start(self, seed: int):
+    def start(self, seed: int) -> StepView:
         """Open ``seed``'s run and sense, plan and record its first step (``Rollout.reset``'s ``StepView``)."""
-        if self.sim is None:
-            self.sim = Simulation(backend=self.backend)
-        self.rollout = self._open_rollout(seed)
-        return self.rollout.reset()
+        self.rollout = rollout = self._open_rollout(seed)
+        return rollout.reset()
 
-    def step(self, command: Command | None):
-        return self.rollout.step(command)
+    def step(self, command: Command | None) -> StepView:
+        return self._live().step(command)
 
     def driver_command(self) -> Command:
-        return self.rollout.driver_command()
+        return self._live().driver_command()
 
     def observation(self) -> Observation:
-        return self.rollout.observation()
+        return self._live().observation()
 
-    def finish(self):
-        """The run's ``sim.episode.EpisodeResult`` (its summary row, its timeseries)."""
-        return self.rollout.finish()
+    def finish(self) -> EpisodeResult:
+        """The run's ``EpisodeResult`` (its summary row, its timeseries)."""
+        return self._live().finish()
+
+    def _live(self) -> Rollout:
+        if self.rollout is None:
+            raise RuntimeError("no run is open: start(seed) first")
+        return self.rollout
+
+    def _simulation(self) -> Simulation:
+        """The process's simulation, started by its first run."""
+        if self.sim is None:
+            self.sim = Simulation(backend=self.backend)
+        return self.sim
 
     def close(self) -> None:
         self.rollout = None
@@ -87,18 +96,18 @@ class SumoStepper:
         ``self.sim`` the first time, then the saved one."""
         if seed not in self._warm:
             state_file = self.work_dir / f"warmup-{seed}.xml"
-            self._warm[seed] = (state_file, warm_up_seed(self.sim, self.setup, seed, state_file))
+            self._warm[seed] = (state_file, warm_up_seed(self._simulation(), self.setup, seed, state_file))
         return self._warm[seed]
 
     def _open_rollout(self, seed: int) -> Rollout:
         """``seed``'s run, set up in ``self.sim`` as ``sim.driver.run_functions`` sets it up (``prepare_run``), not
         yet driven. In traffic the seed's warm-up runs once and is saved in ``work_dir``; its later episodes load
         it, as a batch's functions do. No trajectories.csv rows are built (the environment returns none)."""
-        setup = self.setup
+        setup, sim = self.setup, self._simulation()
         if setup.demand is None:
-            return prepare_run(self.sim, setup, seed, self.function, trajectories=False).rollout
+            return prepare_run(sim, setup, seed, self.function, trajectories=False).rollout
         state_file, warmup_s = self.warm_state(seed)
-        return prepare_run(self.sim, setup, seed, self.function, state_file, False, warmup_s).rollout
+        return prepare_run(sim, setup, seed, self.function, state_file, False, warmup_s).rollout
 
 
 __all__ = ["OFF_ROAD_END", "EpisodeEnd", "SumoStepper", "end_of"]

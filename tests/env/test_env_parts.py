@@ -118,6 +118,7 @@ def test_the_loop_s_ends_are_terminal_or_cuts():
     assert end_of(EndReason.GOAL_OFF_PATH).terminated
     assert end_of(EndReason.TIMEOUT) == ("timeout", False)
     assert end_of(EndReason.STOPPED) == ("stopped", False)
+    assert end_of(None) is None  # the run goes on
 
 
 def test_env_settings_from_a_mapping_and_their_errors():
