@@ -257,3 +257,16 @@ def test_a_catalogue_scenario_with_a_cut_in_runs_as_run_scenario_prepares_it():
         assert info["end_reason"] == reference.summary["end_reason"]
     finally:
         env.close()
+
+
+@pytest.mark.slow
+def test_make_vec_by_module_and_id_on_forkserver():
+    vec = gymnasium.make_vec(MAKE_ID, num_envs=2, vectorization_mode="async",
+                             vector_kwargs={"context": "forkserver"}, network="square_crossroad")
+    try:
+        vec.reset(seed=0)
+        _, rewards, terminated, truncated, _ = vec.step(np.zeros((2, 2)))
+        assert type(vec).__name__ == "AsyncVectorEnv"
+        assert rewards.tolist() == pytest.approx([0.25, 0.25], rel=1e-9)  # 5 m/s for 0.05 s along the path
+    finally:
+        vec.close()
