@@ -168,7 +168,7 @@ class AvoidanceEnv(gymnasium.Env):
 
     def _finish(self, end: EpisodeEnd) -> dict[str, Any]:
         self.result = result = self.stepper.finish()
-        summary = dict(result.summary)
+        summary = dict(result.summary.as_row())
         summary["end_reason"] = end.reason  # "off_road" where the environment ended it (run_scenario never does)
         summary["function"] = AGENT  # the agent drove, not the function (its name: info["placement"]["method"])
         return {"end_reason": end.reason, "summary": summary}

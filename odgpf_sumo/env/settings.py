@@ -9,7 +9,7 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass, field, fields
 from typing import Any, Mapping
 
-from odgpf_sumo.config.bounds import non_negative
+from odgpf_sumo.config.bounds import Sign, bounded, check_fields
 from odgpf_sumo.errors import ConfigError
 
 
@@ -23,20 +23,19 @@ class RewardConfig:
     with ``s`` the ego's distance along the path and ``jerk`` the change of its longitudinal acceleration per
     step, from the recorded speeds (as summary.csv's ``max_abs_jerk_mps3``)."""
 
-    progress_per_m: float = 1.0
+    progress_per_m: float = bounded(1.0, Sign.NON_NEGATIVE)
     """Reward per metre of progress along the reference path [1/m]."""
-    collision: float = 100.0
+    collision: float = bounded(100.0, Sign.NON_NEGATIVE)
     """Penalty of the step that collides [-]."""
-    leave_road: float = 100.0
+    leave_road: float = bounded(100.0, Sign.NON_NEGATIVE)
     """Penalty of the step that ends the episode off the road (``EnvConfig.end_off_road``) [-]."""
-    off_road_per_m_s: float = 1.0
+    off_road_per_m_s: float = bounded(1.0, Sign.NON_NEGATIVE)
     """Penalty per metre the ego's outline reaches outside the drivable area, per second [1/(m s)]."""
-    jerk_per_mps3_s: float = 0.01
+    jerk_per_mps3_s: float = bounded(0.01, Sign.NON_NEGATIVE)
     """Penalty per m/s^3 of longitudinal jerk, per second [s^2/m]."""
 
     def __post_init__(self) -> None:
-        for f in fields(self):
-            non_negative(f"env.reward.{f.name}", getattr(self, f.name))
+        check_fields(self, "env.reward.")
 
 
 @dataclass(frozen=True)
@@ -46,14 +45,14 @@ class EnvConfig:
     end_off_road: bool = True
     """End the episode (terminated) on the first step whose ``off_road_m`` exceeds ``off_road_tolerance_m``;
     False: drive on as ``run_scenario`` does (it never ends a run off the road)."""
-    off_road_tolerance_m: float = 0.0
+    off_road_tolerance_m: float = bounded(0.0, Sign.NON_NEGATIVE)
     """How far the ego's outline may reach outside the drivable area before ``end_off_road`` ends it [m]."""
     reward: RewardConfig = field(default_factory=RewardConfig)
 
     def __post_init__(self) -> None:
         if not isinstance(self.end_off_road, bool):
             raise ConfigError(f"env.end_off_road must be true or false, got {self.end_off_road!r}")
-        non_negative("env.off_road_tolerance_m", self.off_road_tolerance_m)
+        check_fields(self, "env.")
         if not isinstance(self.reward, RewardConfig):
             raise ConfigError("env.reward must be a RewardConfig")
 

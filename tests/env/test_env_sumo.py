@@ -99,7 +99,7 @@ def test_the_odgpf_policy_through_the_environment_is_run_scenario_s_run(traffic)
         series = env.result.timeseries
         assert series.shape == reference.timeseries.shape
         np.testing.assert_allclose(series, reference.timeseries, rtol=0.0, atol=1e-9, equal_nan=True)
-        assert info["end_reason"] == reference.summary["end_reason"] == "goal" and terminated and not truncated
+        assert info["end_reason"] == reference.summary.end_reason == "goal" and terminated and not truncated
         assert info["summary"]["collided"] is False and info["summary"]["steps"] == len(reference.timeseries)
         # the progress term sums to the distance driven along the path (less the jerk term, small here)
         s = reference.timeseries[:, TIMESERIES_COLUMNS.index("path_s_m")]
@@ -202,7 +202,7 @@ def test_a_policy_as_a_user_controller_drives_as_it_does_through_the_environment
         keep = [i for i, c in enumerate(TIMESERIES_COLUMNS) if c != "desired_heading_deg"]
         np.testing.assert_allclose(env.result.timeseries[:, keep], by_name["trained"].timeseries[:, keep],
                                    rtol=0.0, atol=1e-9)
-        assert info["end_reason"] == by_name["trained"].summary["end_reason"]
+        assert info["end_reason"] == by_name["trained"].summary.end_reason
     finally:
         env.close()
 
@@ -254,7 +254,7 @@ def test_a_catalogue_scenario_with_a_cut_in_runs_as_run_scenario_prepares_it():
             if terminated or truncated:
                 break
         np.testing.assert_allclose(env.result.timeseries, reference.timeseries, rtol=0.0, atol=1e-9, equal_nan=True)
-        assert info["end_reason"] == reference.summary["end_reason"]
+        assert info["end_reason"] == reference.summary.end_reason
     finally:
         env.close()
 
