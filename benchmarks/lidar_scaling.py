@@ -27,7 +27,7 @@ if str(ROOT) not in sys.path:
 
 from odgpf_sumo.config import AttractiveKind, FieldConfig, LidarConfig  # noqa: E402
 from odgpf_sumo.core.geometry import Boxes  # noqa: E402
-from odgpf_sumo.core.lidar import Lidar, Obstacles  # noqa: E402
+from odgpf_sumo.core.lidar import Detections, Lidar  # noqa: E402
 from odgpf_sumo.core.potential import candidate_headings_deg, evaluate_field  # noqa: E402
 from odgpf_sumo.core.reference import (  # noqa: E402
     attractive_reference,
@@ -104,7 +104,7 @@ def field_vs_obstacles(counts=(0, 1, 2, 5, 10, 20), scenes=12, number=30, repeat
     for k in counts:
         fast, ref = [], []
         for _ in range(scenes):
-            obs = Obstacles(rng.uniform(3.0, 68.0, k), rng.uniform(2.0, 30.0, k), rng.uniform(-180.0, 180.0, k))
+            obs = Detections(rng.uniform(3.0, 68.0, k), rng.uniform(2.0, 30.0, k), rng.uniform(-180.0, 180.0, k))
 
             def reference(obs=obs):
                 total = attractive_reference(kind, theta - 3.0, cfg) + repulsive_reference(

@@ -102,7 +102,7 @@ _NEUTRAL_DEFAULTS = {"metrics": config_to_dict(Config())["metrics"]}
 """Sections that were not configuration when older batch folders were written, at their defaults."""
 
 _NEUTRAL_KEYS = {section: {k: v for k, v in config_to_dict(Config())[section].items() if k in keys}
-                 for section, keys in (("scenario", ("stopped_end_s",)),
+                 for section, keys in (("scenario", ("stopped_end_s",)), ("field", ("predict_s",)),
                                        ("controller", ("speed_law", "brake_decel_mps2", "free_margin_m",
                                                        "max_jerk_mps3", "idm_time_gap_s", "idm_min_gap_m",
                                                        "idm_max_accel_mps2", "idm_comfort_decel_mps2",

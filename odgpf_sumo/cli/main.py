@@ -93,6 +93,8 @@ def flag_overrides(args: argparse.Namespace) -> dict[str, dict[str, object]]:
         overrides.setdefault("field", {})["tie_side"] = args.tie_side
     if args.road_boundaries:
         overrides["controller"] = {"road_boundaries": True}
+    if args.predict_s is not None:
+        overrides.setdefault("field", {})["predict_s"] = args.predict_s
     if args.speed_law is not None:
         overrides.setdefault("controller", {})["speed_law"] = args.speed_law
     if args.warmup == WARMUP_AUTO:

@@ -171,6 +171,9 @@ def build_parser(prog: str | None = None) -> argparse.ArgumentParser:
     p.add_argument("--road-boundaries", action="store_true", default=None,
                    help="beyond the paper: the edges of the ego's carriageway repel in the field "
                         "([controller] road_boundaries) " + conf("off"))
+    p.add_argument("--predict-s", type=non_negative_float, metavar="S",
+                   help="beyond the paper: each moving vehicle also repels from the outline it sweeps over the next S "
+                        "seconds ([field] predict_s; 0: the paper's field) " + conf(d.field.predict_s))
     p.add_argument("--speed-law", choices=[law.value for law in SpeedLaw],
                    help="beyond the paper: how the ego's speed is set, constant (the paper's), free_distance "
                         "(stop within the lidar's free distance) or follow (IDM) ([controller] speed_law) "

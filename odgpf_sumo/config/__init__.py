@@ -132,20 +132,21 @@ class FieldConfig:
     tie_side: TieSide = TieSide.OVERTAKING
     """The side a tie between minima goes to (see TieSide); TOML: 'overtaking', 'left' or 'right'. Outside a
     network (the pure core) OVERTAKING is the left, as in right-hand traffic."""
+    predict_s: float = 0.0
+    """Beyond the paper: moving vehicles also repel from their outline swept over this long (core/prediction.py) [s]."""
 
     def __post_init__(self) -> None:
         # the enums' values are accepted too, as in TOML: FieldConfig(minimum_rule="nearest_local")
         object.__setattr__(self, "width_margin", enum_member("field.width_margin", WidthMargin, self.width_margin))
         object.__setattr__(self, "minimum_rule", enum_member("field.minimum_rule", MinimumRule, self.minimum_rule))
         object.__setattr__(self, "tie_side", enum_member("field.tie_side", TieSide, self.tie_side))
-        for name in ("gamma_linear", "gamma_parabola", "gamma_modified_linear"):
+        for name in ("gamma_linear", "gamma_parabola", "gamma_modified_linear", "window_deg", "resolution_deg"):
             positive(f"field.{name}", getattr(self, name))
         for name in ("gamma_exponential", "gamma_modified_exponential"):
             positive(f"field.{name}", getattr(self, name))
             if getattr(self, name) <= 1:
                 raise ConfigError(f"field.{name} must be greater than 1")
-        positive("field.window_deg", self.window_deg)
-        positive("field.resolution_deg", self.resolution_deg)
+        non_negative("field.predict_s", self.predict_s)
         if self.window_deg > 180:
             raise ConfigError("field.window_deg must be at most 180")
         check_bounds("field", self)

@@ -30,7 +30,7 @@ BOUNDS: dict[str, dict[str, tuple[float | None, float]]] = {
               "mount_x_m": (-100.0, 100.0), "mount_y_m": (-100.0, 100.0)},
     "field": {"resolution_deg": (0.001, 180.0), "gamma_linear": (None, 1e6), "gamma_parabola": (None, 1e6),
               "gamma_modified_linear": (None, 1e6), "gamma_exponential": (None, 10.0),
-              "gamma_modified_exponential": (None, 10.0)},
+              "gamma_modified_exponential": (None, 10.0), "predict_s": (None, 60.0)},
     "scenario": {"ego_start_m": (-MAX_LENGTH_M, MAX_LENGTH_M), "goal_distance_m": (None, MAX_LENGTH_M),
                  "speed_mps": (None, 100.0), "goal_tolerance_m": (None, MAX_LENGTH_M),
                  "max_time_s": (None, MAX_TIME_S), "stopped_end_s": (None, MAX_TIME_S)},

@@ -38,7 +38,7 @@ from odgpf_sumo.core.functions import (
     source_digest,
 )
 from odgpf_sumo.core.geometry import Boxes, min_outline_gap
-from odgpf_sumo.core.lidar import Obstacles
+from odgpf_sumo.core.lidar import Detections
 from odgpf_sumo.core.path import StraightPath
 from odgpf_sumo.core.perception import Perception
 from odgpf_sumo.errors import UserError
@@ -88,7 +88,7 @@ class Observation:
     """The lidar's range of every beam [m] (d_max where it hit nothing)."""
     beam_angles_deg: np.ndarray
     """The beams' directions relative to the heading [deg], ascending."""
-    obstacles: Obstacles
+    obstacles: Detections
     """The lidar's clusters (distance, sweep, centre)."""
     min_gap_m: float
     """The ego's smallest outline gap to the others [m]."""

@@ -25,7 +25,7 @@ class Plan(NamedTuple):
     min_gap_m: float
     """The ego's smallest outline gap to the others [m]."""
     n_obstacles: int
-    """Obstacles the lidar's clustering found [-]."""
+    """Detections the lidar's clustering found [-]."""
     chosen_deg: float
     """The heading to steer to, relative to the ego's [deg] (after the timing's hold)."""
     target_deg: float
@@ -58,7 +58,8 @@ class Driver:
         """Step ``k``'s target, sensing and chosen heading for the ego at ``state`` among ``others`` (whose
         ``velocities`` a speed law may ask for)."""
         target = target_bearing_deg(state, path, self._lookahead_m)
-        min_gap, n_obstacles, chosen = self.perception.step(state.x_m, state.y_m, state.yaw_rad, others, target)
+        min_gap, n_obstacles, chosen = self.perception.step(state.x_m, state.y_m, state.yaw_rad, others, target,
+                                                            velocities)
         if self.timed is not None:
             chosen = self.timed.hold(k, chosen, state.yaw_rad)
         if self.speed is not None:

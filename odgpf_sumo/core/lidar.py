@@ -139,8 +139,8 @@ def cast_rays_table(origin_xy, heading_rad: float, beams: BeamTable, boxes: Boxe
 
 
 @dataclass(frozen=True)
-class Obstacles:
-    """Obstacles found in one scan, each an array of shape (k,).
+class Detections:
+    """Detections found in one scan, each an array of shape (k,).
 
     distance_m is d_k (the nearest return), sweep_deg is phi_k (the beams' angular
     extent, beams x resolution) and centre_deg is theta_k (midway between the
@@ -155,9 +155,13 @@ class Obstacles:
         return int(self.distance_m.shape[0])
 
     @staticmethod
-    def empty() -> "Obstacles":
+    def empty() -> "Detections":
         z = np.zeros(0)
-        return Obstacles(z, z, z)
+        return Detections(z, z, z)
+
+
+Obstacles = Detections
+"""The old name of ``Detections`` (kept for code written against it)."""
 
 
 @kernel
@@ -228,7 +232,7 @@ def cluster_into(angles_deg, ranges_m, range_m, resolution_deg, gap_m, full_circ
 
 def cluster_returns(
     angles_deg: np.ndarray, ranges_m: np.ndarray, range_m: float, resolution_deg: float, gap_m: float, full_circle: bool
-) -> Obstacles:
+) -> Detections:
     """Group neighbouring returns into obstacles (Eqs. 10-12 need d_k, phi_k, theta_k).
 
     A new obstacle starts after a beam without a return or where the range jumps
@@ -241,7 +245,7 @@ def cluster_returns(
     """
     distance, sweep, centre = cluster_kernel(angles_deg, ranges_m, float(range_m), float(resolution_deg),
                                               float(gap_m), bool(full_circle))
-    return Obstacles(distance_m=distance, sweep_deg=sweep, centre_deg=centre)
+    return Detections(distance_m=distance, sweep_deg=sweep, centre_deg=centre)
 
 
 @dataclass(frozen=True)
@@ -284,12 +288,12 @@ class Lidar:
         bearing = yaw_rad + np.radians(self.angles_deg[hit])
         return np.column_stack((ox + ranges[hit] * np.cos(bearing), oy + ranges[hit] * np.sin(bearing)))
 
-    def obstacles(self, ranges_m: np.ndarray) -> Obstacles:
+    def obstacles(self, ranges_m: np.ndarray) -> Detections:
         """Cluster one scan into obstacles."""
         return cluster_returns(self.angles_deg, ranges_m, self.range_m, self.resolution_deg, self.cluster_gap_m,
                                full_circle=self.fov_deg >= 360.0)
 
-    def scan(self, x_m: float, y_m: float, yaw_rad: float, boxes: Boxes) -> Obstacles:
+    def scan(self, x_m: float, y_m: float, yaw_rad: float, boxes: Boxes) -> Detections:
         """Ranges and clustering in one call."""
         return self.obstacles(self.ranges(x_m, y_m, yaw_rad, boxes))
 
@@ -383,7 +387,7 @@ class LidarSensor:
         return sense_kernel(x_m, y_m, yaw_rad, others.x_m, others.y_m, others.yaw_rad, others.length_m,
                             others.width_m, *self._flat)
 
-    def scan(self, x_m: float, y_m: float, yaw_rad: float, others: Boxes) -> tuple[float, Obstacles]:
+    def scan(self, x_m: float, y_m: float, yaw_rad: float, others: Boxes) -> tuple[float, Detections]:
         """``sense``'s numbers through the public functions: (smallest outline gap [m], the obstacles)."""
         gap = min_outline_gap(x_m, y_m, yaw_rad, 2.0 * self.half_length_m, 2.0 * self.half_width_m, others)
         return gap, self.lidar.scan(x_m, y_m, yaw_rad, others)

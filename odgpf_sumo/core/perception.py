@@ -18,7 +18,7 @@ inside (at this size a step's cost is Python's, not the arithmetic's):
 A built-in's attractive kernel and the plan, whose argument types are fixed for
 the run, skip numba's type dispatch (``jit.fixed_types``); the kernels take their
 run's constants as named tuples (``lidar.LidarArgs``, ``potential.FieldArgs``, ``boundaries.BoundaryArgs``).
-``Perception.detailed`` returns the full ``Obstacles`` and ``Field`` through the
+``Perception.detailed`` returns the full ``Detections`` and ``Field`` through the
 modules' public functions, which run the same kernels; a test holds the two to
 the same numbers.
 """
@@ -31,12 +31,12 @@ from typing import Callable, Protocol
 import numpy as np
 
 from odgpf_sumo.config import AttractiveKind, Config
-from odgpf_sumo.core import boundaries, minimum, potential
+from odgpf_sumo.core import boundaries, minimum, potential, prediction
 from odgpf_sumo.core.boundaries import BoundaryTerm, CarriagewayEdges, boundary_into, reach_m
 from odgpf_sumo.core.functions import AttractiveFunction, as_function
 from odgpf_sumo.core.geometry import Boxes
 from odgpf_sumo.core.jit import composite, fixed_types
-from odgpf_sumo.core.lidar import LidarSensor, Obstacles
+from odgpf_sumo.core.lidar import Detections, LidarSensor
 from odgpf_sumo.core.potential import (
     Field,
     FieldArgs,
@@ -45,6 +45,8 @@ from odgpf_sumo.core.potential import (
     field_from_attractive,
     field_kernel,
 )
+from odgpf_sumo.core.prediction import PredictionTerm
+from odgpf_sumo.core.speed_law import Velocities
 
 
 class Sensor(Protocol):
@@ -62,21 +64,27 @@ class Sensor(Protocol):
         """(smallest outline gap [m], number of detections k), one compiled call, the detections into the first k
         places of the rows of ``detections``."""
 
-    def scan(self, x_m: float, y_m: float, yaw_rad: float, others: Boxes) -> tuple[float, Obstacles]:
+    def scan(self, x_m: float, y_m: float, yaw_rad: float, others: Boxes) -> tuple[float, Detections]:
         """``sense``'s numbers through the public functions."""
 
 
-@composite(boundaries, minimum, potential)
-def _plan(x, y, yaw, target_deg, att, k, detections, field, bound, work):
+@composite(boundaries, minimum, potential, prediction)
+def _plan(x, y, yaw, target_deg, att, k, detections, field, bound, predicted, work):
     """The heading the field picks [deg] for the ego at (x, y, yaw) with the attractive values ``att`` and the
     first ``k`` detections (rows of ``detections``): the repulsive pieces beyond the obstacles into ``extra``
-    (zeroed first; the road boundaries', ``bound``: ``BoundaryArgs`` or None for none), then
+    (zeroed first; the road boundaries', ``bound``: ``BoundaryArgs`` or None for none; the predicted
+    positions', ``predicted``: ``PredictionTerm.values``, filled this step, or None), then
     ``potential.field_kernel``. ``work``: the perception's (3, n)
     buffer, rows ``extra``, the repulsive and the total field."""
     extra, rep, total = work[0], work[1], work[2]
-    if bound is not None:  # compiled away where ``bound`` is None: ``extra`` stays the zeros it was made
+    # each piece compiled away where its argument is None: without any, ``extra`` stays the zeros it was made
+    if bound is not None:
         extra[:] = 0.0
         boundary_into(bound, x, y, yaw, extra)
+        if predicted is not None:
+            extra += predicted
+    elif predicted is not None:
+        extra[:] = predicted
     return field_kernel(att, target_deg, detections[0, :k], detections[1, :k], detections[2, :k], extra, field,
                         rep, total)[0]
 
@@ -93,6 +101,8 @@ class Perception:
     """The field kernel's constants (the candidate headings, ...)."""
     boundary: BoundaryTerm | None = None
     """The road boundaries' term (``core.boundaries``); None: the paper's field."""
+    prediction: PredictionTerm | None = None
+    """The predicted positions' term (``core.prediction``, ``[field] predict_s``); None: the paper's field."""
     _attractive: tuple = dc_field(init=False, repr=False, compare=False)
     """(the built-in's kernel or None for a user's, the headings, its arguments after the target, its buffer)."""
     _plan: Callable = dc_field(init=False, repr=False, compare=False)
@@ -112,8 +122,9 @@ class Perception:
             into = fixed_types(entry.kernel, *args)
             args = args[2:]
         object.__setattr__(self, "_attractive", (into, theta, args, att))
-        bound = None if self.boundary is None else self.boundary.args  # None: no boundary piece (its own compiled version)
-        buffers = (self.sensor.detections, self.field_args, bound, work)
+        bound = None if self.boundary is None else self.boundary.args  # None: no boundary piece (compiled without)
+        predicted = None if self.prediction is None else self.prediction.values
+        buffers = (self.sensor.detections, self.field_args, bound, predicted, work)
         plan = fixed_types(_plan, 0.0, 0.0, 0.0, 0.0, att, 0, *buffers)
         object.__setattr__(self, "_plan", plan)
         object.__setattr__(self, "_buffers", buffers)
@@ -123,21 +134,36 @@ class Perception:
     def _specialised_step(self, sense, into, theta, args, att, plan, buffers):
         """``step``'s body with everything it looks up each call bound once (at this size the attribute look-ups
         and calls of Python are the step's overhead): built by ``__post_init__``."""
+        if self.prediction is not None:
+            return self._predicting_step(sense, theta, att, plan, buffers)
         if into is None:
             evaluate = self.function.evaluate
 
-            def user_step(x_m, y_m, yaw_rad, others, target_deg):
+            def user_step(x_m, y_m, yaw_rad, others, target_deg, velocities=None):
                 gap, k = sense(x_m, y_m, yaw_rad, others)
                 return gap, k, plan(x_m, y_m, yaw_rad, target_deg, evaluate(np.abs(theta - target_deg)), k, *buffers)
 
             return user_step
 
-        def builtin_step(x_m, y_m, yaw_rad, others, target_deg):
+        def builtin_step(x_m, y_m, yaw_rad, others, target_deg, velocities=None):
             gap, k = sense(x_m, y_m, yaw_rad, others)
             into(theta, target_deg, *args)
             return gap, k, plan(x_m, y_m, yaw_rad, target_deg, att, k, *buffers)
 
         return builtin_step
+
+    def _predicting_step(self, sense, theta, att, plan, buffers):
+        """``step`` with the predicted positions' piece: its kernel into ``prediction.values`` before the plan."""
+        predict, attractive = self.prediction.into, self._attractive_at
+
+        def predicting_step(x_m, y_m, yaw_rad, others, target_deg, velocities=None):
+            gap, k = sense(x_m, y_m, yaw_rad, others)
+            values = attractive(target_deg)
+            vx, vy = _velocities(others, velocities)
+            predict(x_m, y_m, yaw_rad, others, vx, vy)
+            return gap, k, plan(x_m, y_m, yaw_rad, target_deg, values, k, *buffers)
+
+        return predicting_step
 
     @property
     def kind(self) -> AttractiveKind | None:
@@ -169,7 +195,9 @@ class Perception:
         field_args = FieldArgs.of(config.field, sensor.range_m, veh.track_width_m, theta)
         boundary = None if edges is None else BoundaryTerm.of(edges, veh.length_m, veh.width_m,
                                                                reach_m(config), sensor.range_m, theta)
-        return Perception(sensor, as_function(function), config, field_args, boundary)
+        horizon = config.field.predict_s
+        predicted = PredictionTerm.of(sensor, field_args, horizon) if horizon > 0.0 else None
+        return Perception(sensor, as_function(function), config, field_args, boundary, predicted)
 
     def _attractive_at(self, target_deg: float) -> np.ndarray:
         """The attractive values at |theta_i - target| over the candidate headings: a built-in's kernel into the
@@ -184,22 +212,36 @@ class Perception:
         """The attractive function at |theta_i - target| over the candidate headings (a fresh array)."""
         return np.array(self._attractive_at(float(target_deg)))
 
-    def step(self, x_m: float, y_m: float, yaw_rad: float, others: Boxes, target_deg: float) -> tuple[float, int, float]:
+    def step(self, x_m: float, y_m: float, yaw_rad: float, others: Boxes, target_deg: float,
+             velocities: Velocities = None) -> tuple[float, int, float]:
         """(smallest outline gap [m], number of obstacles, chosen heading [deg, relative]) for the ego at (x, y, yaw).
 
-        ``target_deg`` is the attractive field's target direction relative to the heading.
+        ``target_deg`` is the attractive field's target direction relative to the heading; ``velocities``: the
+        others' (vx, vy) [m/s] when called, read only with ``[field] predict_s`` (None: they stand still).
         """
-        return self._step(x_m, y_m, yaw_rad, others, target_deg)
+        return self._step(x_m, y_m, yaw_rad, others, target_deg, velocities)
 
     def detailed(self, x_m: float, y_m: float, yaw_rad: float, others: Boxes,
-                 target_deg: float) -> tuple[float, Obstacles, Field]:
+                 target_deg: float, velocities: Velocities = None) -> tuple[float, Detections, Field]:
         """``step``'s numbers in full: (smallest gap [m], the obstacles, the field), from the public functions."""
         gap, obstacles = self.sensor.scan(x_m, y_m, yaw_rad, others)
         extra = None if self.boundary is None else self.boundary.repulsion(x_m, y_m, yaw_rad)
+        if self.prediction is not None:
+            predicted, _ = self.prediction.repulsion(x_m, y_m, yaw_rad, others, *_velocities(others, velocities))
+            extra = predicted if extra is None else extra + predicted
         field = field_from_attractive(self.attractive_values(target_deg), obstacles, self.config.field,
                                       self.sensor.range_m, self.config.vehicle.track_width_m, self.theta_deg,
                                       target_deg, extra)
         return gap, obstacles, field
+
+
+def _velocities(others: Boxes, velocities: Velocities) -> tuple[np.ndarray, np.ndarray]:
+    """The others' (vx, vy) [m/s] as C-contiguous float arrays; zeros where ``velocities`` is None."""
+    if velocities is None:
+        z = np.zeros(len(others))
+        return z, z
+    vx, vy = velocities()
+    return np.ascontiguousarray(vx, dtype=float), np.ascontiguousarray(vy, dtype=float)
 
 
 __all__ = ["Perception", "Sensor"]

@@ -17,7 +17,7 @@ import numpy as np
 from odgpf_sumo.config import AttractiveKind, FieldConfig, MinimumRule, TieSide, WidthMargin
 from odgpf_sumo.core import minimum
 from odgpf_sumo.core.jit import composite, kernel
-from odgpf_sumo.core.lidar import Obstacles
+from odgpf_sumo.core.lidar import Detections
 from odgpf_sumo.core.minimum import choose_from
 
 SQRT_E = math.exp(0.5)
@@ -161,7 +161,7 @@ def width_margin_m(track_width_m: float, width_margin: WidthMargin) -> float:
 
 
 @kernel
-def _repulsive_into(theta_deg, distance_m, sweep_deg, centre_deg, range_m, margin_m, step, out):
+def repulsive_into(theta_deg, distance_m, sweep_deg, centre_deg, range_m, margin_m, step, out):
     """Eq. 12 into ``out``, leaving out terms below NEGLIGIBLE_REPULSION (never computed); each
     Gaussian stepped by multiplication from its exact value at every ANCHOR_EVERY-th heading
     where ``step`` > 0 (``theta_deg`` ascending and uniform; see ``uniform_step``)."""
@@ -212,7 +212,7 @@ def _repulsive_into(theta_deg, distance_m, sweep_deg, centre_deg, range_m, margi
 
 
 def repulsive(
-    theta_deg: np.ndarray, obstacles: Obstacles, range_m: float, track_width_m: float, width_margin: WidthMargin
+    theta_deg: np.ndarray, obstacles: Detections, range_m: float, track_width_m: float, width_margin: WidthMargin
 ) -> np.ndarray:
     """Repulsive potential of Eq. 12 at candidate headings ``theta_deg``.
 
@@ -224,7 +224,7 @@ def repulsive(
     """
     theta = np.ascontiguousarray(theta_deg, dtype=float)
     out = np.empty_like(theta)
-    _repulsive_into(theta, obstacles.distance_m, obstacles.sweep_deg, obstacles.centre_deg, float(range_m),
+    repulsive_into(theta, obstacles.distance_m, obstacles.sweep_deg, obstacles.centre_deg, float(range_m),
                     width_margin_m(track_width_m, width_margin), uniform_step(theta), out)
     return out
 
@@ -279,7 +279,7 @@ def field_kernel(att, target_deg, distance_m, sweep_deg, centre_deg, extra, args
     ``att``: the attractive values at the candidate headings ``args.theta`` (a built-in's kernel or a user's
     function, the same path for both); ``target_deg`` breaks ties (``minimum._prefer``)."""
     theta = args.theta
-    _repulsive_into(theta, distance_m, sweep_deg, centre_deg, args.range_m, args.margin_m, args.step, rep)
+    repulsive_into(theta, distance_m, sweep_deg, centre_deg, args.range_m, args.margin_m, args.step, rep)
     n = theta.shape[0]
     lowest = 0
     for i in range(n):
@@ -292,7 +292,7 @@ def field_kernel(att, target_deg, distance_m, sweep_deg, centre_deg, extra, args
 
 def field_from_attractive(
     attractive_values: np.ndarray,
-    obstacles: Obstacles,
+    obstacles: Detections,
     cfg: FieldConfig,
     range_m: float,
     track_width_m: float,
@@ -314,7 +314,7 @@ def field_from_attractive(
 
 def evaluate_field(
     kind: AttractiveKind,
-    obstacles: Obstacles,
+    obstacles: Detections,
     target_deg: float,
     cfg: FieldConfig,
     range_m: float,

@@ -23,7 +23,7 @@ import numpy as np
 
 from odgpf_sumo.config import AttractiveKind, FieldConfig, MinimumRule, TieSide, WidthMargin
 from odgpf_sumo.core.geometry import Boxes, box_corners, boxes_overlap, pair_gap
-from odgpf_sumo.core.lidar import BeamTable, Obstacles, cast_rays_table
+from odgpf_sumo.core.lidar import BeamTable, Detections, cast_rays_table
 from odgpf_sumo.core.minimum import TIE_HEADING_DEG, TIE_RTOL
 from odgpf_sumo.core.potential import SQRT_E, width_margin_m
 
@@ -127,7 +127,7 @@ def cast_rays_reference(origin_xy, heading_rad: float, angles_deg: np.ndarray, b
 
 def cluster_returns_reference(
     angles_deg: np.ndarray, ranges_m: np.ndarray, range_m: float, resolution_deg: float, gap_m: float, full_circle: bool
-) -> Obstacles:
+) -> Detections:
     """Group neighbouring returns into obstacles (Eqs. 10-12 need d_k, phi_k, theta_k).
 
     A new obstacle starts after a beam without a return or where the range jumps
@@ -136,7 +136,7 @@ def cluster_returns_reference(
     """
     hit = ranges_m < range_m
     if not hit.any():
-        return Obstacles.empty()
+        return Detections.empty()
     angles = angles_deg.astype(float)
     ranges = ranges_m
     jump = np.abs(np.diff(ranges)) > gap_m
@@ -163,16 +163,16 @@ def cluster_returns_reference(
     last = angles[starts + count - 1]
     centre = 0.5 * (first + last)
     centre = (centre + 180.0) % 360.0 - 180.0
-    return Obstacles(distance_m=distance, sweep_deg=count * float(resolution_deg), centre_deg=centre)
+    return Detections(distance_m=distance, sweep_deg=count * float(resolution_deg), centre_deg=centre)
 
 
-def half_width_deg(obstacles: Obstacles, track_width_m: float, width_margin: WidthMargin) -> np.ndarray:
+def half_width_deg(obstacles: Detections, track_width_m: float, width_margin: WidthMargin) -> np.ndarray:
     """sigma_k of Eq. 10 [deg]: the obstacle's angular half-width widened by the vehicle.
 
     The paper's text garbles Eq. 10; we read it as
     sigma_k = atan((d_k tan(phi_k / 2) + margin) / d_k), with margin = T
     (FULL_TRACK, which reproduces Table I) or T/2 (HALF_TRACK, Fig. 3's words).
-    The compiled ``potential._repulsive_into`` computes it inline.
+    The compiled ``potential.repulsive_into`` computes it inline.
     """
     margin = width_margin_m(track_width_m, width_margin)
     d = np.maximum(obstacles.distance_m, 1e-3)
@@ -195,7 +195,7 @@ def attractive_reference(kind: AttractiveKind, delta_deg: np.ndarray, cfg: Field
 
 
 def repulsive_reference(
-    theta_deg: np.ndarray, obstacles: Obstacles, range_m: float, track_width_m: float, width_margin: WidthMargin
+    theta_deg: np.ndarray, obstacles: Detections, range_m: float, track_width_m: float, width_margin: WidthMargin
 ) -> np.ndarray:
     """Eq. 12 summed over every obstacle, written out literally; ``potential.repulsive`` is compared with it."""
     theta_deg = np.asarray(theta_deg, dtype=float)
@@ -292,7 +292,7 @@ def ttc_reference(one: Boxes, v_one_xy, others: Boxes, vx_mps: np.ndarray, vy_mp
     return np.where(start <= end, start, np.inf)
 
 
-def field_reference(attractive_values: np.ndarray, obstacles: Obstacles, theta_deg: np.ndarray, target_deg: float,
+def field_reference(attractive_values: np.ndarray, obstacles: Detections, theta_deg: np.ndarray, target_deg: float,
                     cfg: FieldConfig, range_m: float, track_width_m: float,
                     extra: np.ndarray | None = None) -> tuple[np.ndarray, float, float]:
     """(total field, the heading the rule picks, the global minimum) for attractive values given at each

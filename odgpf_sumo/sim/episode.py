@@ -134,7 +134,7 @@ def run_episode(sim: Simulation, placement: Placement, kind: AttractiveKind, con
         min_gap, n_obstacles, chosen, target = driver.plan(k, state, path, others, seen.velocities_xy)
         if k == 0:
             _, initial_obstacles, initial_field = perception.detailed(state.x_m, state.y_m, state.yaw_rad, others,
-                                                                      target)
+                                                                      target, seen.velocities_xy)
             initial_boxes = others
         if view is not None:
             view.show(perception.lidar.origin(state.x_m, state.y_m, state.yaw_rad), state.yaw_rad + math.radians(chosen),

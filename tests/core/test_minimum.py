@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from odgpf_sumo.config import AttractiveKind, FieldConfig, MinimumRule, TieSide
-from odgpf_sumo.core.lidar import Obstacles
+from odgpf_sumo.core.lidar import Detections
 from odgpf_sumo.core.minimum import TIE_RTOL, choose
 from odgpf_sumo.core.potential import candidate_headings_deg, evaluate_field, field_from_attractive
 from odgpf_sumo.core.reference import attractive_reference, choose_reference, repulsive_reference
@@ -28,7 +28,7 @@ def test_a_mirror_symmetric_scene_takes_the_left_minimum_in_both_paths(kind, rul
     # an obstacle dead ahead and the target straight on: two mirror-image minima of equal value
     cfg = FieldConfig(minimum_rule=rule)
     theta = candidate_headings_deg(cfg)
-    obs = Obstacles(np.array([12.0]), np.array([18.0]), np.array([0.0]))
+    obs = Detections(np.array([12.0]), np.array([18.0]), np.array([0.0]))
     field = evaluate_field(kind, obs, 0.0, cfg, D_MAX, TRACK_M, theta)
     i, j = np.argmin(field.total[theta < 0]), np.argmin(field.total[theta > 0])
     assert field.total[theta < 0][i] == pytest.approx(field.total[theta > 0][j], rel=1e-12)
@@ -48,7 +48,7 @@ def test_the_mirrored_scenes_random_ties_agree_with_the_reference():
     for _ in range(40):
         k = int(rng.integers(1, 4))
         d, phi, c = rng.uniform(3.0, 60.0, k), rng.uniform(1.0, 30.0, k), rng.uniform(-50.0, 50.0, k)
-        obs = Obstacles(np.r_[d, d], np.r_[phi, phi], np.r_[c, -c])  # the scene and its mirror image
+        obs = Detections(np.r_[d, d], np.r_[phi, phi], np.r_[c, -c])  # the scene and its mirror image
         for kind in AttractiveKind:
             field = evaluate_field(kind, obs, 0.0, cfg, D_MAX, TRACK_M, theta)
             _, global_min = _reference(kind, obs, 0.0, cfg, theta)
@@ -65,11 +65,11 @@ def test_a_tie_goes_to_the_heading_closer_to_the_target(rule):
     theta = candidate_headings_deg(cfg)
     att = _two_wells(theta, -20.0, 10.0) + 1.0  # minima of value 1 at -20 and +10, exactly equal
     for target, expected in ((5.0, 10.0), (-8.0, -20.0)):
-        field = field_from_attractive(att, Obstacles.empty(), cfg, D_MAX, TRACK_M, theta, target)
+        field = field_from_attractive(att, Detections.empty(), cfg, D_MAX, TRACK_M, theta, target)
         assert field.global_min_deg == pytest.approx(expected, abs=1e-9)
         assert choose_reference(theta, att, target, rule)[1] == pytest.approx(expected, abs=1e-9)
     # equally close (target midway): the left one
-    field = field_from_attractive(att, Obstacles.empty(), cfg, D_MAX, TRACK_M, theta, -5.0)
+    field = field_from_attractive(att, Detections.empty(), cfg, D_MAX, TRACK_M, theta, -5.0)
     assert field.global_min_deg == pytest.approx(10.0, abs=1e-9)
 
 
@@ -102,7 +102,7 @@ def test_tie_side_right_takes_the_right_of_two_equal_minima_in_both_paths(rule):
     att = _two_wells(theta, -20.0, 10.0) + 1.0
     for side, expected in ((TieSide.OVERTAKING, 10.0), (TieSide.LEFT, 10.0), (TieSide.RIGHT, -20.0)):
         cfg = FieldConfig(minimum_rule=rule, tie_side=side)
-        field = field_from_attractive(att, Obstacles.empty(), cfg, D_MAX, TRACK_M, theta, -5.0)
+        field = field_from_attractive(att, Detections.empty(), cfg, D_MAX, TRACK_M, theta, -5.0)
         assert field.global_min_deg == pytest.approx(expected, abs=1e-9)
         assert choose_reference(theta, att, -5.0, rule, side is not TieSide.RIGHT)[1] == pytest.approx(expected,
                                                                                                      abs=1e-9)
@@ -113,7 +113,7 @@ def test_tie_side_right_takes_the_right_of_two_equal_minima_in_both_paths(rule):
 @pytest.mark.parametrize("kind", list(AttractiveKind))
 def test_a_dead_ahead_obstacle_is_passed_on_the_right_with_tie_side_right(kind):
     theta = candidate_headings_deg(FieldConfig())
-    obs = Obstacles(np.array([12.0]), np.array([18.0]), np.array([0.0]))
+    obs = Detections(np.array([12.0]), np.array([18.0]), np.array([0.0]))
     left = evaluate_field(kind, obs, 0.0, FieldConfig(), D_MAX, TRACK_M, theta).global_min_deg
     right = evaluate_field(kind, obs, 0.0, FieldConfig(tie_side="right"), D_MAX, TRACK_M, theta).global_min_deg
     assert left > 5.0 and right == pytest.approx(-left, abs=1e-9)  # the mirror image

@@ -5,7 +5,7 @@ from hypothesis import given, settings, strategies as st
 
 from odgpf_sumo.config import AttractiveKind, FieldConfig, MinimumRule, WidthMargin
 from odgpf_sumo.core.geometry import Boxes
-from odgpf_sumo.core.lidar import Obstacles, beam_angles_deg, cluster_returns
+from odgpf_sumo.core.lidar import Detections, beam_angles_deg, cluster_returns
 from odgpf_sumo.core.potential import SQRT_E, attractive, candidate_headings_deg, evaluate_field, repulsive
 from odgpf_sumo.core.reference import cast_rays, half_width_deg
 
@@ -34,7 +34,7 @@ def test_the_papers_constants_meet_near_60_degrees():
 
 
 def test_sigma_of_eq_10_by_hand():
-    obs = Obstacles(np.array([10.0]), np.array([20.0]), np.array([0.0]))
+    obs = Detections(np.array([10.0]), np.array([20.0]), np.array([0.0]))
     # atan((10 tan(10 deg) + 2.027) / 10) = atan(0.379027) = 20.7581 deg
     assert half_width_deg(obs, T, WidthMargin.FULL_TRACK)[0] == pytest.approx(20.7581, abs=1e-4)
     # with T/2: atan(0.277677) = 15.5188 deg
@@ -42,7 +42,7 @@ def test_sigma_of_eq_10_by_hand():
 
 
 def test_gaussian_at_its_centre_and_at_sigma():
-    obs = Obstacles(np.array([10.0]), np.array([20.0]), np.array([5.0]))
+    obs = Detections(np.array([10.0]), np.array([20.0]), np.array([5.0]))
     sigma = half_width_deg(obs, T, WidthMargin.FULL_TRACK)[0]
     rep = repulsive(np.array([5.0, 5.0 + sigma, 5.0 - sigma]), obs, 70.0, T, WidthMargin.FULL_TRACK)
     # height (d_max - d_k) e^(1/2) = 60 * 1.648721 at the centre; at +-sigma it falls by e^(-1/2) to 60
@@ -74,7 +74,7 @@ def test_minimum_rule_changes_the_linear_outcome():
 
 
 def test_no_obstacle_steers_to_the_target():
-    f = evaluate_field(AttractiveKind.PARABOLA, Obstacles.empty(), 3.05, CFG, 70.0, T)
+    f = evaluate_field(AttractiveKind.PARABOLA, Detections.empty(), 3.05, CFG, 70.0, T)
     assert f.chosen_deg == pytest.approx(3.05, abs=1e-6)
     assert np.all(f.repulsive == 0.0)
 
@@ -89,7 +89,7 @@ def test_field_is_symmetric_under_mirroring(obstacles, kind):
         d, phi, th = (np.array(v) for v in zip(*obstacles))
     else:
         d = phi = th = np.zeros(0)
-    obs, mirrored = Obstacles(d, phi, th), Obstacles(d, phi, -th)
+    obs, mirrored = Detections(d, phi, th), Detections(d, phi, -th)
     theta = candidate_headings_deg(CFG)
     f = evaluate_field(kind, obs, 0.0, CFG, 70.0, T, theta)
     g = evaluate_field(kind, mirrored, 0.0, CFG, 70.0, T, theta)

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from odgpf_sumo.config import AttractiveKind, FieldConfig, MinimumRule, WidthMargin
-from odgpf_sumo.core.lidar import Obstacles
+from odgpf_sumo.core.lidar import Detections
 from odgpf_sumo.core.minimum import _refine  # the private helper under test
 from odgpf_sumo.core.potential import (
     BUILTIN_ATTRACTIVE,
@@ -33,7 +33,7 @@ FULL = WidthMargin.FULL_TRACK
 
 
 def random_obstacles(rng, k):
-    return Obstacles(rng.uniform(0.5, D_MAX, k), rng.uniform(0.5, 40.0, k), rng.uniform(-180.0, 180.0, k))
+    return Detections(rng.uniform(0.5, D_MAX, k), rng.uniform(0.5, 40.0, k), rng.uniform(-180.0, 180.0, k))
 
 
 @pytest.mark.parametrize("kind", list(AttractiveKind))
@@ -66,9 +66,9 @@ def test_repulsive_matches_full_sum_on_random_obstacles():
 
 def test_obstacle_behind_is_skipped_but_one_ahead_is_not():
     theta = candidate_headings_deg(FieldConfig())
-    behind = Obstacles(np.array([10.0]), np.array([10.0]), np.array([179.0]))
-    both = Obstacles(np.array([10.0, 20.0]), np.array([10.0, 12.0]), np.array([179.0, 5.0]))
-    ahead = Obstacles(np.array([20.0]), np.array([12.0]), np.array([5.0]))
+    behind = Detections(np.array([10.0]), np.array([10.0]), np.array([179.0]))
+    both = Detections(np.array([10.0, 20.0]), np.array([10.0, 12.0]), np.array([179.0, 5.0]))
+    ahead = Detections(np.array([20.0]), np.array([12.0]), np.array([5.0]))
     np.testing.assert_allclose(repulsive(theta, both, D_MAX, TRACK_M, FULL),
                                repulsive(theta, ahead, D_MAX, TRACK_M, FULL), rtol=0, atol=REP_ATOL)
     # height (d_max - d) exp(1/2) at the centre
@@ -119,7 +119,7 @@ def test_uneven_and_unordered_grids_take_the_exact_path():
 def test_stepped_exponentials_stay_within_tolerance_on_narrow_and_wide_gaussians():
     theta = candidate_headings_deg(FieldConfig())
     # sigma from about 1.7 deg (a thin far obstacle) to about 80 deg (a wide near one)
-    obs = Obstacles(np.array([69.9, 0.6, 35.0]), np.array([0.5, 150.0, 10.0]), np.array([-33.3, 12.345, 59.95]))
+    obs = Detections(np.array([69.9, 0.6, 35.0]), np.array([0.5, 150.0, 10.0]), np.array([-33.3, 12.345, 59.95]))
     fast = repulsive(theta, obs, D_MAX, TRACK_M, FULL)
     np.testing.assert_allclose(fast, repulsive_reference(theta, obs, D_MAX, TRACK_M, FULL), rtol=0,
                                atol=REP_ATOL)
@@ -177,6 +177,6 @@ def test_the_one_field_kernel_matches_the_reference_for_builtin_user_and_extra_p
             assert field.global_min_deg == pytest.approx(global_min, abs=HEADING_TOL_DEG)
     # by hand: no obstacle, a linear pull to 4 deg and a wall of 1000 above 2 deg: the minimum moves to 2 deg
     wall = np.where(theta > 2.0 + 1e-9, 1000.0, 0.0)
-    field = field_from_attractive(1.8 * np.abs(theta - 4.0), Obstacles.empty(), cfg, D_MAX, TRACK_M, theta, 4.0, wall)
+    field = field_from_attractive(1.8 * np.abs(theta - 4.0), Detections.empty(), cfg, D_MAX, TRACK_M, theta, 4.0, wall)
     assert field.global_min_deg == pytest.approx(2.0, abs=0.1)
     assert field.repulsive.max() == 1000.0
