@@ -115,12 +115,12 @@ def argument_forms(calls: int) -> None:
 
 
 @_njit
-def _plan_always_zeroed(x, y, yaw, target_deg, att, k, detections, field, bound, work):
+def _plan_always_zeroed(x, y, yaw, speed, target_deg, att, k, detections, field, bound, predicted, work):
     """``perception._plan`` with the boundary piece always there: the extra array zeroed and the piece called
     every step (with no edges it adds nothing)."""
     extra, rep, total = work[0], work[1], work[2]
     extra[:] = 0.0
-    boundary_into(bound, x, y, yaw, extra)
+    boundary_into(bound, x, y, yaw, speed, extra)
     return field_kernel(att, target_deg, detections[0, :k], detections[1, :k], detections[2, :k], extra, field,
                         rep, total)[0]
 
@@ -136,11 +136,12 @@ def step_pieces(calls: int) -> None:
     into, theta, args, att = p._attractive
     _emit("step", "sensor.sense", _best_ns(lambda: p.sensor.sense(0.1, 0.2, 0.01, others), calls))
     _emit("step", "attractive_linear", _best_ns(lambda: into(theta, 3.0, *args), calls))
-    _emit("step", "plan_no_boundary_none", _best_ns(lambda: p._plan(0.1, 0.2, 0.01, 3.0, att, k, *p._buffers), calls))
-    detections, field, _, work = p._buffers
-    empty = (detections, field, BoundaryArgs.none(), work)  # no edges: the piece runs and adds nothing
-    zeroed = jit.fixed_types(_plan_always_zeroed, 0.1, 0.2, 0.01, 3.0, att, k, *empty)
-    _emit("step", "plan_always_zeroed", _best_ns(lambda: zeroed(0.1, 0.2, 0.01, 3.0, att, k, *empty), calls))
+    _emit("step", "plan_no_boundary_none", _best_ns(lambda: p._plan(0.1, 0.2, 0.01, 5.0, 3.0, att, k, *p._buffers),
+                                                      calls))
+    detections, field, _, predicted, work = p._buffers
+    empty = (detections, field, BoundaryArgs.none(), predicted, work)  # no edges: the piece runs and adds nothing
+    zeroed = jit.fixed_types(_plan_always_zeroed, 0.1, 0.2, 0.01, 5.0, 3.0, att, k, *empty)
+    _emit("step", "plan_always_zeroed", _best_ns(lambda: zeroed(0.1, 0.2, 0.01, 5.0, 3.0, att, k, *empty), calls))
 
 
 def main() -> None:

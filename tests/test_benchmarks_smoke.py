@@ -40,6 +40,7 @@ EXPECTED: dict[str, tuple[str, ...]] = {
     "studies/lateral_steps.py": ("traffic_steps", "max_across_road_m", "steps_across_1m", "collided_in_first_2_s"),
     "studies/lateral_tables.py": (),
     "studies/speed_laws.py": (),
+    "studies/predict_readings.py": ("reading", "function", "hit_passing"),
 }
 """Each benchmark script, and the keys of the first JSON line it prints to stdout (none: not a JSON printer)."""
 

@@ -50,8 +50,13 @@ MERGE_TOLERANCE_M = 0.01
 """Stations within this of the chord between two stations become one straight piece [m]."""
 
 
+MIN_SPEED_MPS = 0.05
+"""D_b = t_b max(v, this): at a standstill the look-ahead stays positive (``speed_law.STOPPED_SPEED_MPS``) [m/s]."""
+
+
 def reach_m(config: Config) -> float:
-    """D_b = t_b v: ``controller.boundary_time_s`` at the scenario's speed [m]."""
+    """D_b = t_b v: ``controller.boundary_time_s`` at the scenario's speed [m] (the edges' extent; each step's D_b
+    is at the ego's current speed, ``boundary_into``)."""
     return config.controller.boundary_time_s * config.scenario.speed_mps
 
 
@@ -193,7 +198,7 @@ def boundary_repulsion_into(cos_theta, sin_theta, s0, e0, alpha0, half_length, h
 
 class BoundaryArgs(NamedTuple):
     """The boundary term's arguments for one run (``boundary_into``): the path's frame, the candidate headings'
-    cosines and sines, the ego's half extents, the edges, D_b and the height. No edge pieces: no term."""
+    cosines and sines, the ego's half extents, the edges, t_b and the height. No edge pieces: no term."""
 
     x0_m: float
     y0_m: float
@@ -207,8 +212,8 @@ class BoundaryArgs(NamedTuple):
     left: np.ndarray
     right: np.ndarray
     """``CarriagewayEdges.left``, ``.right``: (k, 4) pieces."""
-    reach_m: float
-    """D_b [m]."""
+    time_s: float
+    """t_b [s] (``controller.boundary_time_s``): D_b = t_b v at the ego's current speed v."""
     height: float
     """d_max e^{1/2}."""
 
@@ -221,16 +226,17 @@ class BoundaryArgs(NamedTuple):
 
 
 @kernel
-def boundary_into(args, x_m, y_m, yaw_rad, out):
-    """out[i] += B(theta_i) for the ego at (x, y) heading ``yaw_rad`` in SUMO's frame (``boundary_repulsion_into``
-    in the path's frame, ``CarriagewayEdges.pose_in_path_frame``); without edge pieces, nothing."""
+def boundary_into(args, x_m, y_m, yaw_rad, speed_mps, out):
+    """out[i] += B(theta_i) for the ego at (x, y) heading ``yaw_rad`` in SUMO's frame at ``speed_mps``
+    (``boundary_repulsion_into`` in the path's frame, ``CarriagewayEdges.pose_in_path_frame``, D_b = t_b
+    max(v, MIN_SPEED_MPS)); without edge pieces, nothing."""
     if args.left.shape[0] + args.right.shape[0] == 0:
         return
     c, s = math.cos(args.heading_rad), math.sin(args.heading_rad)
     dx, dy = x_m - args.x0_m, y_m - args.y0_m
     boundary_repulsion_into(args.cos_theta, args.sin_theta, c * dx + s * dy, -s * dx + c * dy,
                             yaw_rad - args.heading_rad, args.half_length_m, args.half_width_m, args.left, args.right,
-                            args.reach_m, args.height, out)
+                            args.time_s * max(speed_mps, MIN_SPEED_MPS), args.height, out)
 
 
 @dataclass(frozen=True)
@@ -245,22 +251,22 @@ class BoundaryTerm:
         """d_max e^{1/2}."""
         return self.args.height
 
-    @property
-    def reach_m(self) -> float:
-        """D_b [m]."""
-        return self.args.reach_m
+    def reach_m(self, speed_mps: float) -> float:
+        """D_b at ``speed_mps`` [m]."""
+        return self.args.time_s * max(speed_mps, MIN_SPEED_MPS)
 
     @staticmethod
-    def of(edges: CarriagewayEdges, length_m: float, width_m: float, reach_m: float, range_m: float,
+    def of(edges: CarriagewayEdges, length_m: float, width_m: float, time_s: float, range_m: float,
            theta_deg: np.ndarray) -> "BoundaryTerm":
         rad = np.radians(np.asarray(theta_deg, dtype=float))
         path = edges.path
         return BoundaryTerm(edges, BoundaryArgs(float(path.x0_m), float(path.y0_m), float(path.heading_rad),
                                                 np.cos(rad), np.sin(rad), 0.5 * length_m, 0.5 * width_m,
-                                                edges.left, edges.right, float(reach_m), float(range_m) * SQRT_E))
+                                                edges.left, edges.right, float(time_s), float(range_m) * SQRT_E))
 
-    def repulsion(self, x_m: float, y_m: float, yaw_rad: float) -> np.ndarray:
-        """B(theta_i) at every candidate heading (relative to ``yaw_rad``) for the ego at (x, y) [m]."""
+    def repulsion(self, x_m: float, y_m: float, yaw_rad: float, speed_mps: float) -> np.ndarray:
+        """B(theta_i) at every candidate heading (relative to ``yaw_rad``) for the ego at (x, y) [m] at
+        ``speed_mps``."""
         out = np.zeros_like(self.args.cos_theta)
-        boundary_into(self.args, float(x_m), float(y_m), float(yaw_rad), out)
+        boundary_into(self.args, float(x_m), float(y_m), float(yaw_rad), float(speed_mps), out)
         return out

@@ -44,7 +44,7 @@ class Driver:
         self._controller, self._vehicle, self._dt_s = config.controller, veh, dt
         self._speed_mps = config.scenario.speed_mps
         self._lookahead_m = config.controller.lookahead_m
-        self.speed = SpeedControl.of(config, perception.lidar)
+        self.speed = SpeedControl.of(config, perception.sensor)
         """The speed law's control (core.speed_law); None: the paper's constant speed, nothing extra per step."""
         self._seen: tuple[Boxes, Velocities] = (Boxes.empty(), None)
 
@@ -59,7 +59,7 @@ class Driver:
         ``velocities`` a speed law may ask for)."""
         target = target_bearing_deg(state, path, self._lookahead_m)
         min_gap, n_obstacles, chosen = self.perception.step(state.x_m, state.y_m, state.yaw_rad, others, target,
-                                                            velocities)
+                                                            velocities, state.speed_mps)
         if self.timed is not None:
             chosen = self.timed.hold(k, chosen, state.yaw_rad)
         if self.speed is not None:

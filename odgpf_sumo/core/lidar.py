@@ -326,16 +326,15 @@ class LidarArgs(NamedTuple):
 @composite(geometry)
 def sense_kernel(x, y, yaw, bx, by, byaw, blen, bwid, ahx, ahy, mount_x, mount_y,
                  angles_deg, angles_rad, two_turns_rad, range_m, resolution_deg, gap_m, full_circle,
-                 detections):
+                 ranges, detections):
     """One step's sensing in one compiled call: (smallest outline gap [m], number of obstacles k) for the ego at
     (x, y, yaw) among the boxes, the obstacles' distances [m], sweeps [deg] and centres [deg] into the first k
-    places of the rows of ``detections`` (3, one place per beam). ``LidarArgs`` after the boxes, as flat arguments, not
-    the named tuple: numba types a NamedTuple argument in Python on every call, and returning arrays to Python
-    costs more than writing into the sensor's own (docs/performance.md, "One field kernel")."""
+    places of the rows of ``detections`` (3, one place per beam), each beam's range into ``ranges``. ``LidarArgs``
+    after the boxes, flat, not the named tuple: numba types a NamedTuple argument in Python on every call, and
+    returning arrays to Python costs more than writing into the sensor's own (docs/performance.md)."""
     c, s = math.cos(yaw), math.sin(yaw)
     ox, oy = x + c * mount_x - s * mount_y, y + s * mount_x + c * mount_y  # ``Lidar.origin``
     min_gap = math.inf
-    ranges = np.empty(angles_rad.shape[0])
     ranges[:] = range_m
     if bx.shape[0] > 0:
         min_gap = min_gap_kernel(x, y, yaw, ahx, ahy, bx, by, byaw, blen, bwid)
@@ -358,6 +357,8 @@ class LidarSensor:
     detections: np.ndarray = field(init=False, repr=False, compare=False)
     """(3, beams) rows of distances [m], sweeps [deg], centres [deg]: ``sense`` writes the step's obstacles into
     their first places, one place per beam (the most a scan can find)."""
+    ranges: np.ndarray = field(init=False, repr=False, compare=False)
+    """Every beam's range [m] of the last ``sense`` (the speed laws' free distance reads it: one cast a step)."""
     _flat: tuple = field(init=False, repr=False, compare=False)
     """``sense_kernel``'s arguments after the boxes: ``args`` and ``detections``."""
 
@@ -369,7 +370,8 @@ class LidarSensor:
             float(lidar.resolution_deg), float(lidar.cluster_gap_m), lidar.fov_deg >= 360.0))
         n = beams.angles_deg.shape[0]
         object.__setattr__(self, "detections", np.zeros((3, n)))
-        object.__setattr__(self, "_flat", tuple(self.args) + (self.detections,))
+        object.__setattr__(self, "ranges", np.full(n, float(lidar.range_m)))
+        object.__setattr__(self, "_flat", tuple(self.args) + (self.ranges, self.detections))
 
     @staticmethod
     def of(cfg, length_m: float, width_m: float) -> "LidarSensor":

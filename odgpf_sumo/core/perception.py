@@ -32,7 +32,7 @@ import numpy as np
 
 from odgpf_sumo.config import AttractiveKind, Config
 from odgpf_sumo.core import boundaries, minimum, potential, prediction
-from odgpf_sumo.core.boundaries import BoundaryTerm, CarriagewayEdges, boundary_into, reach_m
+from odgpf_sumo.core.boundaries import BoundaryTerm, CarriagewayEdges, boundary_into
 from odgpf_sumo.core.functions import AttractiveFunction, as_function
 from odgpf_sumo.core.geometry import Boxes
 from odgpf_sumo.core.jit import composite, fixed_types
@@ -69,18 +69,18 @@ class Sensor(Protocol):
 
 
 @composite(boundaries, minimum, potential, prediction)
-def _plan(x, y, yaw, target_deg, att, k, detections, field, bound, predicted, work):
-    """The heading the field picks [deg] for the ego at (x, y, yaw) with the attractive values ``att`` and the
-    first ``k`` detections (rows of ``detections``): the repulsive pieces beyond the obstacles into ``extra``
-    (zeroed first; the road boundaries', ``bound``: ``BoundaryArgs`` or None for none; the predicted
-    positions', ``predicted``: ``PredictionTerm.values``, filled this step, or None), then
-    ``potential.field_kernel``. ``work``: the perception's (3, n)
-    buffer, rows ``extra``, the repulsive and the total field."""
+def _plan(x, y, yaw, speed, target_deg, att, k, detections, field, bound, predicted, work):
+    """The heading the field picks [deg] for the ego at (x, y, yaw) and ``speed`` [m/s] with the attractive values
+    ``att`` and the first ``k`` detections (rows of ``detections``): the repulsive pieces beyond the obstacles
+    into ``extra`` (zeroed first; the road boundaries', ``bound``: ``BoundaryArgs`` or None for none, D_b at
+    ``speed``; the predicted positions', ``predicted``: ``PredictionTerm.values``, filled this step, or None),
+    then ``potential.field_kernel``. ``work``: the perception's (3, n) buffer, rows ``extra``, the repulsive and
+    the total field."""
     extra, rep, total = work[0], work[1], work[2]
     # each piece compiled away where its argument is None: without any, ``extra`` stays the zeros it was made
     if bound is not None:
         extra[:] = 0.0
-        boundary_into(bound, x, y, yaw, extra)
+        boundary_into(bound, x, y, yaw, speed, extra)
         if predicted is not None:
             extra += predicted
     elif predicted is not None:
@@ -125,7 +125,7 @@ class Perception:
         bound = None if self.boundary is None else self.boundary.args  # None: no boundary piece (compiled without)
         predicted = None if self.prediction is None else self.prediction.values
         buffers = (self.sensor.detections, self.field_args, bound, predicted, work)
-        plan = fixed_types(_plan, 0.0, 0.0, 0.0, 0.0, att, 0, *buffers)
+        plan = fixed_types(_plan, 0.0, 0.0, 0.0, 0.0, 0.0, att, 0, *buffers)
         object.__setattr__(self, "_plan", plan)
         object.__setattr__(self, "_buffers", buffers)
         object.__setattr__(self, "_step", self._specialised_step(self.sensor.sense, into, theta, args, att, plan,
@@ -134,34 +134,36 @@ class Perception:
     def _specialised_step(self, sense, into, theta, args, att, plan, buffers):
         """``step``'s body with everything it looks up each call bound once (at this size the attribute look-ups
         and calls of Python are the step's overhead): built by ``__post_init__``."""
+        speed = float(self.config.scenario.speed_mps)  # the ego's speed where the caller gives none
         if self.prediction is not None:
-            return self._predicting_step(sense, theta, att, plan, buffers)
+            return self._predicting_step(sense, theta, att, plan, buffers, speed)
         if into is None:
             evaluate = self.function.evaluate
 
-            def user_step(x_m, y_m, yaw_rad, others, target_deg, velocities=None):
+            def user_step(x_m, y_m, yaw_rad, others, target_deg, velocities=None, speed_mps=speed):
                 gap, k = sense(x_m, y_m, yaw_rad, others)
-                return gap, k, plan(x_m, y_m, yaw_rad, target_deg, evaluate(np.abs(theta - target_deg)), k, *buffers)
+                return gap, k, plan(x_m, y_m, yaw_rad, speed_mps, target_deg, evaluate(np.abs(theta - target_deg)), k,
+                                    *buffers)
 
             return user_step
 
-        def builtin_step(x_m, y_m, yaw_rad, others, target_deg, velocities=None):
+        def builtin_step(x_m, y_m, yaw_rad, others, target_deg, velocities=None, speed_mps=speed):
             gap, k = sense(x_m, y_m, yaw_rad, others)
             into(theta, target_deg, *args)
-            return gap, k, plan(x_m, y_m, yaw_rad, target_deg, att, k, *buffers)
+            return gap, k, plan(x_m, y_m, yaw_rad, speed_mps, target_deg, att, k, *buffers)
 
         return builtin_step
 
-    def _predicting_step(self, sense, theta, att, plan, buffers):
+    def _predicting_step(self, sense, theta, att, plan, buffers, speed):
         """``step`` with the predicted positions' piece: its kernel into ``prediction.values`` before the plan."""
         predict, attractive = self.prediction.into, self._attractive_at
 
-        def predicting_step(x_m, y_m, yaw_rad, others, target_deg, velocities=None):
+        def predicting_step(x_m, y_m, yaw_rad, others, target_deg, velocities=None, speed_mps=speed):
             gap, k = sense(x_m, y_m, yaw_rad, others)
             values = attractive(target_deg)
             vx, vy = _velocities(others, velocities)
             predict(x_m, y_m, yaw_rad, others, vx, vy)
-            return gap, k, plan(x_m, y_m, yaw_rad, target_deg, values, k, *buffers)
+            return gap, k, plan(x_m, y_m, yaw_rad, speed_mps, target_deg, values, k, *buffers)
 
         return predicting_step
 
@@ -194,7 +196,8 @@ class Perception:
         theta = candidate_headings_deg(config.field)
         field_args = FieldArgs.of(config.field, sensor.range_m, veh.track_width_m, theta)
         boundary = None if edges is None else BoundaryTerm.of(edges, veh.length_m, veh.width_m,
-                                                               reach_m(config), sensor.range_m, theta)
+                                                               config.controller.boundary_time_s, sensor.range_m,
+                                                               theta)
         horizon = config.field.predict_s
         predicted = PredictionTerm.of(sensor, field_args, horizon) if horizon > 0.0 else None
         return Perception(sensor, as_function(function), config, field_args, boundary, predicted)
@@ -213,19 +216,23 @@ class Perception:
         return np.array(self._attractive_at(float(target_deg)))
 
     def step(self, x_m: float, y_m: float, yaw_rad: float, others: Boxes, target_deg: float,
-             velocities: Velocities = None) -> tuple[float, int, float]:
+             velocities: Velocities = None, speed_mps: float | None = None) -> tuple[float, int, float]:
         """(smallest outline gap [m], number of obstacles, chosen heading [deg, relative]) for the ego at (x, y, yaw).
 
         ``target_deg`` is the attractive field's target direction relative to the heading; ``velocities``: the
-        others' (vx, vy) [m/s] when called, read only with ``[field] predict_s`` (None: they stand still).
+        others' (vx, vy) [m/s] when called, read only with ``[field] predict_s`` (None: they stand still);
+        ``speed_mps``: the ego's, for the road boundaries' D_b (None: the scenario's).
         """
-        return self._step(x_m, y_m, yaw_rad, others, target_deg, velocities)
+        if speed_mps is None:
+            return self._step(x_m, y_m, yaw_rad, others, target_deg, velocities)
+        return self._step(x_m, y_m, yaw_rad, others, target_deg, velocities, speed_mps)
 
-    def detailed(self, x_m: float, y_m: float, yaw_rad: float, others: Boxes,
-                 target_deg: float, velocities: Velocities = None) -> tuple[float, Detections, Field]:
+    def detailed(self, x_m: float, y_m: float, yaw_rad: float, others: Boxes, target_deg: float,
+                 velocities: Velocities = None, speed_mps: float | None = None) -> tuple[float, Detections, Field]:
         """``step``'s numbers in full: (smallest gap [m], the obstacles, the field), from the public functions."""
         gap, obstacles = self.sensor.scan(x_m, y_m, yaw_rad, others)
-        extra = None if self.boundary is None else self.boundary.repulsion(x_m, y_m, yaw_rad)
+        speed = self.config.scenario.speed_mps if speed_mps is None else speed_mps
+        extra = None if self.boundary is None else self.boundary.repulsion(x_m, y_m, yaw_rad, speed)
         if self.prediction is not None:
             predicted, _ = self.prediction.repulsion(x_m, y_m, yaw_rad, others, *_velocities(others, velocities))
             extra = predicted if extra is None else extra + predicted

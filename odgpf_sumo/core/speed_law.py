@@ -91,8 +91,9 @@ class SpeedControl:
     """One run's longitudinal control for a speed law other than CONSTANT (``of`` gives None for that one):
     holds the last acceleration asked for, for the jerk limit."""
 
-    def __init__(self, config: Config, lidar) -> None:
-        self.ctrl, self.vehicle, self.lidar = config.controller, config.vehicle, lidar
+    def __init__(self, config: Config, sensor) -> None:
+        lidar = sensor.lidar
+        self.ctrl, self.vehicle, self.lidar, self.sensor = config.controller, config.vehicle, lidar, sensor
         self.law = config.controller.speed_law
         self.desired_mps = config.scenario.speed_mps
         self.dt_s = config.simulation.step_length_s
@@ -104,13 +105,15 @@ class SpeedControl:
         """Whether the last step's acceleration was an emergency stop."""
 
     @staticmethod
-    def of(config: Config, lidar) -> "SpeedControl | None":
-        return None if config.controller.speed_law is SpeedLaw.CONSTANT else SpeedControl(config, lidar)
+    def of(config: Config, sensor) -> "SpeedControl | None":
+        """The control of ``config``'s speed law with the perception's ``sensor`` (``lidar.LidarSensor``); None for
+        CONSTANT."""
+        return None if config.controller.speed_law is SpeedLaw.CONSTANT else SpeedControl(config, sensor)
 
     def free_m(self, state: BicycleState, chosen_deg: float, others: Boxes) -> float:
-        """d_free along ``chosen_deg`` (relative) for the ego at ``state`` among ``others`` [m]."""
-        ranges = self.lidar.ranges(state.x_m, state.y_m, state.yaw_rad, others)
-        return free_distance_m(ranges, self.lidar.angles_deg, chosen_deg, self.lidar.range_m,
+        """d_free along ``chosen_deg`` (relative) for the ego at ``state`` among ``others`` [m], from the ranges of
+        the sensor's last ``sense`` (``Driver.plan``'s, at this state among these others: one cast a step)."""
+        return free_distance_m(self.sensor.ranges, self.lidar.angles_deg, chosen_deg, self.lidar.range_m,
                                self._half_width_m) - self._setback_m
 
     def accel(self, state: BicycleState, chosen_deg: float, gain_per_s: float, others: Boxes,

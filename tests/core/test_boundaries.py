@@ -180,9 +180,10 @@ def test_far_edges_leave_the_paper_choice_exactly_and_near_ones_add_b(kind):
     plain, bounded = _perceptions(kind, near)
     _, _, f_plain = plain.detailed(3.0, -2.5, -0.3, obstacle, 4.0)
     _, _, f_bound = bounded.detailed(3.0, -2.5, -0.3, obstacle, 4.0)
-    extra = bounded.boundary.repulsion(3.0, -2.5, -0.3)
+    extra = bounded.boundary.repulsion(3.0, -2.5, -0.3, 5.0)
     assert extra.max() > 0.0 and extra.max() <= bounded.boundary.height
-    assert bounded.boundary.height == pytest.approx(70.0 * SQRT_E) and bounded.boundary.reach_m == pytest.approx(3.0)
+    assert bounded.boundary.height == pytest.approx(70.0 * SQRT_E)
+    assert bounded.boundary.reach_m(5.0) == pytest.approx(3.0)
     np.testing.assert_allclose(f_bound.repulsive, f_plain.repulsive + extra, rtol=0, atol=1e-9)
     # the one compiled call and the public path agree
     assert bounded.step(3.0, -2.5, -0.3, obstacle, 4.0)[2] == f_bound.chosen_deg
@@ -202,3 +203,22 @@ def test_a_user_function_gets_the_same_term():
     assert mine.step(3.0, -2.5, -0.3, obstacle, 4.0)[2] == pytest.approx(builtin.step(3.0, -2.5, -0.3, obstacle,
                                                                                          4.0)[2], abs=1e-9)
     assert isinstance(mine.boundary, BoundaryTerm)
+
+
+def test_reach_follows_the_current_speed():
+    # D_b = t_b v at the ego's current speed (issue 19): t_b = 0.6 s at 2.5 m/s is the same D_b, 1.5 m, as 0.3 s at
+    # 5 m/s, so the same term bit for bit; at the scenario's speed (5 m/s) the step is the one without a speed
+    near = CarriagewayEdges(PATH, straight(2.05), straight(-4.25))
+    obstacle = Boxes.of(20.0, 0.5, 0.0, 4.79, 2.16)
+    _, bounded = _perceptions(AttractiveKind.LINEAR, near)
+    half = BoundaryTerm.of(near, 4.79, 2.16, 0.3, 70.0, bounded.theta_deg)
+    assert bounded.boundary.reach_m(2.5) == pytest.approx(1.5) and half.reach_m(5.0) == pytest.approx(1.5)
+    slow = bounded.boundary.repulsion(3.0, -2.5, -0.3, 2.5)
+    assert np.array_equal(slow, half.repulsion(3.0, -2.5, -0.3, 5.0))
+    assert not np.array_equal(slow, bounded.boundary.repulsion(3.0, -2.5, -0.3, 5.0))
+    assert bounded.step(3.0, -2.5, -0.3, obstacle, 4.0) == bounded.step(3.0, -2.5, -0.3, obstacle, 4.0, None, 5.0)
+    _, _, f_slow = bounded.detailed(3.0, -2.5, -0.3, obstacle, 4.0, None, 2.5)
+    assert bounded.step(3.0, -2.5, -0.3, obstacle, 4.0, None, 2.5)[2] == f_slow.chosen_deg
+    # standing still, D_b stays positive (t_b x 0.05 m/s): defined, and next to nothing
+    assert bounded.boundary.reach_m(0.0) == pytest.approx(0.03)
+    assert np.all(np.isfinite(bounded.boundary.repulsion(3.0, -2.5, -0.3, 0.0)))

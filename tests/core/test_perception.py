@@ -118,6 +118,6 @@ def test_step_with_road_edges_matches_the_reference_field(function):
         att = (attractive_reference(AttractiveKind.MODIFIED, theta - target, config.field) if function == "modified"
                else steep(np.abs(theta - target)))
         _, chosen_ref, _ = field_reference(att, obstacles, theta, target, config.field, lidar.range_m,
-                                           config.vehicle.track_width_m, perception.boundary.repulsion(x, y, yaw))
+                                           config.vehicle.track_width_m, perception.boundary.repulsion(x, y, yaw, 5.0))
         assert n == len(obstacles) and chosen == pytest.approx(chosen_ref, abs=1e-6)
-    assert perception.boundary.repulsion(0.0, 1.5, 0.4).max() > 0.0  # the edges are near enough to count
+    assert perception.boundary.repulsion(0.0, 1.5, 0.4, 5.0).max() > 0.0  # the edges are near enough to count

@@ -12,7 +12,7 @@ import pytest
 from odgpf_sumo.config import Config, SpeedLaw
 from odgpf_sumo.core.bicycle import BicycleState
 from odgpf_sumo.core.geometry import Boxes
-from odgpf_sumo.core.lidar import Lidar
+from odgpf_sumo.core.lidar import LidarSensor
 from odgpf_sumo.core.speed_law import (
     SpeedControl,
     corridor_leader,
@@ -51,42 +51,56 @@ def test_the_free_distance_is_the_nearest_return_in_the_corridor_along_the_headi
     assert free_distance_m(np.full(4, 70.0), angles, 0.0, 70.0, 1.08) == 70.0  # nothing hit: d_max
 
 
+def _control(config: Config) -> SpeedControl:
+    """The control with the perception's sensor (``core.lidar.LidarSensor``), whose last sense it reads."""
+    return SpeedControl(config, LidarSensor.of(config.lidar, config.vehicle.length_m, config.vehicle.width_m))
+
+
+def _sensed(control: SpeedControl, state: BicycleState, others: Boxes) -> SpeedControl:
+    """``control`` after its sensor's sense at ``state`` among ``others`` (``Driver.plan`` does it each step)."""
+    control.sensor.sense(state.x_m, state.y_m, state.yaw_rad, others)
+    return control
+
+
 def test_the_control_subtracts_half_the_length_and_the_margin():
     config = _config(SpeedLaw.FREE_DISTANCE)
-    control = SpeedControl(config, Lidar.from_config(config.lidar))
+    control = _control(config)
     veh = config.vehicle
     # a car of the ego's size 30 m ahead: its rear 30 - 2.395 = 27.605 m from the lidar at the ego's centre;
     # d_free = 27.605 - 2.395 (half the ego) - 1.0 (margin) = 24.21 m
     car = Boxes.of(30.0, 0.0, 0.0, veh.length_m, veh.width_m)
-    assert control.free_m(BicycleState(0.0, 0.0, 0.0, 10.0), 0.0, car) == pytest.approx(24.21, abs=1e-6)
+    state = BicycleState(0.0, 0.0, 0.0, 10.0)
+    assert _sensed(control, state, car).free_m(state, 0.0, car) == pytest.approx(24.21, abs=1e-6)
 
 
 def test_free_distance_brakes_at_the_limit_and_holds_the_jerk_limit():
     config = _config(SpeedLaw.FREE_DISTANCE, speed_mps=10.0)
     veh = config.vehicle
-    control = SpeedControl(config, Lidar.from_config(config.lidar))
+    control = _control(config)
     # d_free = 8.21 m (the car 14 m ahead): the limit is sqrt(2 x 4 x 8.21) = 8.10 m/s < 10 m/s; beyond it the
     # deceleration that stops within d_free, 100 / (2 x 8.21) = 6.09 m/s^2, clipped to 6, then the jerk
     # limit: 10 m/s^3 x 0.05 s = 0.5 m/s^2 a step from 0
     car = Boxes.of(14.0, 0.0, 0.0, veh.length_m, veh.width_m)
     state = BicycleState(0.0, 0.0, 0.0, 10.0)
-    asked = [control.accel(state, 0.0, 1.0, car) for _ in range(14)]
+    asked = [_sensed(control, state, car).accel(state, 0.0, 1.0, car) for _ in range(14)]
     assert asked[:12] == pytest.approx([-0.5 * (i + 1) for i in range(12)])
     assert asked[12:] == pytest.approx([-6.0, -6.0])
     assert not control.emergency
     # far from anything: toward the scenario's speed at speed_gain x error, within the jerk limit
-    free = SpeedControl(config, Lidar.from_config(config.lidar))
-    assert free.accel(BicycleState(0.0, 0.0, 0.0, 9.0), 0.0, 1.0, Boxes.empty()) == pytest.approx(0.5)
-    assert free.accel(BicycleState(0.0, 0.0, 0.0, 9.8), 0.0, 1.0, Boxes.empty()) == pytest.approx(0.2)
+    free = _control(config)
+    slow, near = BicycleState(0.0, 0.0, 0.0, 9.0), BicycleState(0.0, 0.0, 0.0, 9.8)
+    assert _sensed(free, slow, Boxes.empty()).accel(slow, 0.0, 1.0, Boxes.empty()) == pytest.approx(0.5)
+    assert _sensed(free, near, Boxes.empty()).accel(near, 0.0, 1.0, Boxes.empty()) == pytest.approx(0.2)
 
 
 def test_no_free_distance_is_an_emergency_stop_without_the_jerk_limit():
     config = _config(SpeedLaw.FREE_DISTANCE)
     veh = config.vehicle
-    control = SpeedControl(config, Lidar.from_config(config.lidar))
+    control = _control(config)
     # the car's rear 5.0 m ahead of the centre: d_free = 5.0 - 2.395 - 1.0 = 1.6 m > 0; at 4.0 m: 0.6 m; 3.3: -0.1
     car = Boxes.of(3.3 + 0.5 * veh.length_m, 0.0, 0.0, veh.length_m, veh.width_m)
-    assert control.accel(BicycleState(0.0, 0.0, 0.0, 5.0), 0.0, 1.0, car) == -veh.max_decel_mps2
+    state = BicycleState(0.0, 0.0, 0.0, 5.0)
+    assert _sensed(control, state, car).accel(state, 0.0, 1.0, car) == -veh.max_decel_mps2
     assert control.emergency
 
 
@@ -127,20 +141,21 @@ def test_the_leader_is_the_nearest_vehicle_in_the_corridor():
 def test_follow_asks_idm_toward_the_leader_within_the_jerk_limit():
     config = _config(SpeedLaw.FOLLOW, speed_mps=10.0)
     veh = config.vehicle
-    control = SpeedControl(config, Lidar.from_config(config.lidar))
+    control = _control(config)
     lead = Boxes.of(20.0 + veh.length_m, 0.0, 0.0, veh.length_m, veh.width_m)  # gap 20 m
     state = BicycleState(0.0, 0.0, 0.0, 10.0)
     moving = lambda: (np.array([10.0]), np.array([0.0]))  # noqa: E731
+    _sensed(control, state, lead)
     assert control.accel(state, 0.0, 1.0, lead, moving) == pytest.approx(-0.5)  # -0.527, jerk-limited
-    assert control.accel(state, 0.0, 1.0, lead, moving) == pytest.approx(-0.527425)
+    assert _sensed(control, state, lead).accel(state, 0.0, 1.0, lead, moving) == pytest.approx(-0.527425)
     # parked (no velocities): closing at 10 m/s, s* = 17 + 100 / 2.20826 = 62.284 m: hard braking (-6 clipped),
     # reached by the jerk limit
-    parked = SpeedControl(config, Lidar.from_config(config.lidar))
-    assert parked.accel(state, 0.0, 1.0, lead) == pytest.approx(-0.5)
+    parked = _control(config)
+    assert _sensed(parked, state, lead).accel(state, 0.0, 1.0, lead) == pytest.approx(-0.5)
 
 
 def test_constant_is_no_control_at_all():
-    assert SpeedControl.of(Config(), Lidar.from_config(Config().lidar)) is None
+    assert SpeedControl.of(Config(), _control(Config()).sensor) is None
 
 
 @pytest.mark.parametrize("outcome, reason", [
@@ -169,3 +184,16 @@ def test_the_speed_columns_worked_by_hand():
     cols = speed_columns(np.array([3.0, 2.0, 1.0, 0.0, 0.0]), 1.0)
     assert cols == {"min_speed_mps": 0.0, "peak_decel_mps2": 1.0, "max_abs_jerk_mps3": 0.0, "stopped_s": 2.0}
     assert speed_columns(np.full(10, 5.0), 0.05)["peak_decel_mps2"] == 0.0
+
+
+def test_the_free_distance_reads_the_steps_one_cast():
+    # the ranges the fused step's sensor wrote are the lidar's own cast (the numpy path it replaced), exactly
+    config = _config(SpeedLaw.FREE_DISTANCE)
+    control = _control(config)
+    rng = np.random.default_rng(3)
+    for _ in range(20):
+        n = int(rng.integers(0, 6))
+        others = Boxes.of(rng.uniform(-30, 30, n), rng.uniform(-8, 8, n), rng.uniform(-3, 3, n), 4.5, 1.8)
+        state = BicycleState(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-0.4, 0.4), 5.0)
+        _sensed(control, state, others)
+        assert np.array_equal(control.sensor.ranges, control.lidar.ranges(state.x_m, state.y_m, state.yaw_rad, others))
