@@ -32,6 +32,7 @@ from odgpf_sumo.core.boundaries import BoundaryArgs, boundary_into
 from odgpf_sumo.core.geometry import Boxes
 from odgpf_sumo.core.perception import Perception
 from odgpf_sumo.core.potential import field_kernel
+from odgpf_sumo.core.sections import CoreSections
 
 _njit = numba.njit(cache=False, **jit._OPTIONS)
 
@@ -129,9 +130,9 @@ def step_pieces(calls: int) -> None:
     others = Boxes.of(np.array([20.0, 35.0, -10.0]), np.array([0.5, 3.5, -3.2]), np.array([0.0, 0.1, 0.0]),
                       np.array([4.79, 4.5, 4.5]), np.array([2.16, 1.8, 1.8]))
     for kind in AttractiveKind:
-        p = Perception.of(kind, Config())
+        p = Perception.of(kind, CoreSections.of(Config()))
         _emit("step", f"Perception.step_{kind.value}", _best_ns(lambda: p.step(0.1, 0.2, 0.01, others, 3.0), calls))
-    p = Perception.of(AttractiveKind.LINEAR, Config())
+    p = Perception.of(AttractiveKind.LINEAR, CoreSections.of(Config()))
     gap, k = p.sensor.sense(0.1, 0.2, 0.01, others)
     into, theta, args, att = p._attractive
     _emit("step", "sensor.sense", _best_ns(lambda: p.sensor.sense(0.1, 0.2, 0.01, others), calls))

@@ -27,6 +27,7 @@ from odgpf_sumo.core.geometry import Boxes, min_outline_gap
 from odgpf_sumo.core.path import StraightPath
 from odgpf_sumo.core.perception import Perception
 from odgpf_sumo.core.prediction import PredictionTerm, Reading
+from odgpf_sumo.core.sections import CoreSections
 
 LANE_M = 3.2
 """square_crossroad's lane width [m]."""
@@ -35,11 +36,11 @@ PARKED_M = 25.0
 
 
 def driver(kind: AttractiveKind, config: Config, reading: Reading | None, predict_s: float) -> Driver:
-    perception = Perception.of(kind, config)
+    perception = Perception.of(kind, CoreSections.of(config))
     if reading is not None:
         perception = replace(perception, prediction=PredictionTerm.of(perception.sensor, perception.field_args,
                                                                       predict_s, reading))
-    return Driver(perception, config)
+    return Driver(perception, CoreSections.of(config))
 
 
 def episode(kind, config, reading, predict_s, x0_m, speed_mps) -> tuple[bool, bool, float]:

@@ -13,6 +13,7 @@ from typing import Any, Iterable, Mapping
 
 from odgpf_sumo.config import Config, RunConfig, TieSide, config_from_dict, load_config
 from odgpf_sumo.core.functions import AttractiveFunction, resolve_functions
+from odgpf_sumo.core.sections import CoreSections
 from odgpf_sumo.errors import ConfigError, UserError
 from odgpf_sumo.sim.driver import RunSetup
 from odgpf_sumo.sim.scenario import Placement
@@ -150,7 +151,7 @@ def choose_functions(config: Config, functions: Any = None, *, for_workers: bool
         entries = tuple(t.strip() for t in controllers.split(",") if t.strip())
     else:
         entries = tuple(controllers)
-    users = resolve_controllers(entries, config)
+    users = resolve_controllers(entries, CoreSections.of(config))
     names = {f.name for f in chosen}
     clash = next((c.name for c in users if c.name in names), None)
     if clash is not None:

@@ -32,10 +32,10 @@ from typing import NamedTuple
 
 import numpy as np
 
-from odgpf_sumo.config import Config
 from odgpf_sumo.core.jit import kernel
 from odgpf_sumo.core.path import StraightPath
 from odgpf_sumo.core.road_area import RoadArea, lateral_room
+from odgpf_sumo.core.sections import CoreSections
 
 SQRT_E = math.exp(0.5)
 """Eq. 12's exp(1/2) (as ``potential.SQRT_E``)."""
@@ -54,10 +54,10 @@ MIN_SPEED_MPS = 0.05
 """D_b = t_b max(v, this): at a standstill the look-ahead stays positive (``speed_law.STOPPED_SPEED_MPS``) [m/s]."""
 
 
-def reach_m(config: Config) -> float:
+def reach_m(sections: CoreSections) -> float:
     """D_b = t_b v: ``controller.boundary_time_s`` at the scenario's speed [m] (the edges' extent; each step's D_b
     is at the ego's current speed, ``boundary_into``)."""
-    return config.controller.boundary_time_s * config.scenario.speed_mps
+    return sections.controller.boundary_time_s * sections.speed_mps
 
 
 def edge_pieces(s_m: np.ndarray, e_m: np.ndarray, tolerance_m: float = MERGE_TOLERANCE_M) -> np.ndarray:
@@ -110,12 +110,12 @@ class CarriagewayEdges:
         return CarriagewayEdges(path, edge_pieces(s, left), edge_pieces(s, right))
 
     @staticmethod
-    def for_run(area: RoadArea | None, path: StraightPath, config: Config) -> "CarriagewayEdges | None":
+    def for_run(area: RoadArea | None, path: StraightPath, sections: CoreSections) -> "CarriagewayEdges | None":
         """With ``controller.road_boundaries`` and a road model, the edges along ``path`` reaching D_b and a body
         length beyond either end; otherwise None (the paper's field)."""
-        if not config.controller.road_boundaries or area is None:
+        if not sections.controller.road_boundaries or area is None:
             return None
-        margin = reach_m(config) + config.vehicle.length_m
+        margin = reach_m(sections) + sections.vehicle.length_m
         return CarriagewayEdges.along(area, path, margin, margin)
 
     def pose_in_path_frame(self, x_m: float, y_m: float, yaw_rad: float) -> tuple[float, float, float]:

@@ -24,7 +24,7 @@ from typing import Any, Callable, Iterable, Protocol, runtime_checkable
 
 import numpy as np
 
-from odgpf_sumo.config import AttractiveKind, Config
+from odgpf_sumo.config import AttractiveKind
 from odgpf_sumo.core.bicycle import BicycleState, Command, step
 from odgpf_sumo.core.boundaries import CarriagewayEdges
 from odgpf_sumo.core.controller import target_bearing_deg
@@ -41,6 +41,7 @@ from odgpf_sumo.core.geometry import Boxes, min_outline_gap
 from odgpf_sumo.core.lidar import Detections
 from odgpf_sumo.core.path import StraightPath
 from odgpf_sumo.core.perception import Perception
+from odgpf_sumo.core.sections import CoreSections
 from odgpf_sumo.errors import UserError
 
 ODGPF = "odgpf"
@@ -58,8 +59,9 @@ class ControllerError(UserError):
 class ControlContext:
     """What a controller knows for the whole run (``Controller.reset``)."""
 
-    config: Config
-    """The run's configuration: [vehicle] (size, limits), [lidar], [scenario] speed_mps, [controller], ..."""
+    config: CoreSections
+    """The run's sections (``core.sections.CoreSections``): ``vehicle`` (size, limits), ``lidar``, ``field``,
+    ``controller``, ``speed_mps`` (the scenario's), ``step_s``, ``goal_tolerance_m``."""
     path: StraightPath
     """The reference path from the start to the goal."""
     goal_line_m: float
@@ -167,7 +169,7 @@ def _declared(factory) -> str | None:
     return name if isinstance(name, str) else None
 
 
-def resolve_controllers(entries: Iterable[str], config: Config) -> tuple[UserController, ...]:
+def resolve_controllers(entries: Iterable[str], sections: CoreSections) -> tuple[UserController, ...]:
     """The user controllers that ``entries`` name (``odgpf`` names none: the ODG-PF runs always run),
     imported and each checked with one probe step; ControllerError with one line otherwise."""
     found: list[UserController] = []
@@ -191,18 +193,22 @@ def resolve_controllers(entries: Iterable[str], config: Config) -> tuple[UserCon
             raise ControllerError(f"two controllers are named {name!r}; names must be unique in a run")
         declared = match["name"] is None and _declared(factory) is not None
         spec = UserController(name, reference, source_digest(module), search_root(module), factory, declared)
-        probe(spec, config)
+        probe(spec, sections)
         found.append(spec)
     return tuple(found)
 
 
-def probe(spec: UserController, config: Config) -> None:
-    """One step of ``spec`` with ``config`` on a straight road with a parked car 20 m ahead: it must build,
+PROBE_PATH_M = 70.0
+"""The probe's straight road [m] (the paper's goal distance)."""
+
+
+def probe(spec: UserController, sections: CoreSections) -> None:
+    """One step of ``spec`` with ``sections`` on a straight road with a parked car 20 m ahead: it must build,
     reset and return a finite Command."""
-    veh = config.vehicle
-    path = StraightPath(0.0, 0.0, 0.0, config.scenario.goal_distance_m)
-    driver = ControllerDriver(spec, config)
-    state = BicycleState(0.0, 0.0, 0.0, config.scenario.speed_mps)
+    veh = sections.vehicle
+    path = StraightPath(0.0, 0.0, 0.0, PROBE_PATH_M)
+    driver = ControllerDriver(spec, sections)
+    state = BicycleState(0.0, 0.0, 0.0, sections.speed_mps)
     driver.plan(0, state, path, Boxes.of(20.0, 0.0, 0.0, veh.length_m, veh.width_m))
     driver.act(state, math.nan)
 
@@ -213,20 +219,20 @@ class ControllerDriver:
     ``core.drive.Driver``; its ``perception`` (linear's, sensing only) serves the episode's lidar origin, view
     and t = 0 scan."""
 
-    def __init__(self, spec: UserController, config: Config, edges: CarriagewayEdges | None = None) -> None:
-        self.spec, self.config, self.edges = spec, config, edges
-        self.perception = Perception.of(AttractiveKind.LINEAR, config)
+    def __init__(self, spec: UserController, sections: CoreSections, edges: CarriagewayEdges | None = None) -> None:
+        self.spec, self.sections, self.edges = spec, sections, edges
+        self.perception = Perception.of(AttractiveKind.LINEAR, sections)
         self.controller = spec.make()
         self.name = spec.name
-        self._dt_s = config.simulation.step_length_s
+        self._dt_s = sections.step_s
         self._started = False
         self._command = Command(0.0, 0.0)
 
     def plan(self, k: int, state: BicycleState, path: StraightPath, others: Boxes,
              velocities: Callable[[], tuple[np.ndarray, np.ndarray]] | None = None) -> Plan:
-        config, lidar = self.config, self.perception.lidar
+        config, lidar = self.sections, self.perception.lidar
         if not self._started:
-            goal_line = path.length_m - config.scenario.goal_tolerance_m
+            goal_line = path.length_m - config.goal_tolerance_m
             self._call("reset", ControlContext(config, path, goal_line, self._dt_s, self.edges))
             self._started = True
         target = target_bearing_deg(state, path, config.controller.lookahead_m)
@@ -246,7 +252,7 @@ class ControllerDriver:
 
     def act(self, state: BicycleState, chosen_deg: float) -> BicycleState:
         """The ego one step on under the last ``plan``'s command (``chosen_deg`` is NaN: no heading picked)."""
-        return step(state, self._command, self.config.vehicle, self._dt_s)
+        return step(state, self._command, self.sections.vehicle, self._dt_s)
 
     def _call(self, method: str, argument):
         try:
@@ -259,7 +265,7 @@ class ControllerDriver:
                                   + (f": {text[0]}" if text else "")) from None
 
 
-def driver_for(function, config: Config, edges: CarriagewayEdges | None = None, area=None,
+def driver_for(function, sections: CoreSections, edges: CarriagewayEdges | None = None, area=None,
                path: StraightPath | None = None) -> Driver | ControllerDriver:
     """The ego's driver for one run of ``function``: an attractive function's ODG-PF (``core.drive.Driver``,
     the road boundaries' term with ``edges``), or a ``UserController``'s, whose observations hold the
@@ -267,10 +273,10 @@ def driver_for(function, config: Config, edges: CarriagewayEdges | None = None, 
     with ``--road-boundaries`` or not."""
     if isinstance(function, UserController):
         if edges is None and area is not None and path is not None:
-            reach = config.vehicle.length_m + config.controller.lookahead_m
+            reach = sections.vehicle.length_m + sections.controller.lookahead_m
             edges = CarriagewayEdges.along(area, path, reach, reach)
-        return ControllerDriver(function, config, edges)
-    return Driver(Perception.of(function, config, edges), config)
+        return ControllerDriver(function, sections, edges)
+    return Driver(Perception.of(function, sections, edges), sections)
 
 
 __all__ = ["ODGPF", "ControlContext", "Controller", "ControllerDriver", "ControllerError", "Observation",

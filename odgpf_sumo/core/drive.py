@@ -10,12 +10,12 @@ from __future__ import annotations
 
 from typing import NamedTuple
 
-from odgpf_sumo.config import Config
 from odgpf_sumo.core.bicycle import BicycleState, Command, step
 from odgpf_sumo.core.controller import TimedController, command_for, target_bearing_deg
 from odgpf_sumo.core.geometry import Boxes
 from odgpf_sumo.core.path import StraightPath
 from odgpf_sumo.core.perception import Perception
+from odgpf_sumo.core.sections import CoreSections
 from odgpf_sumo.core.speed_law import SpeedControl, Velocities
 
 
@@ -33,18 +33,18 @@ class Plan(NamedTuple):
 
 
 class Driver:
-    """``perception``'s choices turned into the ego's motion with ``config``'s controller, vehicle, speed and step.
-    Holds the timing's state (``TimedController``), so one per run."""
+    """``perception``'s choices turned into the ego's motion with the run's controller, vehicle, speed and step
+    (``sections``). Holds the timing's state (``TimedController``), so one per run."""
 
-    def __init__(self, perception: Perception, config: Config) -> None:
-        veh, dt = config.vehicle, config.simulation.step_length_s
+    def __init__(self, perception: Perception, sections: CoreSections) -> None:
+        veh, dt = sections.vehicle, sections.step_s
         self.perception = perception
-        self.timed = TimedController.of(config.controller, veh, dt)
+        self.timed = TimedController.of(sections.controller, veh, dt)
         """None: the plain controller (docs/method.md, step 5)."""
-        self._controller, self._vehicle, self._dt_s = config.controller, veh, dt
-        self._speed_mps = config.scenario.speed_mps
-        self._lookahead_m = config.controller.lookahead_m
-        self.speed = SpeedControl.of(config, perception.sensor)
+        self._controller, self._vehicle, self._dt_s = sections.controller, veh, dt
+        self._speed_mps = sections.speed_mps
+        self._lookahead_m = sections.controller.lookahead_m
+        self.speed = SpeedControl.of(sections, perception.sensor)
         """The speed law's control (core.speed_law); None: the paper's constant speed, nothing extra per step."""
         self._seen: tuple[Boxes, Velocities] = (Boxes.empty(), None)
 

@@ -30,7 +30,7 @@ from typing import Callable, Protocol
 
 import numpy as np
 
-from odgpf_sumo.config import AttractiveKind, Config
+from odgpf_sumo.config import AttractiveKind
 from odgpf_sumo.core import boundaries, minimum, potential, prediction
 from odgpf_sumo.core.boundaries import BoundaryTerm, CarriagewayEdges, boundary_into
 from odgpf_sumo.core.functions import AttractiveFunction, as_function
@@ -46,6 +46,7 @@ from odgpf_sumo.core.potential import (
     field_kernel,
 )
 from odgpf_sumo.core.prediction import PredictionTerm
+from odgpf_sumo.core.sections import CoreSections
 from odgpf_sumo.core.speed_law import Velocities
 
 
@@ -96,7 +97,8 @@ class Perception:
     sensor: Sensor
     function: AttractiveFunction
     """The attractive function (a built-in or a user's)."""
-    config: Config
+    sections: CoreSections
+    """The run's vehicle, lidar, field, controller, speed (``core.sections``)."""
     field_args: FieldArgs
     """The field kernel's constants (the candidate headings, ...)."""
     boundary: BoundaryTerm | None = None
@@ -118,7 +120,7 @@ class Perception:
             into, args = None, ()
         else:  # the built-in's kernel, writing into ``att``
             entry = builtin(kind)
-            args = (theta, 0.0, *entry.constants(self.config.field), self.field_args.step, att)
+            args = (theta, 0.0, *entry.constants(self.sections.field), self.field_args.step, att)
             into = fixed_types(entry.kernel, *args)
             args = args[2:]
         object.__setattr__(self, "_attractive", (into, theta, args, att))
@@ -134,7 +136,7 @@ class Perception:
     def _specialised_step(self, sense, into, theta, args, att, plan, buffers):
         """``step``'s body with everything it looks up each call bound once (at this size the attribute look-ups
         and calls of Python are the step's overhead): built by ``__post_init__``."""
-        speed = float(self.config.scenario.speed_mps)  # the ego's speed where the caller gives none
+        speed = self.sections.speed_mps  # the ego's speed where the caller gives none
         if self.prediction is not None:
             return self._predicting_step(sense, theta, att, plan, buffers, speed)
         if into is None:
@@ -188,19 +190,19 @@ class Perception:
         return self.field_args.theta
 
     @staticmethod
-    def of(function: AttractiveKind | AttractiveFunction, config: Config,
+    def of(function: AttractiveKind | AttractiveFunction, sections: CoreSections,
            edges: CarriagewayEdges | None = None) -> "Perception":
         """The perception of ``function``; with ``edges``, the carriageway's edges repel (``core.boundaries``)."""
-        veh = config.vehicle
-        sensor = LidarSensor.of(config.lidar, veh.length_m, veh.width_m)
-        theta = candidate_headings_deg(config.field)
-        field_args = FieldArgs.of(config.field, sensor.range_m, veh.track_width_m, theta)
+        veh = sections.vehicle
+        sensor = LidarSensor.of(sections.lidar, veh.length_m, veh.width_m)
+        theta = candidate_headings_deg(sections.field)
+        field_args = FieldArgs.of(sections.field, sensor.range_m, veh.track_width_m, theta)
         boundary = None if edges is None else BoundaryTerm.of(edges, veh.length_m, veh.width_m,
-                                                               config.controller.boundary_time_s, sensor.range_m,
+                                                               sections.controller.boundary_time_s, sensor.range_m,
                                                                theta)
-        horizon = config.field.predict_s
+        horizon = sections.field.predict_s
         predicted = PredictionTerm.of(sensor, field_args, horizon) if horizon > 0.0 else None
-        return Perception(sensor, as_function(function), config, field_args, boundary, predicted)
+        return Perception(sensor, as_function(function), sections, field_args, boundary, predicted)
 
     def _attractive_at(self, target_deg: float) -> np.ndarray:
         """The attractive values at |theta_i - target| over the candidate headings: a built-in's kernel into the
@@ -231,13 +233,13 @@ class Perception:
                  velocities: Velocities = None, speed_mps: float | None = None) -> tuple[float, Detections, Field]:
         """``step``'s numbers in full: (smallest gap [m], the obstacles, the field), from the public functions."""
         gap, obstacles = self.sensor.scan(x_m, y_m, yaw_rad, others)
-        speed = self.config.scenario.speed_mps if speed_mps is None else speed_mps
+        speed = self.sections.speed_mps if speed_mps is None else speed_mps
         extra = None if self.boundary is None else self.boundary.repulsion(x_m, y_m, yaw_rad, speed)
         if self.prediction is not None:
             predicted, _ = self.prediction.repulsion(x_m, y_m, yaw_rad, others, *_velocities(others, velocities))
             extra = predicted if extra is None else extra + predicted
-        field = field_from_attractive(self.attractive_values(target_deg), obstacles, self.config.field,
-                                      self.sensor.range_m, self.config.vehicle.track_width_m, self.theta_deg,
+        field = field_from_attractive(self.attractive_values(target_deg), obstacles, self.sections.field,
+                                      self.sensor.range_m, self.sections.vehicle.track_width_m, self.theta_deg,
                                       target_deg, extra)
         return gap, obstacles, field
 

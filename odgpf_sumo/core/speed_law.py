@@ -20,10 +20,10 @@ from typing import Callable
 
 import numpy as np
 
-from odgpf_sumo.config import Config
 from odgpf_sumo.config.choices import SpeedLaw
 from odgpf_sumo.core.bicycle import BicycleState
 from odgpf_sumo.core.geometry import Boxes
+from odgpf_sumo.core.sections import CoreSections
 
 STOPPED_SPEED_MPS = 0.05
 """At or below this speed the ego stands still (``stopped_s``, ``[scenario] stopped_end_s``) [m/s]."""
@@ -91,24 +91,24 @@ class SpeedControl:
     """One run's longitudinal control for a speed law other than CONSTANT (``of`` gives None for that one):
     holds the last acceleration asked for, for the jerk limit."""
 
-    def __init__(self, config: Config, sensor) -> None:
+    def __init__(self, sections: CoreSections, sensor) -> None:
         lidar = sensor.lidar
-        self.ctrl, self.vehicle, self.lidar, self.sensor = config.controller, config.vehicle, lidar, sensor
-        self.law = config.controller.speed_law
-        self.desired_mps = config.scenario.speed_mps
-        self.dt_s = config.simulation.step_length_s
-        veh = config.vehicle
-        self._setback_m = 0.5 * veh.length_m - lidar.mount_x_m + config.controller.free_margin_m
+        self.ctrl, self.vehicle, self.lidar, self.sensor = sections.controller, sections.vehicle, lidar, sensor
+        self.law = sections.controller.speed_law
+        self.desired_mps = sections.speed_mps
+        self.dt_s = sections.step_s
+        veh = sections.vehicle
+        self._setback_m = 0.5 * veh.length_m - lidar.mount_x_m + sections.controller.free_margin_m
         self._half_width_m = 0.5 * veh.width_m
         self._previous = 0.0
         self.emergency = False
         """Whether the last step's acceleration was an emergency stop."""
 
     @staticmethod
-    def of(config: Config, sensor) -> "SpeedControl | None":
-        """The control of ``config``'s speed law with the perception's ``sensor`` (``lidar.LidarSensor``); None for
+    def of(sections: CoreSections, sensor) -> "SpeedControl | None":
+        """The control of the run's speed law with the perception's ``sensor`` (``lidar.LidarSensor``); None for
         CONSTANT."""
-        return None if config.controller.speed_law is SpeedLaw.CONSTANT else SpeedControl(config, sensor)
+        return None if sections.controller.speed_law is SpeedLaw.CONSTANT else SpeedControl(sections, sensor)
 
     def free_m(self, state: BicycleState, chosen_deg: float, others: Boxes) -> float:
         """d_free along ``chosen_deg`` (relative) for the ego at ``state`` among ``others`` [m], from the ranges of

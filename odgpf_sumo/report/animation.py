@@ -27,6 +27,7 @@ from odgpf_sumo.core.bicycle import BicycleState
 from odgpf_sumo.core.controller import target_bearing_deg
 from odgpf_sumo.core.encounters import Role
 from odgpf_sumo.core.geometry import Boxes
+from odgpf_sumo.core.sections import CoreSections
 from odgpf_sumo.errors import UserError
 from odgpf_sumo.report.figures import palette
 from odgpf_sumo.report.trajectories import Track, frame_times, tracks
@@ -158,7 +159,7 @@ class _Sensing:
         from odgpf_sumo.core.functions import resolve_functions
         from odgpf_sumo.core.perception import Perception
 
-        self.perception = Perception.of(resolve_functions([function])[0], config)
+        self.perception = Perception.of(resolve_functions([function])[0], CoreSections.of(config))
         self.config = config
 
     def at(self, x, y, yaw, speed, others: Boxes, path):

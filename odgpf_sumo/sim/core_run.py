@@ -24,6 +24,7 @@ from odgpf_sumo.core.drive import Driver
 from odgpf_sumo.core.encounters import Role
 from odgpf_sumo.core.geometry import Boxes
 from odgpf_sumo.core.road_area import RoadCheck
+from odgpf_sumo.core.sections import CoreSections
 from odgpf_sumo.core.ttc import ttc_kernel
 from odgpf_sumo.sim.metrics import Recorder, RunOutcome, StillTimer, run_ends, summarize, timeseries_row
 from odgpf_sumo.sim.scenario import Placement
@@ -50,7 +51,8 @@ def core_run(placement: Placement, function, config: Config) -> tuple[np.ndarray
     """
     veh, scen, dt = config.vehicle, config.scenario, config.simulation.step_length_s
     path, area = placement.path, placement.road_area
-    driver = driver_for(function, config, CarriagewayEdges.for_run(area, path, config), area, path)
+    sections = CoreSections.of(config)
+    driver = driver_for(function, sections, CarriagewayEdges.for_run(area, path, sections), area, path)
     perception = driver.perception
     others = obstacle_boxes(placement, config)
     state = BicycleState(path.x0_m, path.y0_m, path.heading_rad, scen.speed_mps)

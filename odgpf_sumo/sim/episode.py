@@ -17,6 +17,7 @@ from odgpf_sumo.core.geometry import Boxes
 from odgpf_sumo.core.lidar import Obstacles
 from odgpf_sumo.core.potential import Field
 from odgpf_sumo.core.road_area import road_check
+from odgpf_sumo.core.sections import CoreSections
 from odgpf_sumo.core.ttc import ttc_kernel
 from odgpf_sumo.sim.collision import classify_run
 from odgpf_sumo.sim.metrics import (
@@ -101,7 +102,8 @@ def run_episode(sim: Simulation, placement: Placement, kind: AttractiveKind, con
     """
     veh, scen, dt = config.vehicle, config.scenario, config.simulation.step_length_s
     reading = config.metrics.lateral_acceleration
-    driver = driver_for(kind, config, CarriagewayEdges.for_run(placement.road_area, placement.path, config),
+    sections = CoreSections.of(config)
+    driver = driver_for(kind, sections, CarriagewayEdges.for_run(placement.road_area, placement.path, sections),
                         placement.road_area, placement.path)
     perception = driver.perception
     path, area = placement.path, placement.road_area

@@ -31,6 +31,7 @@ from odgpf_sumo.core.bicycle import BicycleState
 from odgpf_sumo.core.control import driver_for
 from odgpf_sumo.core.geometry import Boxes, box_corners
 from odgpf_sumo.core.path import StraightPath
+from odgpf_sumo.core.sections import CoreSections
 
 ONCOMING_LANE_M = 3.5
 """The dry run puts an oncoming lane's centre, and a cut-in's start lane, this far beside the path's [m]."""
@@ -71,7 +72,7 @@ def dry_run_reach(function, config: Config) -> tuple[float, float]:
     moving = bool(np.any(v != 0.0)) or bool(cut)
     if len(obs) == 1 and not moving:  # the paper's case, as it always was
         obstacle = Boxes.of(x0[0], y1[0], 0.0, sizes[0, 0], sizes[0, 1])
-    driver = driver_for(function, config)
+    driver = driver_for(function, CoreSections.of(config))
     velocities = None
     state = BicycleState(0.0, 0.0, 0.0, scen.speed_mps)
     low = high = 0.0

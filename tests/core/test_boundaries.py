@@ -23,6 +23,7 @@ from odgpf_sumo.core.perception import Perception
 from odgpf_sumo.core.potential import SQRT_E
 from odgpf_sumo.core.road import Lane, RoadNetwork
 from odgpf_sumo.core.road_area import RoadArea
+from odgpf_sumo.core.sections import CoreSections
 
 PATH = StraightPath(0.0, 0.0, 0.0, 70.0)
 HL, HW = 2.0, 1.0  # a box 4 m x 2 m
@@ -152,21 +153,21 @@ def test_edges_of_a_hand_made_carriageway():
 
 def test_off_by_default_and_validated():
     assert ControllerConfig().road_boundaries is False
-    assert CarriagewayEdges.for_run(RoadArea.of(RoadNetwork(())), PATH, Config()) is None
-    assert Perception.of(AttractiveKind.LINEAR, Config()).boundary is None
+    assert CarriagewayEdges.for_run(RoadArea.of(RoadNetwork(())), PATH, CoreSections.of(Config())) is None
+    assert Perception.of(AttractiveKind.LINEAR, CoreSections.of(Config())).boundary is None
     with pytest.raises(ConfigError):
         ControllerConfig(boundary_time_s=0.0)
     with pytest.raises(ConfigError):
         config_from_dict({"controller": {"road_boundaries": "yes"}})
     on = config_from_dict({"controller": {"road_boundaries": True, "boundary_time_s": 0.8},
                            "scenario": {"speed_mps": 5.0}})
-    assert reach_m(on) == pytest.approx(4.0)
+    assert reach_m(CoreSections.of(on)) == pytest.approx(4.0)
 
 
 def _perceptions(kind, edges):
     config = replace(Config(), controller=replace(Config().controller, road_boundaries=True),
                      scenario=replace(ScenarioConfig(), speed_mps=5.0))
-    return Perception.of(kind, config), Perception.of(kind, config, edges)
+    return Perception.of(kind, CoreSections.of(config)), Perception.of(kind, CoreSections.of(config), edges)
 
 
 @pytest.mark.parametrize("kind", list(AttractiveKind))
@@ -198,7 +199,8 @@ def test_a_user_function_gets_the_same_term():
     near = CarriagewayEdges(PATH, straight(2.05), straight(-4.25))
     config = replace(Config(), controller=replace(Config().controller, road_boundaries=True))
     (user,) = resolve_functions([linear_copy])
-    mine, builtin = Perception.of(user, config, near), Perception.of(AttractiveKind.LINEAR, config, near)
+    sections = CoreSections.of(config)
+    mine, builtin = Perception.of(user, sections, near), Perception.of(AttractiveKind.LINEAR, sections, near)
     obstacle = Boxes.of(20.0, 0.5, 0.0, 4.79, 2.16)
     assert mine.step(3.0, -2.5, -0.3, obstacle, 4.0)[2] == pytest.approx(builtin.step(3.0, -2.5, -0.3, obstacle,
                                                                                          4.0)[2], abs=1e-9)

@@ -24,6 +24,7 @@ from odgpf_sumo.core.control import (
 from odgpf_sumo.core.drive import Driver
 from odgpf_sumo.core.geometry import Boxes
 from odgpf_sumo.core.path import StraightPath
+from odgpf_sumo.core.sections import CoreSections
 
 FIXTURES = Path(__file__).resolve().parents[1] / "fixtures"
 
@@ -36,13 +37,13 @@ def fixtures_on_path():
 
 
 def test_a_controller_is_resolved_by_reference_and_labelled_by_its_declared_name():
-    (spec,) = resolve_controllers(["odgpf", "pursuit_brake:PurePursuit"], Config())
+    (spec,) = resolve_controllers(["odgpf", "pursuit_brake:PurePursuit"], CoreSections.of(Config()))
     assert spec.name == "pursuit" and spec.reference == "pursuit_brake:PurePursuit"
     assert spec.entry == "pursuit_brake:PurePursuit" and len(spec.source_sha256) == 64
     assert spec.search_path == str(FIXTURES)
-    (named,) = resolve_controllers(["mine=pursuit_brake:PurePursuit"], Config())
+    (named,) = resolve_controllers(["mine=pursuit_brake:PurePursuit"], CoreSections.of(Config()))
     assert named.name == "mine" and named.entry == "mine=pursuit_brake:PurePursuit"
-    assert resolve_controllers(["odgpf"], Config()) == ()
+    assert resolve_controllers(["odgpf"], CoreSections.of(Config())) == ()
 
 
 @pytest.mark.parametrize("entry, message", [
@@ -55,24 +56,24 @@ def test_a_controller_is_resolved_by_reference_and_labelled_by_its_declared_name
 ])
 def test_a_bad_controller_is_one_error_line(entry, message):
     with pytest.raises(ControllerError, match=message) as info:
-        resolve_controllers([entry], Config())
+        resolve_controllers([entry], CoreSections.of(Config()))
     assert "\n" not in str(info.value)
 
 
 def test_two_controllers_of_one_name_are_refused():
     with pytest.raises(ControllerError, match="two controllers are named 'pursuit'"):
-        resolve_controllers(["pursuit_brake:PurePursuit", "pursuit_brake:PurePursuit"], Config())
+        resolve_controllers(["pursuit_brake:PurePursuit", "pursuit_brake:PurePursuit"], CoreSections.of(Config()))
 
 
 def test_it_travels_by_reference_and_the_receiver_imports_it():
-    (spec,) = resolve_controllers(["pursuit_brake:PurePursuit"], Config())
+    (spec,) = resolve_controllers(["pursuit_brake:PurePursuit"], CoreSections.of(Config()))
     back = pickle.loads(pickle.dumps(spec))
     assert back.factory is None and back == spec and back.entry == spec.entry == "pursuit_brake:PurePursuit"
     assert type(back.make()).__name__ == "PurePursuit"
 
 
 def test_a_changed_source_is_refused_by_the_receiver():
-    (spec,) = resolve_controllers(["pursuit_brake:PurePursuit"], Config())
+    (spec,) = resolve_controllers(["pursuit_brake:PurePursuit"], CoreSections.of(Config()))
     stale = UserController(spec.name, spec.reference, "0" * 64, spec.search_path)
     import odgpf_sumo.core.functions as functions
 
@@ -82,9 +83,9 @@ def test_a_changed_source_is_refused_by_the_receiver():
 
 
 def test_driver_for_gives_odgpf_for_a_function_and_the_seam_for_a_controller():
-    assert isinstance(driver_for(AttractiveKind.LINEAR, Config()), Driver)
-    (spec,) = resolve_controllers(["pursuit_brake:PurePursuit"], Config())
-    driver = driver_for(spec, Config())
+    assert isinstance(driver_for(AttractiveKind.LINEAR, CoreSections.of(Config())), Driver)
+    (spec,) = resolve_controllers(["pursuit_brake:PurePursuit"], CoreSections.of(Config()))
+    driver = driver_for(spec, CoreSections.of(Config()))
     assert isinstance(driver, ControllerDriver) and driver.name == "pursuit"
 
 
@@ -103,7 +104,7 @@ def test_the_observation_is_the_scene_in_plain_data():
     config = Config()
     veh = config.vehicle
     spec = UserController("rec", "x:y", factory=_Recording)
-    driver = ControllerDriver(spec, config)
+    driver = ControllerDriver(spec, CoreSections.of(config))
     path = StraightPath(0.0, 0.0, 0.0, 70.0)
     car = Boxes.of(20.0, 0.0, 0.0, veh.length_m, veh.width_m)
     calls = []
@@ -126,8 +127,8 @@ def test_the_observation_is_the_scene_in_plain_data():
 def test_pure_pursuit_with_its_brake_stops_behind_a_parked_car_in_the_pure_core():
     config = Config()
     veh, dt = config.vehicle, config.simulation.step_length_s
-    (spec,) = resolve_controllers(["pursuit_brake:PurePursuit"], config)
-    driver = driver_for(spec, config)
+    (spec,) = resolve_controllers(["pursuit_brake:PurePursuit"], CoreSections.of(config))
+    driver = driver_for(spec, CoreSections.of(config))
     path = StraightPath(0.0, 0.0, 0.0, 70.0)
     car = Boxes.of(30.0, 0.0, 0.0, veh.length_m, veh.width_m)
     state, gaps = BicycleState(0.0, 0.0, 0.0, config.scenario.speed_mps), []

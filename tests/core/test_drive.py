@@ -14,11 +14,12 @@ from odgpf_sumo.core.drive import Driver
 from odgpf_sumo.core.geometry import Boxes
 from odgpf_sumo.core.path import StraightPath
 from odgpf_sumo.core.perception import Perception
+from odgpf_sumo.core.sections import CoreSections
 
 
 def test_an_empty_road_plans_straight_at_the_target_and_acts_as_the_plain_controller():
     config = Config()
-    driver = Driver(Perception.of(AttractiveKind.LINEAR, config), config)
+    driver = Driver(Perception.of(AttractiveKind.LINEAR, CoreSections.of(config)), CoreSections.of(config))
     assert driver.timed is None  # the defaults are the plain controller
     path = StraightPath(0.0, 0.0, 0.0, 70.0)
     state = BicycleState(0.0, 1.0, 0.0, config.scenario.speed_mps)  # 1 m left of the path, heading along it
@@ -35,7 +36,7 @@ def test_an_empty_road_plans_straight_at_the_target_and_acts_as_the_plain_contro
 def test_the_timing_holds_the_chosen_direction_between_field_updates():
     config = Config()
     config = replace(config, controller=replace(config.controller, field_period_steps=4))
-    driver = Driver(Perception.of(AttractiveKind.LINEAR, config), config)
+    driver = Driver(Perception.of(AttractiveKind.LINEAR, CoreSections.of(config)), CoreSections.of(config))
     path = StraightPath(0.0, 0.0, 0.0, 70.0)
     state = BicycleState(0.0, 1.0, 0.0, config.scenario.speed_mps)
     first = driver.plan(0, state, path, Boxes.empty()).chosen_deg

@@ -14,6 +14,7 @@ from odgpf_sumo.config import AttractiveKind, Config
 from odgpf_sumo.core.functions import BUILTIN_FUNCTIONS, PROBE_DEG, FunctionError, resolve_functions
 from odgpf_sumo.core.geometry import Boxes
 from odgpf_sumo.core.perception import Perception
+from odgpf_sumo.core.sections import CoreSections
 from odgpf_sumo.errors import UserError
 
 USER_MODULE = """
@@ -127,8 +128,8 @@ def test_a_user_function_steers_like_the_builtin_it_copies():
     def linear_copy(delta_deg):
         return 1.8 * delta_deg  # Eq. 6 with the default gamma_l: the same arithmetic as the kernel
 
-    builtin, (user,) = Perception.of(AttractiveKind.LINEAR, Config()), resolve_functions([linear_copy])
-    mine = Perception.of(user, Config())
+    builtin, (user,) = Perception.of(AttractiveKind.LINEAR, CoreSections.of(Config())), resolve_functions([linear_copy])
+    mine = Perception.of(user, CoreSections.of(Config()))
     assert mine.name == "linear_copy" and builtin.name == "linear"
     rng = np.random.default_rng(5)
     for i in range(40):

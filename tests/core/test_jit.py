@@ -87,13 +87,14 @@ def test_the_step_kernels_with_named_tuple_arguments_load_from_the_disk_cache_in
         from odgpf_sumo.core.boundaries import CarriagewayEdges
         from odgpf_sumo.core.geometry import Boxes
         from odgpf_sumo.core.path import StraightPath
+        from odgpf_sumo.core.sections import CoreSections
 
         path = StraightPath(0.0, 0.0, 0.0, 100.0)
         edges = CarriagewayEdges(path, np.array([[-10.0, 2.0, 90.0, 2.0]]), np.array([[-10.0, -5.0, 90.0, -5.0]]))
         others = Boxes.of(20.0, 0.5, 0.0, 4.79, 2.16)
         for kind in AttractiveKind:
             for e in (None, edges):
-                perception.Perception.of(kind, Config(), e).step(0.0, -1.0, 0.1, others, 3.0)
+                perception.Perception.of(kind, CoreSections.of(Config()), e).step(0.0, -1.0, 0.1, others, 3.0)
         kernels = [perception._plan, potential.field_kernel, lidar.sense_kernel, boundaries.boundary_into]
         kernels += [b.kernel for b in potential.BUILTIN_ATTRACTIVE.values()]
         print(sum(sum(k.stats.cache_misses.values()) for k in kernels),

@@ -11,6 +11,7 @@ import pytest
 from odgpf_sumo.config import AttractiveKind, Config, FieldConfig, LidarConfig, MinimumRule, WidthMargin
 from odgpf_sumo.core.geometry import Boxes
 from odgpf_sumo.core.perception import Perception
+from odgpf_sumo.core.sections import CoreSections
 
 
 def random_scene(rng, n):
@@ -26,7 +27,7 @@ def random_scene(rng, n):
 ])
 def test_step_equals_the_detailed_public_path(kind, lidar, field):
     config = replace(Config(), lidar=lidar, field=field)
-    perception = Perception.of(kind, config)
+    perception = Perception.of(kind, CoreSections.of(config))
     rng = np.random.default_rng(21)
     seen = 0
     for i in range(60):
@@ -41,7 +42,7 @@ def test_step_equals_the_detailed_public_path(kind, lidar, field):
 
 
 def test_empty_road_steers_to_the_target():
-    perception = Perception.of(AttractiveKind.LINEAR, Config())
+    perception = Perception.of(AttractiveKind.LINEAR, CoreSections.of(Config()))
     gap, n, chosen = perception.step(0.0, 0.0, 0.0, Boxes.empty(), 12.5)
     assert gap == math.inf and n == 0 and chosen == pytest.approx(12.5)
 
@@ -49,7 +50,7 @@ def test_empty_road_steers_to_the_target():
 def test_kernel_args_are_named_and_built_once():
     config = replace(Config(), field=FieldConfig(minimum_rule=MinimumRule.NEAREST_LOCAL,
                                                  width_margin=WidthMargin.HALF_TRACK))
-    perception = Perception.of(AttractiveKind.EXPONENTIAL, config)
+    perception = Perception.of(AttractiveKind.EXPONENTIAL, CoreSections.of(config))
     sensor, field = perception.sensor.args, perception.field_args
     assert sensor.half_length_m == 0.5 * config.vehicle.length_m and sensor.mount_x_m == config.lidar.mount_x_m
     assert sensor.range_m == config.lidar.range_m and sensor.full_circle
@@ -78,7 +79,7 @@ def test_a_second_sensor_is_a_class_with_sense_scan_and_range():
             return self.inner.scan(x, y, yaw, self._ahead(x, yaw, others))
 
     config = Config()
-    plain = Perception.of(AttractiveKind.LINEAR, config)
+    plain = Perception.of(AttractiveKind.LINEAR, CoreSections.of(config))
     mine = replace(plain, sensor=AheadOnly(plain.sensor))
     behind, ahead = Boxes.of(-6.0, 0.0, 0.0, 4.5, 1.8), Boxes.of([-6.0, 15.0], [0.0, 0.4], 0.0, 4.5, 1.8)
     # only the box behind: the plain lidar sees it, the other sensor sees nothing and steers to the target
@@ -106,7 +107,7 @@ def test_step_with_road_edges_matches_the_reference_field(function):
     path = StraightPath(0.0, 0.0, 0.0, 100.0)
     edges = CarriagewayEdges(path, np.array([[-10.0, 2.0, 90.0, 2.0]]), np.array([[-10.0, -5.0, 90.0, -5.0]]))
     fn = AttractiveKind.MODIFIED if function == "modified" else resolve_functions([steep])[0]
-    perception = Perception.of(fn, config, edges)
+    perception = Perception.of(fn, CoreSections.of(config), edges)
     rng = np.random.default_rng(8)
     for _ in range(20):
         others = random_scene(rng, int(rng.integers(1, 8)))

@@ -22,6 +22,7 @@ from odgpf_sumo.core.reference import (
     field_reference,
     repulsive_reference,
 )
+from odgpf_sumo.core.sections import CoreSections
 from odgpf_sumo.errors import ConfigError
 
 CONFIG = Config()
@@ -54,7 +55,7 @@ def test_predicted_outlines_by_hand():
 def test_predicted_lead_height_by_hand():
     # a car 20 m ahead in the ego's lane at 10 m/s, T = 1 s, shifted: its rear at 30 - L/2 = 27.605 m dead ahead;
     # Eq. 12 at theta = 0 (the Gaussian's centre, the beams symmetric about it) is (d_max - d) e^(1/2)
-    perception = Perception.of(AttractiveKind.LINEAR, config_with(1.0))
+    perception = Perception.of(AttractiveKind.LINEAR, CoreSections.of(config_with(1.0)))
     term = PredictionTerm.of(perception.sensor, perception.field_args, 1.0, Reading.SHIFTED)
     others = Boxes.of(20.0, 0.0, 0.0, L, W)
     values, found = term.repulsion(0.0, 0.0, 0.0, others, np.array([10.0]), np.array([0.0]))
@@ -103,7 +104,7 @@ def test_a_passing_car_moves_the_chosen_heading(kind):
     vx, vy = np.array([0.0, 14.0]), np.array([0.0, 0.0])
     chosen = {}
     for predict_s in (0.0, 1.0):
-        perception = Perception.of(kind, config_with(predict_s))
+        perception = Perception.of(kind, CoreSections.of(config_with(predict_s)))
         gap, k, step_choice = perception.step(0.0, 0.0, 0.0, others, 0.0, lambda: (vx, vy))
         _, _, field = perception.detailed(0.0, 0.0, 0.0, others, 0.0, lambda: (vx, vy))
         assert step_choice == field.chosen_deg
@@ -116,10 +117,10 @@ def test_a_passing_car_moves_the_chosen_heading(kind):
 def test_zero_horizon_and_standing_vehicles_give_the_papers_field():
     others = Boxes.of(np.array([25.0, -15.0, 8.0]), np.array([0.0, 3.5, -3.5]), np.array([0.0, 0.0, 0.3]), L, W)
     vx, vy = np.array([0.0, 14.0, 3.0]), np.array([0.0, 0.0, 1.0])
-    paper = Perception.of(AttractiveKind.MODIFIED, CONFIG)
+    paper = Perception.of(AttractiveKind.MODIFIED, CoreSections.of(CONFIG))
     assert paper.prediction is None  # predict_s = 0 (the default): no piece at all
-    assert Perception.of(AttractiveKind.MODIFIED, config_with(0.0)).prediction is None
-    predicting = Perception.of(AttractiveKind.MODIFIED, config_with(2.0))
+    assert Perception.of(AttractiveKind.MODIFIED, CoreSections.of(config_with(0.0))).prediction is None
+    predicting = Perception.of(AttractiveKind.MODIFIED, CoreSections.of(config_with(2.0)))
     for target in (-7.0, 0.0, 12.5):
         base = paper.step(0.3, -0.2, 0.05, others, target, lambda: (vx, vy))  # velocities are not read
         assert base == paper.step(0.3, -0.2, 0.05, others, target)
@@ -142,6 +143,6 @@ def test_predict_s_is_checked():
 
 def test_margin_is_the_fields():
     # the predicted clusters take Eq. 10's margin from the field (the obstacles' own)
-    perception = Perception.of(AttractiveKind.LINEAR, config_with(1.0))
+    perception = Perception.of(AttractiveKind.LINEAR, CoreSections.of(config_with(1.0)))
     assert perception.prediction.args.margin_m == width_margin_m(VEH.track_width_m, CONFIG.field.width_margin)
     assert isinstance(Detections.empty(), Detections)

@@ -13,6 +13,7 @@ from odgpf_sumo.config import Config, SpeedLaw
 from odgpf_sumo.core.bicycle import BicycleState
 from odgpf_sumo.core.geometry import Boxes
 from odgpf_sumo.core.lidar import LidarSensor
+from odgpf_sumo.core.sections import CoreSections
 from odgpf_sumo.core.speed_law import (
     SpeedControl,
     corridor_leader,
@@ -53,7 +54,8 @@ def test_the_free_distance_is_the_nearest_return_in_the_corridor_along_the_headi
 
 def _control(config: Config) -> SpeedControl:
     """The control with the perception's sensor (``core.lidar.LidarSensor``), whose last sense it reads."""
-    return SpeedControl(config, LidarSensor.of(config.lidar, config.vehicle.length_m, config.vehicle.width_m))
+    veh = config.vehicle
+    return SpeedControl(CoreSections.of(config), LidarSensor.of(config.lidar, veh.length_m, veh.width_m))
 
 
 def _sensed(control: SpeedControl, state: BicycleState, others: Boxes) -> SpeedControl:
@@ -155,7 +157,7 @@ def test_follow_asks_idm_toward_the_leader_within_the_jerk_limit():
 
 
 def test_constant_is_no_control_at_all():
-    assert SpeedControl.of(Config(), _control(Config()).sensor) is None
+    assert SpeedControl.of(CoreSections.of(Config()), _control(Config()).sensor) is None
 
 
 @pytest.mark.parametrize("outcome, reason", [
