@@ -23,7 +23,15 @@ from odgpf_sumo.config import AttractiveKind, Config
 from odgpf_sumo.core.functions import resolve_functions
 from odgpf_sumo.core.geometry import Boxes
 from odgpf_sumo.core.perception import Perception
-from odgpf_sumo.core.sections import CoreSections
+
+try:  # the core takes its sections since 421bef4; older trees take the whole Config
+    from odgpf_sumo.core.sections import CoreSections
+
+    def _sections(config: Config):
+        return CoreSections.of(config)
+except ImportError:
+    def _sections(config: Config):
+        return config
 
 
 def steep(delta_deg: np.ndarray) -> np.ndarray:
@@ -52,7 +60,7 @@ def main() -> None:
     out = {}
     kinds = [AttractiveKind.LINEAR] if smoke else list(AttractiveKind)
     for function in kinds + list(resolve_functions([steep])):
-        p = Perception.of(function, CoreSections.of(Config()))
+        p = Perception.of(function, _sections(Config()))
         name = function.value if isinstance(function, AttractiveKind) else function.name
         out[name] = best_us(lambda: p.step(0.1, 0.2, 0.01, others, 3.0), *((50, 1) if smoke else ()))
     print(json.dumps({"code": str(Path(odgpf_sumo.__file__).resolve().parents[1]), "us_per_step": out}))

@@ -118,9 +118,9 @@ class FieldConfig:
     gamma_exponential: float = 1.08
     """gamma_e of Eq. 8, the base of an exponent in degrees."""
     gamma_modified_linear: float = 0.8
-    """gamma_cl of Eq. 9 [1/deg]."""
+    """Eq. 9's linear constant, the paper's gamma_cl [1/deg]."""
     gamma_modified_exponential: float = 1.07
-    """gamma_ce of Eq. 9, the base of an exponent in degrees."""
+    """Eq. 9's exponential base, the paper's gamma_ce, of an exponent in degrees."""
     window_deg: float = 60.0
     """Candidate headings span +-window around the current heading [deg]."""
     resolution_deg: float = 0.1

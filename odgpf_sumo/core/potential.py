@@ -95,11 +95,11 @@ def _exponential_into(theta_deg, target_deg, ln_exp, _b, step, out):
 
 
 @kernel
-def _modified_into(theta_deg, target_deg, g_mod, ln_mod, step, out):
-    """Eq. 9: gamma_cl |x| + gamma_ce^|x|."""
+def _modified_into(theta_deg, target_deg, gamma_modified_linear, ln_gamma_modified_exponential, step, out):
+    """Eq. 9: gamma_modified_linear |x| + gamma_modified_exponential^|x| (the paper's gamma_cl, gamma_ce)."""
     for i in range(theta_deg.shape[0]):
-        out[i] = g_mod * abs(theta_deg[i] - target_deg)
-    _add_power(theta_deg, target_deg, ln_mod, step, out)
+        out[i] = gamma_modified_linear * abs(theta_deg[i] - target_deg)
+    _add_power(theta_deg, target_deg, ln_gamma_modified_exponential, step, out)
 
 
 class BuiltinAttractive(NamedTuple):

@@ -14,6 +14,8 @@ from pathlib import Path
 from typing import Sequence
 
 from odgpf_sumo.config import AttractiveKind, Config, lane_change_duration_in
+from odgpf_sumo.core.control import UserController
+from odgpf_sumo.core.functions import AttractiveFunction
 from odgpf_sumo.sim.episode import EpisodeResult, place_ego, place_vehicles, run_episode
 from odgpf_sumo.sim.obstacles import start_moving
 from odgpf_sumo.sim.scenario import Placement
@@ -105,9 +107,14 @@ class FunctionRun:
         return self.result.function
 
 
-def _label(kind) -> str:
+RunFunction = AttractiveKind | AttractiveFunction | UserController
+"""What a run drives with: a built-in attractive function, a user's (``core.functions``) or a user controller
+(``core.control``)."""
+
+
+def _label(function: RunFunction) -> str:
     """The run's name: a built-in's, a user function's or a user controller's (core.control)."""
-    return kind.value if isinstance(kind, AttractiveKind) else kind.name
+    return function.value if isinstance(function, AttractiveKind) else function.name
 
 
 def warm_up_seed(sim: Simulation, setup: RunSetup, seed: int, state_file: Path) -> float:
@@ -123,43 +130,43 @@ def warm_up_seed(sim: Simulation, setup: RunSetup, seed: int, state_file: Path) 
     return warm_up(sim, setup.sumo_args(seed, step), setup.placement, setup.config, setup.begin_s, state_file)
 
 
-def run_from_state(sim: Simulation, setup: RunSetup, seed: int, kind: AttractiveKind, state_file: Path,
+def run_from_state(sim: Simulation, setup: RunSetup, seed: int, function: RunFunction, state_file: Path,
                    trajectories: bool = True, warmup_s: float = math.nan) -> FunctionRun:
-    """One run of ``kind`` from the warm-up saved in ``state_file``: the traffic vehicles in the ego's start
+    """One run of ``function`` from the warm-up saved in ``state_file``: the traffic vehicles in the ego's start
     zone, then those within START_CLEARANCE_M of its box now or in its first START_HORIZON_S, are removed before
     it appears. ``trajectories``: also build every vehicle's trajectory (a batch's runs do only with
     --keep-trajectories). ``warmup_s``: how long the state's warm-up ran (``warm_up_seed``), so that the run goes
     on the same trips (NaN: the whole demand)."""
-    sim.reset(setup.run_args(seed, _label(kind), state_file, short=setup.short_demand(warmup_s)))
+    sim.reset(setup.run_args(seed, _label(function), state_file, short=setup.short_demand(warmup_s)))
     removed = clear_start(sim, setup.placement, setup.config)
     removed += start_moving(sim, setup.placement.obstacles, setup.config.vehicle)
     ahead = traffic_ahead_at_start(sim, setup.placement, setup.config)
     state = place_ego(sim, setup.placement, setup.config)
-    return FunctionRun(run_episode(sim, setup.placement, kind, setup.config, state, trajectories), len(removed),
+    return FunctionRun(run_episode(sim, setup.placement, function, setup.config, state, trajectories), len(removed),
                        ahead_at_start=ahead)
 
 
-def run_on_empty_road(sim: Simulation, setup: RunSetup, seed: int, kind: AttractiveKind) -> FunctionRun:
-    """One run of ``kind`` with no traffic."""
-    sim.reset(setup.run_args(seed, _label(kind)))
+def run_on_empty_road(sim: Simulation, setup: RunSetup, seed: int, function: RunFunction) -> FunctionRun:
+    """One run of ``function`` with no traffic."""
+    sim.reset(setup.run_args(seed, _label(function)))
     state = place_vehicles(sim, setup.placement, setup.config)
-    return FunctionRun(run_episode(sim, setup.placement, kind, setup.config, state))
+    return FunctionRun(run_episode(sim, setup.placement, function, setup.config, state))
 
 
-def run_functions(setup: RunSetup, kinds: Sequence[AttractiveKind], seed: int | None = None,
+def run_functions(setup: RunSetup, functions: Sequence[RunFunction], seed: int | None = None,
                   sim: Simulation | None = None) -> list[FunctionRun]:
-    """Every function of ``kinds`` in ``seed``'s conditions (default: the configuration's seed)."""
+    """Every function of ``functions`` in ``seed``'s conditions (default: the configuration's seed)."""
     seed = setup.config.simulation.seed if seed is None else seed
     own = sim is None
     sim = sim or Simulation()
     try:
         if setup.demand is None:
-            return [run_on_empty_road(sim, setup, seed, kind) for kind in kinds]
+            return [run_on_empty_road(sim, setup, seed, function) for function in functions]
         with tempfile.TemporaryDirectory(prefix="odgpf-state-") as tmp:
             state_file = Path(tmp) / "warmup.xml"
             warmup_s = warm_up_seed(sim, setup, seed, state_file)
-            return [replace(run_from_state(sim, setup, seed, kind, state_file, warmup_s=warmup_s), warmup_s=warmup_s)
-                    for kind in kinds]
+            return [replace(run_from_state(sim, setup, seed, function, state_file, warmup_s=warmup_s),
+                            warmup_s=warmup_s) for function in functions]
     finally:
         if own:
             sim.close()
