@@ -46,3 +46,13 @@ def test_a_user_controllers_reference_and_source_are_hashed():
     one = UserController("mpc", "mymod:Mpc", "a" * 64)
     assert _fingerprint(Config(), (one,)) != _fingerprint(Config())
     assert _fingerprint(Config(), (one,)) != _fingerprint(Config(), (replace(one, source_sha256="b" * 64),))
+
+
+def test_predict_s_is_hashed_only_off_its_default(monkeypatch):
+    hashed = []
+    real = orchestrate.dict_to_toml
+    monkeypatch.setattr(orchestrate, "dict_to_toml", lambda sections, *a: hashed.append(sections) or real(sections, *a))
+    base = Config()
+    default = _fingerprint(base)
+    assert "predict_s" not in hashed[0]["field"] and "gamma_linear" in hashed[0]["field"]
+    assert _fingerprint(replace(base, field=replace(base.field, predict_s=1.0))) != default
