@@ -242,7 +242,7 @@ def stage_breakdown(bench: Bench, name: str, args: list[str], passes: int = 2,
     subscribed = []
 
     def on_step(call_args, result):
-        perception, x, y, yaw, boxes, _ = call_args
+        perception, x, y, yaw, boxes = call_args[:5]  # (self, x, y, yaw, others, target, ...)
         lidar = perception.lidar
         scans.append((lidar.origin(x, y, yaw), yaw, boxes, lidar.ranges(x, y, yaw, boxes)))
 
