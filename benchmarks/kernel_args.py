@@ -32,6 +32,7 @@ from odgpf_sumo.core.boundaries import BoundaryArgs, boundary_into
 from odgpf_sumo.core.geometry import Boxes
 from odgpf_sumo.core.perception import Perception
 from odgpf_sumo.core.potential import field_kernel
+from odgpf_sumo.core.sections import CoreSections
 
 _njit = numba.njit(cache=False, **jit._OPTIONS)
 
@@ -116,12 +117,12 @@ def argument_forms(calls: int) -> None:
 
 
 @_njit
-def _plan_always_zeroed(x, y, yaw, target_deg, att, k, detections, field, bound, work):
+def _plan_always_zeroed(x, y, yaw, speed, target_deg, att, k, detections, field, bound, predicted, work):
     """``perception._plan`` with the boundary piece always there: the extra array zeroed and the piece called
     every step (with no edges it adds nothing)."""
     extra, rep, total = work[0], work[1], work[2]
     extra[:] = 0.0
-    boundary_into(bound, x, y, yaw, extra)
+    boundary_into(bound, x, y, yaw, speed, extra)
     return field_kernel(att, target_deg, detections[0, :k], detections[1, :k], detections[2, :k], extra, field,
                         rep, total)[0]
 
@@ -130,18 +131,19 @@ def step_pieces(calls: int) -> None:
     others = Boxes.of(np.array([20.0, 35.0, -10.0]), np.array([0.5, 3.5, -3.2]), np.array([0.0, 0.1, 0.0]),
                       np.array([4.79, 4.5, 4.5]), np.array([2.16, 1.8, 1.8]))
     for kind in AttractiveKind:
-        p = Perception.of(kind, Config())
+        p = Perception.of(kind, CoreSections.of(Config()))
         _emit("step", f"Perception.step_{kind.value}", _best_ns(lambda: p.step(0.1, 0.2, 0.01, others, 3.0), calls))
-    p = Perception.of(AttractiveKind.LINEAR, Config())
+    p = Perception.of(AttractiveKind.LINEAR, CoreSections.of(Config()))
     gap, k = p.sensor.sense(0.1, 0.2, 0.01, others)
     into, theta, args, att = p._attractive
     _emit("step", "sensor.sense", _best_ns(lambda: p.sensor.sense(0.1, 0.2, 0.01, others), calls))
     _emit("step", "attractive_linear", _best_ns(lambda: into(theta, 3.0, *args), calls))
-    _emit("step", "plan_no_boundary_none", _best_ns(lambda: p._plan(0.1, 0.2, 0.01, 3.0, att, k, *p._buffers), calls))
-    detections, field, _, work = p._buffers
-    empty = (detections, field, BoundaryArgs.none(), work)  # no edges: the piece runs and adds nothing
-    zeroed = jit.fixed_types(_plan_always_zeroed, 0.1, 0.2, 0.01, 3.0, att, k, *empty)
-    _emit("step", "plan_always_zeroed", _best_ns(lambda: zeroed(0.1, 0.2, 0.01, 3.0, att, k, *empty), calls))
+    _emit("step", "plan_no_boundary_none", _best_ns(lambda: p._plan(0.1, 0.2, 0.01, 5.0, 3.0, att, k, *p._buffers),
+                                                      calls))
+    detections, field, _, predicted, work = p._buffers
+    empty = (detections, field, BoundaryArgs.none(), predicted, work)  # no edges: the piece runs and adds nothing
+    zeroed = jit.fixed_types(_plan_always_zeroed, 0.1, 0.2, 0.01, 5.0, 3.0, att, k, *empty)
+    _emit("step", "plan_always_zeroed", _best_ns(lambda: zeroed(0.1, 0.2, 0.01, 5.0, 3.0, att, k, *empty), calls))
 
 
 def main() -> None:

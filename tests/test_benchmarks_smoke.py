@@ -42,6 +42,7 @@ EXPECTED: dict[str, tuple[str, ...]] = {
     "studies/lateral_tables.py": (),
     "studies/loop_ab.py": ("kind", "old_us_per_step", "new_us_per_step", "median_ratio_new_over_old"),
     "studies/speed_laws.py": (),
+    "studies/predict_readings.py": ("reading", "function", "hit_passing"),
 }
 """Each benchmark script, and the keys of the first JSON line it prints to stdout (none: not a JSON printer)."""
 

@@ -117,9 +117,9 @@ class FieldConfig:
     gamma_exponential: float = bounded(1.08, Sign.POSITIVE, low=1.0, low_open=True, high=10.0)
     """gamma_e of Eq. 8, the base of an exponent in degrees."""
     gamma_modified_linear: float = bounded(0.8, Sign.POSITIVE, high=1e6)
-    """gamma_cl of Eq. 9 [1/deg]."""
+    """Eq. 9's linear constant, the paper's gamma_cl [1/deg]."""
     gamma_modified_exponential: float = bounded(1.07, Sign.POSITIVE, low=1.0, low_open=True, high=10.0)
-    """gamma_ce of Eq. 9, the base of an exponent in degrees."""
+    """Eq. 9's exponential base, the paper's gamma_ce, of an exponent in degrees."""
     window_deg: float = bounded(60.0, Sign.POSITIVE, high=180.0)
     """Candidate headings span +-window around the current heading [deg]."""
     resolution_deg: float = bounded(0.1, Sign.POSITIVE, low=0.001, high=180.0)
@@ -131,6 +131,8 @@ class FieldConfig:
     tie_side: TieSide = TieSide.OVERTAKING
     """The side a tie between minima goes to (see TieSide); TOML: 'overtaking', 'left' or 'right'. Outside a
     network (the pure core) OVERTAKING is the left, as in right-hand traffic."""
+    predict_s: float = bounded(0.0, Sign.NON_NEGATIVE, high=60.0)
+    """Beyond the paper: moving vehicles also repel from their outline swept over this long (core/prediction.py) [s]."""
 
     def __post_init__(self) -> None:
         # the enums' values are accepted too, as in TOML: FieldConfig(minimum_rule="nearest_local")

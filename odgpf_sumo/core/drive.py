@@ -10,12 +10,12 @@ from __future__ import annotations
 
 from typing import NamedTuple
 
-from odgpf_sumo.config import Config
 from odgpf_sumo.core.bicycle import BicycleState, Command, step
 from odgpf_sumo.core.controller import TimedController, command_for, target_bearing_deg
 from odgpf_sumo.core.geometry import Boxes
 from odgpf_sumo.core.path import StraightPath
 from odgpf_sumo.core.perception import Perception
+from odgpf_sumo.core.sections import CoreSections
 from odgpf_sumo.core.speed_law import SpeedControl, Velocities
 
 
@@ -25,7 +25,7 @@ class Plan(NamedTuple):
     min_gap_m: float
     """The ego's smallest outline gap to the others [m]."""
     n_obstacles: int
-    """Obstacles the lidar's clustering found [-]."""
+    """Detections the lidar's clustering found [-]."""
     chosen_deg: float
     """The heading to steer to, relative to the ego's [deg] (after the timing's hold)."""
     target_deg: float
@@ -33,18 +33,18 @@ class Plan(NamedTuple):
 
 
 class Driver:
-    """``perception``'s choices turned into the ego's motion with ``config``'s controller, vehicle, speed and step.
-    Holds the timing's state (``TimedController``), so one per run."""
+    """``perception``'s choices turned into the ego's motion with the run's controller, vehicle, speed and step
+    (``sections``). Holds the timing's state (``TimedController``), so one per run."""
 
-    def __init__(self, perception: Perception, config: Config) -> None:
-        veh, dt = config.vehicle, config.simulation.step_length_s
+    def __init__(self, perception: Perception, sections: CoreSections) -> None:
+        veh, dt = sections.vehicle, sections.step_s
         self.perception = perception
-        self.timed = TimedController.of(config.controller, veh, dt)
+        self.timed = TimedController.of(sections.controller, veh, dt)
         """None: the plain controller (docs/method.md, step 5)."""
-        self._controller, self._vehicle, self._dt_s = config.controller, veh, dt
-        self._speed_mps = config.scenario.speed_mps
-        self._lookahead_m = config.controller.lookahead_m
-        self.speed = SpeedControl.of(config, perception.lidar)
+        self._controller, self._vehicle, self._dt_s = sections.controller, veh, dt
+        self._speed_mps = sections.speed_mps
+        self._lookahead_m = sections.controller.lookahead_m
+        self.speed = SpeedControl.of(sections, perception.sensor)
         """The speed law's control (core.speed_law); None: the paper's constant speed, nothing extra per step."""
         self._seen: tuple[Boxes, Velocities] = (Boxes.empty(), None)
 
@@ -58,7 +58,8 @@ class Driver:
         """Step ``k``'s target, sensing and chosen heading for the ego at ``state`` among ``others`` (whose
         ``velocities`` a speed law may ask for)."""
         target = target_bearing_deg(state, path, self._lookahead_m)
-        min_gap, n_obstacles, chosen = self.perception.step(state.x_m, state.y_m, state.yaw_rad, others, target)
+        min_gap, n_obstacles, chosen = self.perception.step(state.x_m, state.y_m, state.yaw_rad, others, target,
+                                                            velocities, state.speed_mps)
         if self.timed is not None:
             chosen = self.timed.hold(k, chosen, state.yaw_rad)
         if self.speed is not None:

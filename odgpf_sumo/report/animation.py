@@ -30,6 +30,7 @@ from odgpf_sumo.core.encounters import Role
 from odgpf_sumo.core.functions import resolve_functions
 from odgpf_sumo.core.geometry import Boxes
 from odgpf_sumo.core.perception import Perception
+from odgpf_sumo.core.sections import CoreSections
 from odgpf_sumo.errors import UserError
 from odgpf_sumo.report.figures import palette
 from odgpf_sumo.report.trajectories import Track, frame_times, tracks
@@ -166,7 +167,7 @@ class _Sensing:
     """The core's perception for one function, re-run on a stored pose."""
 
     def __init__(self, function: str, config: Config) -> None:
-        self.perception = Perception.of(resolve_functions([function])[0], config)
+        self.perception = Perception.of(resolve_functions([function])[0], CoreSections.of(config))
         self.config = config
 
     def at(self, x, y, yaw, speed, others: Boxes, path):

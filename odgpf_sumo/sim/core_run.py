@@ -20,6 +20,7 @@ from odgpf_sumo.core.control import driver_for
 from odgpf_sumo.core.world import KinematicObstacle, KinematicWorld
 from odgpf_sumo.sim.rollout import Rollout, course_of
 from odgpf_sumo.sim.metrics import Summary
+from odgpf_sumo.core.sections import CoreSections
 from odgpf_sumo.sim.scenario import Placement
 
 
@@ -35,7 +36,8 @@ def parked_world(placement: Placement) -> KinematicWorld:
 def core_rollout(placement: Placement, function, config: Config) -> Rollout:
     """The ``Rollout`` of ``function`` on ``placement`` in the pure core (``parked_world``)."""
     area, path = placement.road_area, placement.path
-    driver = driver_for(function, config, CarriagewayEdges.for_run(area, path, config), area, path)
+    sections = CoreSections.of(config)
+    driver = driver_for(function, sections, CarriagewayEdges.for_run(area, path, sections), area, path)
     return Rollout(parked_world(placement), driver, course_of(placement), config, trajectories=False)
 
 

@@ -9,6 +9,7 @@ from odgpf_sumo.core.boundaries import CarriagewayEdges
 from odgpf_sumo.core.control import driver_for
 from odgpf_sumo.sim.obstacles import add_obstacles, set_laterals
 from odgpf_sumo.sim.rollout import EpisodeResult, Rollout, course_of
+from odgpf_sumo.core.sections import CoreSections
 from odgpf_sumo.sim.scenario import Placement
 from odgpf_sumo.sim.sumo_world import SumoWorld
 from odgpf_sumo.sumo.simulation import EGO_ID, LaneSpot, Simulation
@@ -51,7 +52,8 @@ def episode_rollout(sim: Simulation, placement: Placement, function, config: Con
     ``core.control.UserController``) in ``sim``, in which ``place_vehicles`` (or ``place_ego``) has just run and
     returned ``start``: SUMO's world, the driver ``driver_for`` builds, the placement's course."""
     area, path = placement.road_area, placement.path
-    driver = driver_for(function, config, CarriagewayEdges.for_run(area, path, config), area, path)
+    sections = CoreSections.of(config)
+    driver = driver_for(function, sections, CarriagewayEdges.for_run(area, path, sections), area, path)
     return Rollout(SumoWorld(sim, placement, config.vehicle), driver, course_of(placement), config, trajectories,
                    start)
 

@@ -36,7 +36,7 @@ from odgpf_sumo.core.control import ControllerDriver, Observation
 from odgpf_sumo.core.drive import Driver, Plan
 from odgpf_sumo.core.encounters import ROLE_OBSTACLE, Role, contact_side, encounter_kernel, role_codes
 from odgpf_sumo.core.geometry import Boxes
-from odgpf_sumo.core.lidar import Obstacles
+from odgpf_sumo.core.lidar import Detections
 from odgpf_sumo.core.path import StraightPath
 from odgpf_sumo.core.potential import Field
 from odgpf_sumo.core.road_area import RoadArea, road_check
@@ -68,7 +68,7 @@ class EpisodeResult:
     """Rows of metrics.TIMESERIES_COLUMNS."""
     initial_field: Field | None
     """The total field at t = 0; None for a user controller (core.control: it has no field)."""
-    initial_obstacles: Obstacles
+    initial_obstacles: Detections
     obstacle_boxes: Boxes
     """Every other vehicle's box at t = 0."""
     mean_vehicles_in_network: float = math.nan
@@ -259,7 +259,7 @@ class Rollout:
             min_gap, n_obstacles, chosen, target = plan
             if k == 0:
                 _, self._initial_obstacles, self._initial_field = perception.detailed(
-                    state.x_m, state.y_m, state.yaw_rad, others, target)
+                    state.x_m, state.y_m, state.yaw_rad, others, target, seen.velocities_xy)
                 self._initial_boxes = others
             if view is not None:
                 view.show(lidar.origin(state.x_m, state.y_m, state.yaw_rad), state.yaw_rad + math.radians(chosen),
