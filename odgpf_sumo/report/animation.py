@@ -26,6 +26,7 @@ from odgpf_sumo.config import Config, load_config
 from odgpf_sumo.core.bicycle import BicycleState
 from odgpf_sumo.core.controller import target_bearing_deg
 from odgpf_sumo.core.encounters import Role
+from odgpf_sumo.core.functions import BUILTIN_FUNCTIONS
 from odgpf_sumo.core.geometry import Boxes
 from odgpf_sumo.errors import UserError
 from odgpf_sumo.report.figures import palette
@@ -151,20 +152,34 @@ def _panels(fig, tracks_: list[Track], road, config: Config) -> list[_Panel]:
     return panels
 
 
-class _Sensing:
-    """The core's perception for one function, re-run on a stored pose."""
+def is_controller_run(label: str, config: Config) -> bool:
+    """Whether the run labelled ``label`` is a user controller's (``[run] controllers``), which has no field:
+    not a built-in function's name, nor the label of an entry of ``[run] functions`` (its reference, or the
+    ``name=`` before it), in a run that had controllers."""
+    functions = {entry.partition("=")[0] if "=" in entry else entry for entry in config.run.functions}
+    return bool(config.run.controllers) and label not in BUILTIN_FUNCTIONS and label not in functions
 
-    def __init__(self, function: str, config: Config) -> None:
+
+class _Sensing:
+    """The core's perception for one function, re-run on a stored pose; for a user controller's run the lidar
+    only (``field`` False: it saw the same lidar, but ODG-PF's field did not steer it)."""
+
+    def __init__(self, function: str, config: Config, field: bool = True) -> None:
         from odgpf_sumo.core.functions import resolve_functions
         from odgpf_sumo.core.perception import Perception
 
-        self.perception = Perception.of(resolve_functions([function])[0], config)
+        # the lidar is the same for every function: a controller's run reuses linear's perception for it
+        self.perception = Perception.of(resolve_functions(["linear" if not field else function])[0], config)
         self.config = config
+        self.field = field
 
     def at(self, x, y, yaw, speed, others: Boxes, path):
-        state = BicycleState(x, y, yaw, speed)
-        target = target_bearing_deg(state, path, self.config.controller.lookahead_m)
-        _, _, field = self.perception.detailed(x, y, yaw, others, target)
+        """(the field or None, the lidar's origin, its returns' x and y)."""
+        field = None
+        if self.field:
+            state = BicycleState(x, y, yaw, speed)
+            target = target_bearing_deg(state, path, self.config.controller.lookahead_m)
+            _, _, field = self.perception.detailed(x, y, yaw, others, target)
         lidar = self.perception.lidar
         ranges = lidar.ranges(x, y, yaw, others)
         hit = ranges < lidar.range_m
@@ -206,12 +221,14 @@ def _update(panel: _Panel, sensing: _Sensing, i: int, history: list) -> None:
     hx, hy = zip(*history)
     panel.path_line.set_data(hx, hy)
     panel.returns.set_data(rx, ry)
-    h = float(yaw[e]) + math.radians(field.chosen_deg)
+    chosen_deg = field.chosen_deg if field is not None else 0.0  # a controller's run: its own heading
+    h = float(yaw[e]) + math.radians(chosen_deg)
     panel.heading.set_data([origin[0], origin[0] + 8.0 * math.cos(h)], [origin[1], origin[1] + 8.0 * math.sin(h)])
-    total = field.total
-    lo, hi = float(np.min(total)), float(np.max(total))
-    panel.field_line.set_data(field.theta_deg, (total - lo) / (hi - lo) if hi > lo else np.zeros_like(total))
-    panel.chosen.set_xdata([field.chosen_deg, field.chosen_deg])
+    if field is not None:
+        total = field.total
+        lo, hi = float(np.min(total)), float(np.max(total))
+        panel.field_line.set_data(field.theta_deg, (total - lo) / (hi - lo) if hi > lo else np.zeros_like(total))
+        panel.chosen.set_xdata([field.chosen_deg, field.chosen_deg])
     t = panel.track.times_s[i]
     panel.label.set_text(f"{panel.track.function}  t = {t:5.2f} s  speed {rows['speed_mps'].iloc[e]:.1f} m/s")
 
@@ -236,7 +253,12 @@ def frames(results_dir: Path, function: str | None = None, fps: float | None = N
     times = frame_times(found, fps)
     fig = plt.figure(figsize=(width_in, ROW_HEIGHT_IN * len(found)), dpi=dpi)
     panels = _panels(fig, found, road, config)
-    sensing = [_Sensing(p.track.function, config) for p in panels]
+    sensing = [_Sensing(p.track.function, config, not is_controller_run(p.track.function, config)) for p in panels]
+    for p, sense in zip(panels, sensing):
+        if not sense.field:  # no field to draw: say so in its inset, and draw no chosen heading there
+            p.field_ax.texts[0].set_text("no field: a user controller")
+            p.chosen.set_visible(False)
+            p.field_ax.set_xticks([])
 
     def generate():
         try:

@@ -130,3 +130,24 @@ def test_animate_mp4(short_run, tmp_path):
     meta = next(reader)
     t_end = pd.read_csv(short_run / "timeseries.csv")["t_s"].max()
     assert meta["fps"] == 10 and sum(1 for _ in reader) == math.floor(t_end * 10 + 1e-9) + 1
+
+
+def test_animate_a_user_controllers_run(tmp_path):
+    """docs/api.md's pure pursuit beside linear, --animate: the controller's row has the boxes, the lidar's
+    returns and its own heading, and no field (it was not ODG-PF's: its inset says so)."""
+    from odgpf_sumo.config import load_config
+    from odgpf_sumo.report.animation import is_controller_run
+
+    out = tmp_path / "run"
+    env = {**__import__("os").environ, "PYTHONPATH": f"{ROOT}:{ROOT / 'tests' / 'fixtures'}"}
+    done = subprocess.run([sys.executable, str(ROOT / "run_scenario.py"), str(NETWORK), "--functions", "linear",
+                           "--controller", "pursuit_brake:PurePursuit", "--goal-distance", "25", "--no-figures",
+                           "--out", str(out), "--animate", str(tmp_path / "c.gif")], cwd=ROOT, capture_output=True,
+                          text=True, timeout=300, env=env)
+    assert done.returncode == 0, done.stderr
+    config = load_config(out / "config.toml")
+    assert is_controller_run("pursuit", config) and not is_controller_run("linear", config)
+    frames = gif_frames(tmp_path / "c.gif")
+    assert len(frames) == pd.read_csv(out / "timeseries.csv").groupby("function").size().max()
+    lower = [f[f.shape[0] // 2:, : int(f.shape[1] * 0.78)] for f in (frames[0], frames[len(frames) // 2])]
+    assert np.abs(lower[0].astype(int) - lower[1].astype(int)).sum() > 0  # the controller's ego moves
