@@ -15,7 +15,8 @@ batch.
 Per scenario, two tables:
 
 * **outcomes**, one row per law, predict_s and function, from runs.csv's finished runs: the collisions by
-  initiator (ego / other / both; ``collision_initiator``), the collision rate with its 95 % Wilson interval,
+  initiator (ego / other / both; ``collision_initiator``) and by what was hit (``collision_with_role``: the
+  scenario's obstacles or traffic), the collision rate with its 95 % Wilson interval,
   the goal rate (``reached_goal``), the stopped rate (``end_reason`` stopped) and the time to goal's mean over
   the runs that reached it (n);
 * **paired differences**, the same rows: the collision and goal rates' differences (percentage points,
@@ -109,6 +110,12 @@ def _collisions(rows: pd.DataFrame) -> str:
     return f"{len(hit)} ({counts}" + (f"; {unknown} none" if unknown else "") + ")"
 
 
+def _roles(rows: pd.DataFrame) -> str:
+    """'obstacle / traffic': the collisions with the parked (or scenario) obstacles and with traffic."""
+    role = _text(rows[_flags(rows["collided"])]["collision_with_role"])
+    return f"{int((role == 'obstacle').sum())} / {int((role == 'traffic').sum())}"
+
+
 def _goal_time(rows: pd.DataFrame) -> str:
     t = rows["time_to_goal_s"].astype(float)
     t = t[np.isfinite(t)]
@@ -117,7 +124,8 @@ def _goal_time(rows: pd.DataFrame) -> str:
 
 def outcomes_table(batches: list[Batch]) -> str:
     head = ["speed law", "predict_s", "function", "ok runs", "collisions (ego / other / both)",
-            "collision rate [95 % CI]", "goal rate", "stopped rate", "time to goal [s], mean (n)"]
+            "with obstacle / traffic", "collision rate [95 % CI]", "goal rate", "stopped rate",
+            "time to goal [s], mean (n)"]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for b in batches:
         for function, rows in b.runs.groupby("function", sort=False):
@@ -125,7 +133,7 @@ def outcomes_table(batches: list[Batch]) -> str:
             hit = wilson_interval(int(_flags(rows["collided"]).sum()), n)
             goal = _flags(rows["reached_goal"]).mean()
             stopped = (_text(rows["end_reason"]) == "stopped").mean()
-            lines.append(f"| {b.law} | {_predict(b)} | {function} | {n} | {_collisions(rows)} | "
+            lines.append(f"| {b.law} | {_predict(b)} | {function} | {n} | {_collisions(rows)} | {_roles(rows)} | "
                          f"{_interval(hit.mean, hit.low, hit.high)} | {_pct(goal)} | {_pct(stopped)} | "
                          f"{_goal_time(rows)} |")
     return "\n".join(lines) + "\n"
@@ -187,12 +195,13 @@ def paired_table(batches: list[Batch]) -> str:
 
 
 def headline_table(batches: list[Batch]) -> str:
-    head = ["scenario", "speed law", "predict_s", "ok runs", "collisions (ego / other / both)", "goals", "stopped",
+    head = ["scenario", "speed law", "predict_s", "ok runs", "collisions (ego / other / both)",
+            "with obstacle / traffic", "goals", "stopped",
             "time to goal [s], mean (n)"]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for b in batches:
         r = b.runs
-        lines.append(f"| {b.scenario} | {b.law} | {_predict(b)} | {len(r)} | {_collisions(r)} | "
+        lines.append(f"| {b.scenario} | {b.law} | {_predict(b)} | {len(r)} | {_collisions(r)} | {_roles(r)} | "
                      f"{int(_flags(r['reached_goal']).sum())} | {int((_text(r['end_reason']) == 'stopped').sum())} | "
                      f"{_goal_time(r)} |")
     return "\n".join(lines) + "\n"

@@ -10,8 +10,8 @@ import pytest
 
 from odgpf_sumo.report import speed_law_tables as slt
 
-COLUMNS = ("seed", "function", "status", "collided", "collision_initiator", "reached_goal", "end_reason",
-           "time_to_goal_s")
+COLUMNS = ("seed", "function", "status", "collided", "collision_initiator", "collision_with_role", "reached_goal",
+           "end_reason", "time_to_goal_s")
 
 
 def batch(root: Path, name: str, law: str, predict_s: float, rows: list[tuple]) -> None:
@@ -23,19 +23,19 @@ def batch(root: Path, name: str, law: str, predict_s: float, rows: list[tuple]) 
 
 
 NAN = float("nan")
-CONSTANT = [(0, "linear", "ok", True, "ego", False, "collision", NAN),
-            (1, "linear", "ok", True, "other", False, "collision", NAN),
-            (2, "linear", "ok", False, "", True, "goal", 14.0),
-            (3, "linear", "ok", False, "", True, "goal", 15.0)]
-FOLLOW = [(0, "linear", "ok", False, "", False, "stopped", NAN),
-          (1, "linear", "ok", False, "", False, "stopped", NAN),
-          (2, "linear", "ok", False, "", True, "goal", 15.0),
-          (3, "linear", "ok", False, "", True, "goal", 17.0),
-          (4, "linear", "failed", False, "", False, "", NAN)]  # a failed run counts nowhere
-FOLLOW_PREDICT = [(0, "linear", "ok", True, "both", False, "collision", NAN),
-                  (1, "linear", "ok", False, "", True, "goal", 16.0),
-                  (2, "linear", "ok", False, "", True, "goal", 15.0),
-                  (3, "linear", "ok", False, "", True, "goal", 17.0)]
+CONSTANT = [(0, "linear", "ok", True, "ego", "obstacle", False, "collision", NAN),
+            (1, "linear", "ok", True, "other", "traffic", False, "collision", NAN),
+            (2, "linear", "ok", False, "", "", True, "goal", 14.0),
+            (3, "linear", "ok", False, "", "", True, "goal", 15.0)]
+FOLLOW = [(0, "linear", "ok", False, "", "", False, "stopped", NAN),
+          (1, "linear", "ok", False, "", "", False, "stopped", NAN),
+          (2, "linear", "ok", False, "", "", True, "goal", 15.0),
+          (3, "linear", "ok", False, "", "", True, "goal", 17.0),
+          (4, "linear", "failed", False, "", "", False, "", NAN)]  # a failed run counts nowhere
+FOLLOW_PREDICT = [(0, "linear", "ok", True, "both", "traffic", False, "collision", NAN),
+                  (1, "linear", "ok", False, "", "", True, "goal", 16.0),
+                  (2, "linear", "ok", False, "", "", True, "goal", 15.0),
+                  (3, "linear", "ok", False, "", "", True, "goal", 17.0)]
 
 
 @pytest.fixture
@@ -55,10 +55,10 @@ def test_outcomes_by_initiator_goal_stopped_and_time(grid):
     outcomes = rows_of(slt.tables(grid, "paper").split("\n\n")[0])
     assert [r[:4] for r in outcomes] == [["constant", "off", "linear", "4"], ["follow", "off", "linear", "4"],
                                          ["follow", "1 s", "linear", "4"]]
-    assert outcomes[0][4] == "2 (1 / 1 / 0)" and outcomes[0][5].startswith("50 % [")
-    assert outcomes[0][6:] == ["50 %", "0 %", "14.50 (2)"]
-    assert outcomes[1][4] == "0 (0 / 0 / 0)" and outcomes[1][6:] == ["50 %", "50 %", "16.00 (2)"]
-    assert outcomes[2][4] == "1 (0 / 0 / 1)" and outcomes[2][8] == "16.00 (3)"
+    assert outcomes[0][4:6] == ["2 (1 / 1 / 0)", "1 / 1"] and outcomes[0][6].startswith("50 % [")
+    assert outcomes[0][7:] == ["50 %", "0 %", "14.50 (2)"]
+    assert outcomes[1][4:6] == ["0 (0 / 0 / 0)", "0 / 0"] and outcomes[1][7:] == ["50 %", "50 %", "16.00 (2)"]
+    assert outcomes[2][4:6] == ["1 (0 / 0 / 1)", "0 / 1"] and outcomes[2][9] == "16.00 (3)"
 
 
 def test_paired_differences_against_constant_and_against_no_prediction(grid):
@@ -80,8 +80,8 @@ def test_paired_differences_against_constant_and_against_no_prediction(grid):
 
 def test_headline_sums_the_functions(grid):
     rows = rows_of(slt.headline(grid))
-    assert rows[0] == ["paper", "constant", "off", "4", "2 (1 / 1 / 0)", "2", "0", "14.50 (2)"]
-    assert rows[2] == ["paper", "follow", "1 s", "4", "1 (0 / 0 / 1)", "3", "0", "16.00 (3)"]
+    assert rows[0] == ["paper", "constant", "off", "4", "2 (1 / 1 / 0)", "1 / 1", "2", "0", "14.50 (2)"]
+    assert rows[2] == ["paper", "follow", "1 s", "4", "1 (0 / 0 / 1)", "0 / 1", "3", "0", "16.00 (3)"]
 
 
 def test_a_folder_whose_config_is_not_its_name_is_one_error_line(tmp_path, capsys):
