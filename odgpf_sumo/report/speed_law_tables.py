@@ -25,7 +25,8 @@ Per scenario, two tables:
   first against the constant law (same function and predict_s: does braking help?), then against the same
   law without prediction (does prediction help?).
 
-``--headline``: one row per scenario, law and predict_s, the four functions' runs summed.
+``--headline``: one row per scenario, law and predict_s, the four functions' runs summed, with the runs that
+braked (a peak deceleration of at least BRAKED_MPS2).
 """
 
 from __future__ import annotations
@@ -49,6 +50,8 @@ LAWS = ("constant", "free_distance", "follow")
 """The speed laws in table order (choices.SpeedLaw's values); the first is the baseline of the paired columns."""
 SCENARIOS = ("paper", "slow_lead", "cut_in")
 INITIATORS = tuple(i.value for i in Initiator)
+BRAKED_MPS2 = 1.0
+"""The headline's "braked": a run whose peak deceleration (``peak_decel_mps2``) reached this [m/s²]."""
 
 
 class Batch(NamedTuple):
@@ -196,13 +199,14 @@ def paired_table(batches: list[Batch]) -> str:
 
 def headline_table(batches: list[Batch]) -> str:
     head = ["scenario", "speed law", "predict_s", "ok runs", "collisions (ego / other / both)",
-            "with obstacle / traffic", "goals", "stopped",
+            "with obstacle / traffic", "goals", "stopped", f"braked (peak decel. ≥ {BRAKED_MPS2:g} m/s²)",
             "time to goal [s], mean (n)"]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for b in batches:
         r = b.runs
         lines.append(f"| {b.scenario} | {b.law} | {_predict(b)} | {len(r)} | {_collisions(r)} | {_roles(r)} | "
                      f"{int(_flags(r['reached_goal']).sum())} | {int((_text(r['end_reason']) == 'stopped').sum())} | "
+                     f"{int((r['peak_decel_mps2'].astype(float) >= BRAKED_MPS2).sum())} | "
                      f"{_goal_time(r)} |")
     return "\n".join(lines) + "\n"
 
