@@ -155,7 +155,7 @@ def test_every_batch_table_not_made_at_head_says_its_commit_above_it():
     in the paragraph above its block, the commit its config.toml's [provenance] records (and how to rerun)."""
     batch_blocks = [b for b in REGEN.blocks() if any(s.startswith(r.keep + "/") for r in REGEN.RUNS if r.batch
                                                        for s in b.sources)]
-    assert len(batch_blocks) == 13  # six scenario batches, the road-boundaries block with its two, and issue 18's six
+    assert len(batch_blocks) == 17  # six scenario batches, road boundaries' block with two, issue 18's six, 19's four
     for b in batch_blocks:
         commits = {REGEN.made_at(r.keep) for r in REGEN.RUNS if r.batch and any(s.startswith(r.keep + "/")
                                                                                 for s in b.sources)}

@@ -125,15 +125,33 @@ def _traffic_batch_runs() -> list[Run]:
     return [Run("traffic-batches", args, f"{RESULTS}/batches/{name}") for name, args in TRAFFIC_BATCHES.items()]
 
 
+SPEED_LAW_SCENARIOS = ("paper", "slow_lead", "cut_in")
+SPEED_LAW_NAMES = ("constant", "free_distance", "follow")
+PREDICT_S = "1"
+"""The grid's predict_s [s] (docs/method.md, "Speed laws and prediction in traffic: measured", says why 1 s)."""
+SPEED_LAW_GRID = {f"{sc}-{law}{'-predict' if predict else ''}": (
+    SQUARE, "--scenario", sc, "--traffic", "100", "--batch", "50", "--seed", "0", "--workers", "2", "--no-figures",
+    "--speed-law", law, *(("--predict-s", PREDICT_S) if predict else ()))
+    for sc in SPEED_LAW_SCENARIOS for law in SPEED_LAW_NAMES for predict in (False, True)}
+"""Issue 19's grid (docs/method.md): each scenario x speed law, without and with predict_s, 50 paired seeds at
+100 vehicles; report.speed_law_tables writes its tables from docs/data/speed-laws/."""
+GRID_RESULTS = f"{RESULTS}/speed-laws"
+
+
+def _speed_law_grid_runs() -> list[Run]:
+    return [Run("speed-law-batches", args, f"{GRID_RESULTS}/{name}") for name, args in SPEED_LAW_GRID.items()]
+
+
 RUNS: list[Run] = ([Run("paper", (SQUARE, "--overwrite"), "docs/figures")] + _scenario_runs() + _road_boundary_runs()
-                   + _traffic_batch_runs())
+                   + _traffic_batch_runs() + _speed_law_grid_runs())
 PAPER_FILES = ("summary.csv", "timeseries.csv", "trajectories.csv", "config.toml", "fig07_total_field.png",
                "fig08_heading.png", "fig09_yaw_rate.png", "fig10_path.png", "fig11_lat_acc.png")
 """What the paper run (``--out docs/figures``) commits; its animation is docs/figures/paper-run.gif."""
 GIF = "docs/figures/paper-run.gif"
 SENSITIVITY_CSV = "docs/sensitivity.csv"
 STEPS = {"paper": False, "timing": False, "scenarios": False, "road-boundaries": False, "sensitivity": True,
-         "road-boundaries-batches": True, "scenario-batches": True, "traffic-batches": True}
+         "road-boundaries-batches": True, "scenario-batches": True, "traffic-batches": True,
+         "speed-law-batches": True}
 """Every step and whether it is slow (only with --all)."""
 NOT_MADE = {"docs/figures/lidar_scaling.png": "benchmarks/step_overhead.py --figure (a timing measurement)"}
 """Committed outputs this script does not make, and what does."""
@@ -231,6 +249,15 @@ def _collision_block(keep: str) -> Callable[[], str]:
     return render
 
 
+def _speed_law_grid_block(scenario: str | None) -> Callable[[], str]:
+    def render() -> str:
+        from odgpf_sumo.report import speed_law_tables
+
+        results = ROOT / GRID_RESULTS
+        return speed_law_tables.headline(results) if scenario is None else speed_law_tables.tables(results, scenario)
+    return render
+
+
 def _scenario_block(keep: str) -> Callable[[], str]:
     def render() -> str:
         from odgpf_sumo.report.scenario_tables import tables
@@ -278,6 +305,13 @@ def blocks() -> list[Block]:
                 scenario = name.removesuffix("-traffic100")
                 out.append(Block("docs/scenarios.md", f"<!-- BEGIN collisions:{scenario} -->",
                                  f"<!-- END collisions:{scenario} -->", sources, _collision_block(r.keep)))
+    grid = [r for r in RUNS if r.step == "speed-law-batches"]
+    for scenario in (None, *SPEED_LAW_SCENARIOS):
+        name = scenario or "headline"
+        sources = tuple(f"{r.keep}/{f}" for r in grid for f in ("runs.csv", "config.toml")
+                        if scenario is None or Path(r.keep).name.startswith(scenario + "-"))
+        out.append(Block("docs/method.md", f"<!-- BEGIN speed_law_grid:{name} -->",
+                         f"<!-- END speed_law_grid:{name} -->", sources, _speed_law_grid_block(scenario)))
     return out
 
 
