@@ -26,7 +26,9 @@ Per scenario, two tables:
   law without prediction (does prediction help?).
 
 ``--headline``: one row per scenario, law and predict_s, the four functions' runs summed, with the runs that
-braked (a peak deceleration of at least BRAKED_MPS2).
+braked (a peak deceleration of at least BRAKED_MPS2); then, run by run against the baseline (constant at the
+same predict_s; constant with prediction against constant without), how many paired runs moved from one
+outcome (goal, collision, stopped, other) to another.
 """
 
 from __future__ import annotations
@@ -211,6 +213,44 @@ def headline_table(batches: list[Batch]) -> str:
     return "\n".join(lines) + "\n"
 
 
+OUTCOMES = ("goal", "collision", "stopped")
+"""The outcomes of the transitions table; any other end (timeout, goal_off_path, ...) is "other"."""
+
+
+def _outcome(rows: pd.DataFrame) -> pd.Series:
+    """Each run's outcome: collision where it collided, else its end_reason among OUTCOMES, else other."""
+    reason = _text(rows["end_reason"]).where(~_flags(rows["collided"]), "collision")
+    return reason.where(reason.isin(OUTCOMES), "other")
+
+
+def transitions_table(batches: list[Batch]) -> str:
+    """Run by run, how a batch's outcomes differ from its baseline's (constant with the same predict_s; for
+    constant with prediction, constant without): of the paired runs (same seed and function), how many went
+    from each outcome to another; only the changes are counted, the rest is "unchanged"."""
+    moves = [(a, b) for a in (*OUTCOMES, "other") for b in (*OUTCOMES, "other") if a != b]
+    head = ["scenario", "speed law", "predict_s", "against", "pairs", "unchanged"] + [f"{a} → {b}" for a, b in moves
+                                                                                       if a != "other" and b != "other"]
+    head.append("to or from other")
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for b in batches:
+        base = next((c for c in batches if c.scenario == b.scenario and c is not b and (
+            (b.law != LAWS[0] and c.law == LAWS[0] and c.predict_s == b.predict_s)
+            or (b.law == LAWS[0] and c.law == LAWS[0] and b.predict_s > 0 and c.predict_s == 0))), None)
+        if base is None:
+            continue
+        mine = b.runs.assign(outcome=_outcome(b.runs)).set_index(["seed", "function"])["outcome"]
+        theirs = base.runs.assign(outcome=_outcome(base.runs)).set_index(["seed", "function"])["outcome"]
+        both = mine.index.intersection(theirs.index)
+        now, before = mine.loc[both], theirs.loc[both]
+        counts = {m: int(((before == m[0]) & (now == m[1])).sum()) for m in moves}
+        against = f"{base.law}, predict_s {_predict(base)}"
+        cells = [b.scenario, b.law, _predict(b), against, str(len(both)), str(int((now == before).sum()))]
+        cells += [str(counts[m]) for m in moves if "other" not in m]
+        cells.append(str(sum(v for m, v in counts.items() if "other" in m)))
+        lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
 def tables(results: Path, scenario: str) -> str:
     """One scenario's two tables, a blank line between them."""
     batches = [b for b in load(results) if b.scenario == scenario]
@@ -220,7 +260,9 @@ def tables(results: Path, scenario: str) -> str:
 
 
 def headline(results: Path) -> str:
-    return headline_table(load(results))
+    """The summed table and the transitions table, a blank line between them."""
+    batches = load(results)
+    return headline_table(batches) + "\n" + transitions_table(batches)
 
 
 def main(argv: list[str] | None = None) -> int:

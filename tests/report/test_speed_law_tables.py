@@ -91,3 +91,14 @@ def test_a_folder_whose_config_is_not_its_name_is_one_error_line(tmp_path, capsy
     assert err.startswith("error: ") and "speed_law is 'free_distance'" in err and len(err.splitlines()) == 1
     assert slt.main([str(tmp_path / "none"), "paper"]) == 2
     assert slt.main([str(tmp_path)]) == 2  # neither a scenario nor --headline
+
+
+def test_transitions_count_each_paired_runs_change_of_outcome(grid):
+    table = slt.headline(grid).split("\n\n")[1]
+    head, rows = table.splitlines()[0], rows_of(table)
+    columns = [c.strip() for c in head.strip("|").split("|")]
+    # only follow without prediction has a baseline here (no constant batch with prediction)
+    assert len(rows) == 1
+    row = dict(zip(columns, rows[0]))
+    assert row["against"] == "constant, predict_s off" and row["pairs"] == "4" and row["unchanged"] == "2"
+    assert row["collision → stopped"] == "2" and row["goal → collision"] == "0" and row["to or from other"] == "0"
