@@ -305,7 +305,9 @@ def blocks() -> list[Block]:
                 scenario = name.removesuffix("-traffic100")
                 out.append(Block("docs/scenarios.md", f"<!-- BEGIN collisions:{scenario} -->",
                                  f"<!-- END collisions:{scenario} -->", sources, _collision_block(r.keep)))
-    grid = [r for r in RUNS if r.step == "speed-law-batches"]
+    # the grid's blocks are written from its committed batches (report.speed_law_tables reads every folder of
+    # docs/data/speed-laws/): those the session's deadline left unrun are not sources until --all makes them
+    grid = [r for r in RUNS if r.step == "speed-law-batches" and (ROOT / r.keep / "runs.csv").is_file()]
     for scenario in (None, *SPEED_LAW_SCENARIOS):
         name = scenario or "headline"
         sources = tuple(f"{r.keep}/{f}" for r in grid for f in ("runs.csv", "config.toml")
