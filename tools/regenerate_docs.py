@@ -134,7 +134,7 @@ SPEED_LAW_GRID = {f"{sc}-{law}{'-predict' if predict else ''}": (
     "--speed-law", law, *(("--predict-s", PREDICT_S) if predict else ()))
     for sc in SPEED_LAW_SCENARIOS for law in SPEED_LAW_NAMES for predict in (False, True)}
 """Issue 19's grid (docs/method.md): each scenario x speed law, without and with predict_s, 50 paired seeds at
-100 vehicles; report.speed_law_tables writes its tables from docs/data/speed-laws/."""
+100 vehicles; studies.speed_law_grid writes its tables from docs/data/speed-laws/."""
 GRID_RESULTS = f"{RESULTS}/speed-laws"
 
 
@@ -251,10 +251,10 @@ def _collision_block(keep: str) -> Callable[[], str]:
 
 def _speed_law_grid_block(scenario: str | None) -> Callable[[], str]:
     def render() -> str:
-        from odgpf_sumo.report import speed_law_tables
+        from odgpf_sumo.studies import speed_law_grid
 
         results = ROOT / GRID_RESULTS
-        return speed_law_tables.headline(results) if scenario is None else speed_law_tables.tables(results, scenario)
+        return speed_law_grid.headline(results) if scenario is None else speed_law_grid.tables(results, scenario)
     return render
 
 
@@ -305,7 +305,7 @@ def blocks() -> list[Block]:
                 scenario = name.removesuffix("-traffic100")
                 out.append(Block("docs/scenarios.md", f"<!-- BEGIN collisions:{scenario} -->",
                                  f"<!-- END collisions:{scenario} -->", sources, _collision_block(r.keep)))
-    # the grid's blocks are written from its committed batches (report.speed_law_tables reads every folder of
+    # the grid's blocks are written from its committed batches (studies.speed_law_grid reads every folder of
     # docs/data/speed-laws/): those the session's deadline left unrun are not sources until --all makes them
     grid = [r for r in RUNS if r.step == "speed-law-batches" and (ROOT / r.keep / "runs.csv").is_file()]
     for scenario in (None, *SPEED_LAW_SCENARIOS):

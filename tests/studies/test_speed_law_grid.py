@@ -1,4 +1,4 @@
-"""report.speed_law_tables on hand-made batch folders: outcomes by initiator and the paired differences, worked
+"""studies.speed_law_grid on hand-made batch folders: outcomes by initiator and the paired differences, worked
 by hand."""
 
 from __future__ import annotations
@@ -8,7 +8,7 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
-from odgpf_sumo.report import speed_law_tables as slt
+from odgpf_sumo.studies import speed_law_grid as slt
 
 COLUMNS = ("seed", "function", "status", "collided", "collision_initiator", "collision_with_role", "reached_goal",
            "end_reason", "time_to_goal_s", "peak_decel_mps2")

@@ -2,8 +2,8 @@
 (constant, free_distance, follow) without and with ``[field] predict_s``, each function, the outcomes and
 their paired differences, so that docs/method.md's numbers are computed, not typed in.
 
-    python -m odgpf_sumo.report.speed_law_tables RESULTS_DIR SCENARIO [--doc docs/method.md --block NAME]
-    python -m odgpf_sumo.report.speed_law_tables RESULTS_DIR --headline [--doc ... --block NAME]
+    python -m odgpf_sumo.studies.speed_law_grid RESULTS_DIR SCENARIO [--doc docs/method.md --block NAME]
+    python -m odgpf_sumo.studies.speed_law_grid RESULTS_DIR --headline [--doc ... --block NAME]
 
 RESULTS_DIR holds one folder per batch, named ``SCENARIO-LAW`` or ``SCENARIO-LAW-predict`` (e.g.
 docs/data/speed-laws/cut_in-follow-predict/), each with the batch's ``runs.csv`` and ``config.toml``; the law
@@ -266,7 +266,7 @@ def headline(results: Path) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
-    p = argparse.ArgumentParser(prog="python -m odgpf_sumo.report.speed_law_tables",
+    p = argparse.ArgumentParser(prog="python -m odgpf_sumo.studies.speed_law_grid",
                                 description=__doc__.splitlines()[0])
     p.add_argument("results", type=Path, help="the folder of the grid's batch folders (SCENARIO-LAW[-predict])")
     p.add_argument("scenario", nargs="?", choices=SCENARIOS, help="one scenario's tables")
