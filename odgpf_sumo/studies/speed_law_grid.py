@@ -26,9 +26,10 @@ Per scenario, two tables:
   law without prediction (does prediction help?).
 
 ``--headline``: one row per scenario, law and predict_s, the four functions' runs summed, with the runs that
-braked (a peak deceleration of at least BRAKED_MPS2); then, run by run against the baseline (constant at the
-same predict_s; constant with prediction against constant without), how many paired runs moved from one
-outcome (goal, collision, stopped, other) to another.
+braked (a peak deceleration of at least BRAKED_MPS2), that left the road (``left_road``) and the mean of the
+ego's largest deviation from its path (``max_lateral_deviation_m``); then, run by run against the baseline
+(constant at the same predict_s; constant with prediction against constant without), how many paired runs
+moved from one outcome (goal, collision, stopped, other) to another.
 """
 
 from __future__ import annotations
@@ -202,13 +203,14 @@ def paired_table(batches: list[Batch]) -> str:
 def headline_table(batches: list[Batch]) -> str:
     head = ["scenario", "speed law", "predict_s", "ok runs", "collisions (ego / other / both)",
             "with obstacle / traffic", "goals", "stopped", f"braked (peak decel. ≥ {BRAKED_MPS2:g} m/s²)",
-            "time to goal [s], mean (n)"]
+            "left road", "largest deviation from the path [m], mean", "time to goal [s], mean (n)"]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for b in batches:
         r = b.runs
         lines.append(f"| {b.scenario} | {b.law} | {_predict(b)} | {len(r)} | {_collisions(r)} | {_roles(r)} | "
                      f"{int(_flags(r['reached_goal']).sum())} | {int((_text(r['end_reason']) == 'stopped').sum())} | "
                      f"{int((r['peak_decel_mps2'].astype(float) >= BRAKED_MPS2).sum())} | "
+                     f"{int(_flags(r['left_road']).sum())} | {r['max_lateral_deviation_m'].astype(float).mean():.2f} | "
                      f"{_goal_time(r)} |")
     return "\n".join(lines) + "\n"
 

@@ -11,7 +11,7 @@ import pytest
 from odgpf_sumo.studies import speed_law_grid as slt
 
 COLUMNS = ("seed", "function", "status", "collided", "collision_initiator", "collision_with_role", "reached_goal",
-           "end_reason", "time_to_goal_s", "peak_decel_mps2")
+           "end_reason", "time_to_goal_s", "peak_decel_mps2", "left_road", "max_lateral_deviation_m")
 
 
 def batch(root: Path, name: str, law: str, predict_s: float, rows: list[tuple]) -> None:
@@ -23,19 +23,19 @@ def batch(root: Path, name: str, law: str, predict_s: float, rows: list[tuple]) 
 
 
 NAN = float("nan")
-CONSTANT = [(0, "linear", "ok", True, "ego", "obstacle", False, "collision", NAN, 0.0),
-            (1, "linear", "ok", True, "other", "traffic", False, "collision", NAN, 0.0),
-            (2, "linear", "ok", False, "", "", True, "goal", 14.0, 0.0),
-            (3, "linear", "ok", False, "", "", True, "goal", 15.0, 0.5)]
-FOLLOW = [(0, "linear", "ok", False, "", "", False, "stopped", NAN, 0.0),
-          (1, "linear", "ok", False, "", "", False, "stopped", NAN, 0.0),
-          (2, "linear", "ok", False, "", "", True, "goal", 15.0, 0.5),
-          (3, "linear", "ok", False, "", "", True, "goal", 17.0, 1.5),
-          (4, "linear", "failed", False, "", "", False, "", NAN, 0.0)]  # a failed run counts nowhere
-FOLLOW_PREDICT = [(0, "linear", "ok", True, "both", "traffic", False, "collision", NAN, 0.0),
-                  (1, "linear", "ok", False, "", "", True, "goal", 16.0, 1.0),
-                  (2, "linear", "ok", False, "", "", True, "goal", 15.0, 0.5),
-                  (3, "linear", "ok", False, "", "", True, "goal", 17.0, 1.5)]
+CONSTANT = [(0, "linear", "ok", True, "ego", "obstacle", False, "collision", NAN, 0.0, False, 1.0),
+            (1, "linear", "ok", True, "other", "traffic", False, "collision", NAN, 0.0, False, 1.0),
+            (2, "linear", "ok", False, "", "", True, "goal", 14.0, 0.0, False, 1.0),
+            (3, "linear", "ok", False, "", "", True, "goal", 15.0, 0.5, False, 1.0)]
+FOLLOW = [(0, "linear", "ok", False, "", "", False, "stopped", NAN, 0.0, False, 1.0),
+          (1, "linear", "ok", False, "", "", False, "stopped", NAN, 0.0, False, 1.0),
+          (2, "linear", "ok", False, "", "", True, "goal", 15.0, 0.5, False, 1.0),
+          (3, "linear", "ok", False, "", "", True, "goal", 17.0, 1.5, False, 1.0),
+          (4, "linear", "failed", False, "", "", False, "", NAN, 0.0, False, 1.0)]  # a failed run counts nowhere
+FOLLOW_PREDICT = [(0, "linear", "ok", True, "both", "traffic", False, "collision", NAN, 0.0, False, 1.0),
+                  (1, "linear", "ok", False, "", "", True, "goal", 16.0, 1.0, True, 3.0),
+                  (2, "linear", "ok", False, "", "", True, "goal", 15.0, 0.5, False, 1.0),
+                  (3, "linear", "ok", False, "", "", True, "goal", 17.0, 1.5, False, 1.0)]
 
 
 @pytest.fixture
@@ -80,8 +80,10 @@ def test_paired_differences_against_constant_and_against_no_prediction(grid):
 
 def test_headline_sums_the_functions(grid):
     rows = rows_of(slt.headline(grid))
-    assert rows[0] == ["paper", "constant", "off", "4", "2 (1 / 1 / 0)", "1 / 1", "2", "0", "0", "14.50 (2)"]
-    assert rows[2] == ["paper", "follow", "1 s", "4", "1 (0 / 0 / 1)", "0 / 1", "3", "0", "2", "16.00 (3)"]
+    assert rows[0] == ["paper", "constant", "off", "4", "2 (1 / 1 / 0)", "1 / 1", "2", "0", "0", "0", "1.00",
+                       "14.50 (2)"]
+    assert rows[2] == ["paper", "follow", "1 s", "4", "1 (0 / 0 / 1)", "0 / 1", "3", "0", "2", "1", "1.50",
+                       "16.00 (3)"]
 
 
 def test_a_folder_whose_config_is_not_its_name_is_one_error_line(tmp_path, capsys):
