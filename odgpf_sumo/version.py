@@ -22,7 +22,7 @@ from typing import Any
 
 from odgpf_sumo.config.tomlio import dict_to_toml, read_toml
 
-__version__ = "0.3.0"
+__version__ = "0.4.0"
 """This package's version: the one place it is written (pyproject.toml reads it; CITATION.cff and
 CHANGELOG.md repeat it, tests/test_release.py checks them). Bump it with every change a user can see."""
 
