@@ -28,6 +28,7 @@ import numpy as np
 from odgpf_sumo.batch import DEFAULT_TASK_TIMEOUT_S
 from odgpf_sumo.batch.io import METRIC_COLUMNS, STATUS_FAILED, STATUS_OK, run_id
 from odgpf_sumo.config import AttractiveKind
+from odgpf_sumo.core.control import UserController
 from odgpf_sumo.core.functions import AttractiveFunction
 from odgpf_sumo.sim.driver import FunctionRun, RunSetup, run_from_state, warm_up_seed
 from odgpf_sumo.sumo.simulation import Simulation
@@ -76,7 +77,7 @@ class BatchSpec:
     """A test's fault (None in every batch the command line or the API makes)."""
     task_timeout_s: float = DEFAULT_TASK_TIMEOUT_S
     """Wall time a worker may spend on one warm-up or run before it is ended [s]."""
-    functions: tuple[AttractiveFunction, ...] = ()
+    functions: tuple[AttractiveFunction | UserController, ...] = ()
     """The batch's user functions (and built-ins), by name; they travel by reference (core.functions)."""
     keep_trajectories: bool = False
     """Each run also builds its trajectories (sim.trajectories); they travel back beside its row, under
@@ -89,7 +90,7 @@ class BatchSpec:
             raise ValueError("a batch's run setup has no traffic demand")
         return self.setup.demand.label
 
-    def function(self, name: str) -> AttractiveFunction | AttractiveKind:
+    def function(self, name: str) -> AttractiveFunction | AttractiveKind | UserController:
         """The function that runs.csv names ``name``: one of ``functions``, else the built-in of that name."""
         for f in self.functions:
             if f.name == name:
@@ -192,8 +193,7 @@ def run_task(spec: BatchSpec, seed: int, function: str, warm: WarmUp) -> dict[st
             path.write_bytes(warm.state)
             if spec.fault is not None:  # a test's
                 spec.fault.strike(seed, function)
-            # run_from_state runs a user AttractiveFunction too (sim/driver.py annotates only AttractiveKind)
-            run = run_from_state(_PROCESS.sim, spec.setup, seed, spec.function(function), path,  # type: ignore[arg-type]
+            run = run_from_state(_PROCESS.sim, spec.setup, seed, spec.function(function), path,
                                  trajectories=spec.keep_trajectories, warmup_s=warm.warmup_s)
             row = ok_row(spec, seed, replace(run, warmup_s=warm.warmup_s))
             if run.result.trajectories is not None:

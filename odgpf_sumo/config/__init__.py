@@ -27,8 +27,8 @@ from odgpf_sumo.config.bounds import (
     check_steps,
 )
 from odgpf_sumo.config.choices import AttractiveKind, LateralAcceleration, MinimumRule, SpeedLaw, TieSide, WidthMargin  # noqa: F401  (re-exported)
-from odgpf_sumo.config.controller import ControllerConfig  # noqa: F401  (re-exported: its own module)
-from odgpf_sumo.config.metrics import MetricsConfig  # noqa: F401  (re-exported: its own module)
+from odgpf_sumo.config.controller import ControllerConfig  # re-exported: its own module
+from odgpf_sumo.config.metrics import MetricsConfig  # re-exported: its own module
 from odgpf_sumo.config.obstacles import (
     ObstacleConfig,
     check_scenario_obstacles,
@@ -144,7 +144,8 @@ class FieldConfig:
 
 @dataclass(frozen=True)
 class ScenarioConfig:
-    """Where the scenario sits in the network, and its obstacles (TOML: ``[[obstacles]]``, odgpf_sumo/config/obstacles.py).
+    """Where the scenario sits in the network, and its obstacles (TOML: ``[[obstacles]]``,
+    odgpf_sumo/config/obstacles.py).
 
     The first same-direction obstacle stands on the centre of ``lane``; the ego's straight path runs
     parallel to it, that obstacle's ``offset_m`` to its right; the others stand at their offsets from the path.
@@ -350,7 +351,8 @@ def _old_route_file(traffic: dict[str, Any]) -> dict[str, Any]:
 
 def load_config(path: Path, base: Config | None = None) -> Config:
     """Read a TOML file into a Config; unknown sections and keys are errors."""
-    from odgpf_sumo.version import split_provenance  # [provenance]: read past, a mismatch a warning
+    # [provenance]: read past, a mismatch a warning; a real cycle (version imports config.tomlio)
+    from odgpf_sumo.version import split_provenance  # noqa: PLC0415  (cycle: version -> config.tomlio -> config)
 
     data = split_provenance(path, read_toml(path))
     try:

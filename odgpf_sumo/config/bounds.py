@@ -82,10 +82,13 @@ def check_value(name: str, value: Any, bounds: Bounds) -> None:
         raise ConfigError(f"{name} must be greater than {_text(low)}, got {value!r}")
     if high is not None and bounds.high_open and value >= high:
         raise ConfigError(f"{name} must be below {_text(high)}, got {value!r}")
-    closed_low = low is not None and not bounds.low_open
-    if (high is not None and not bounds.high_open and value > high) or (closed_low and value < low):
-        span = f"from {_text(low)} to {_text(high)}" if closed_low and high is not None else (
-            f"at most {_text(high)}" if high is not None else f"at least {_text(low)}")
+    closed_low = low if low is not None and not bounds.low_open else None
+    if (high is not None and not bounds.high_open and value > high) or (closed_low is not None and value < closed_low):
+        if closed_low is None:
+            assert high is not None  # the test above: the value is beyond a closed bound
+            span = f"at most {_text(high)}"
+        else:
+            span = f"from {_text(closed_low)} to {_text(high)}" if high is not None else f"at least {_text(closed_low)}"
         raise ConfigError(f"{name} must be {span}, got {value!r}")
 
 

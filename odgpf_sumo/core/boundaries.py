@@ -125,7 +125,8 @@ class CarriagewayEdges:
 
 
 @kernel
-def ray_to_edge(cs, ce, ca, sa, s_a, e_a, s_b, k, side, limit):
+def ray_to_edge(cs: float, ce: float, ca: float, sa: float, s_a: float, e_a: float, s_b: float, k: float,
+                side: float, limit: float) -> float:
     """Distance along direction (ca, sa) from (cs, ce) to where it first crosses the piece from (s_a, e_a) to
     s_b of slope k = de/ds from inside, if that is below ``limit``, else ``limit`` [m]; 0 when the point is
     already outside. ``side`` +1: a left edge (outside is e above it), -1: a right edge (e below it)."""
@@ -152,7 +153,7 @@ def ray_to_edge(cs, ce, ca, sa, s_a, e_a, s_b, k, side, limit):
 
 
 @kernel
-def pieces_near(left, right, s0, e0, radius):
+def pieces_near(left: np.ndarray, right: np.ndarray, s0: float, e0: float, radius: float) -> np.ndarray:
     """(n, 5) rows (s_a, e_a, s_b, k, side) of the pieces of ``left`` (side +1) and ``right`` (side -1) that a
     point within ``radius`` of (s0, e0) can reach or lie beyond: their s span comes within ``radius`` of s0,
     and (s0, e0) is outside their line or at most ``radius`` inside it; k = de/ds."""
@@ -173,8 +174,9 @@ def pieces_near(left, right, s0, e0, radius):
 
 
 @kernel
-def boundary_repulsion_into(cos_theta, sin_theta, s0, e0, alpha0, half_length, half_width, left, right, reach,
-                            height, out):
+def boundary_repulsion_into(cos_theta: np.ndarray, sin_theta: np.ndarray, s0: float, e0: float, alpha0: float,
+                            half_length: float, half_width: float, left: np.ndarray, right: np.ndarray, reach: float,
+                            height: float, out: np.ndarray) -> None:
     """out[i] += B(theta_i) (module docstring) for the ego's centre at (s0, e0) in the path's frame, heading
     ``alpha0`` relative to the path [rad]; ``cos_theta``, ``sin_theta``: of the candidate headings theta_i;
     ``height``: d_max e^{1/2}; ``reach``: D_b [m]. Only the pieces a corner's ray can reach are tested
@@ -226,7 +228,8 @@ class BoundaryArgs(NamedTuple):
 
 
 @kernel
-def boundary_into(args, x_m, y_m, yaw_rad, speed_mps, out):
+def boundary_into(args: BoundaryArgs, x_m: float, y_m: float, yaw_rad: float, speed_mps: float,
+                  out: np.ndarray) -> None:
     """out[i] += B(theta_i) for the ego at (x, y) heading ``yaw_rad`` in SUMO's frame at ``speed_mps``
     (``boundary_repulsion_into`` in the path's frame, ``CarriagewayEdges.pose_in_path_frame``, D_b = t_b
     max(v, MIN_SPEED_MPS)); without edge pieces, nothing."""

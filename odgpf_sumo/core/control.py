@@ -31,6 +31,7 @@ from odgpf_sumo.core.controller import target_bearing_deg
 from odgpf_sumo.core.drive import Driver, Plan
 from odgpf_sumo.core.functions import (
     BUILTIN_FUNCTIONS,
+    AttractiveFunction,
     FunctionError,
     checked_import,
     import_reference,
@@ -41,6 +42,7 @@ from odgpf_sumo.core.geometry import Boxes, min_outline_gap
 from odgpf_sumo.core.lidar import Detections
 from odgpf_sumo.core.path import StraightPath
 from odgpf_sumo.core.perception import Perception
+from odgpf_sumo.core.road_area import RoadArea
 from odgpf_sumo.core.sections import CoreSections
 from odgpf_sumo.errors import UserError
 
@@ -48,7 +50,8 @@ ODGPF = "odgpf"
 """``[run] controllers`` / ``--controller``: the ODG-PF runs of ``[run] functions`` (always run)."""
 
 _LABEL = re.compile(r"^[A-Za-z_][A-Za-z0-9_.:\-]*$")
-_REFERENCE = re.compile(r"^(?:(?P<name>[A-Za-z_][A-Za-z0-9_]*)=)?(?P<ref>[A-Za-z_][A-Za-z0-9_.]*:[A-Za-z_][A-Za-z0-9_.]*)$")
+_REFERENCE = re.compile(r"^(?:(?P<name>[A-Za-z_][A-Za-z0-9_]*)=)?"
+                        r"(?P<ref>[A-Za-z_][A-Za-z0-9_.]*:[A-Za-z_][A-Za-z0-9_.]*)$")
 
 
 class ControllerError(UserError):
@@ -150,13 +153,14 @@ class UserController:
                 raise ControllerError(str(exc).replace("function ", "controller ", 1)) from None
         try:
             made = factory()
-        except Exception as exc:  # noqa: BLE001 - the user's code: one line
+        except Exception as exc:  # the user's code: one line
             raise ControllerError(f"controller {self.name}: {self.reference}() raised {type(exc).__name__}: "
                                   f"{str(exc).strip().splitlines()[0] if str(exc).strip() else ''}") from None
         if not (callable(getattr(made, "reset", None)) and callable(getattr(made, "step", None))):
             raise ControllerError(f"controller {self.name}: {self.reference}() must return an object with "
                                   f"reset(context) and step(observation), got {type(made).__name__}")
-        return made
+        controller: Controller = made
+        return controller
 
     def __getstate__(self) -> dict[str, Any]:
         state = dict(self.__dict__)
@@ -164,7 +168,7 @@ class UserController:
         return state
 
 
-def _declared(factory) -> str | None:
+def _declared(factory: object) -> str | None:
     name = getattr(factory, "name", None)
     return name if isinstance(name, str) else None
 
@@ -258,18 +262,19 @@ class ControllerDriver:
         """The ego one step on under the last ``plan``'s command (``chosen_deg`` is NaN: no heading picked)."""
         return step(state, self._command, self.sections.vehicle, self._dt_s)
 
-    def _call(self, method: str, argument):
+    def _call(self, method: str, argument: object) -> Any:
         try:
             return getattr(self.controller, method)(argument)
         except UserError:
             raise
-        except Exception as exc:  # noqa: BLE001 - the user's code: one line
+        except Exception as exc:  # the user's code: one line
             text = str(exc).strip().splitlines()
             raise ControllerError(f"controller {self.name}: {method} raised {type(exc).__name__}"
                                   + (f": {text[0]}" if text else "")) from None
 
 
-def driver_for(function, sections: CoreSections, edges: CarriagewayEdges | None = None, area=None,
+def driver_for(function: AttractiveKind | AttractiveFunction | UserController, sections: CoreSections,
+               edges: CarriagewayEdges | None = None, area: RoadArea | None = None,
                path: StraightPath | None = None) -> Driver | ControllerDriver:
     """The ego's driver for one run of ``function``: an attractive function's ODG-PF (``core.drive.Driver``,
     the road boundaries' term with ``edges``), or a ``UserController``'s, whose observations hold the

@@ -29,7 +29,7 @@ import re
 import sys
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Callable, Iterable, Mapping
+from typing import Any, Callable, Iterable, Mapping, Protocol
 
 import numpy as np
 
@@ -149,7 +149,23 @@ _CACHE: dict[str, Callable[..., Any]] = {}
 """reference -> callable, imported once per process."""
 
 
-def checked_import(function: AttractiveFunction) -> Callable[..., Any]:
+class ByReference(Protocol):
+    """What ``checked_import`` reads: an ``AttractiveFunction`` or a ``control.UserController``."""
+
+    @property
+    def name(self) -> str: ...
+
+    @property
+    def reference(self) -> str | None: ...
+
+    @property
+    def source_sha256(self) -> str: ...
+
+    @property
+    def search_path(self) -> str: ...
+
+
+def checked_import(function: ByReference) -> Callable[..., Any]:
     """A worker's import of ``function.reference``, with the batch's source checked."""
     ref = function.reference
     if ref is None:

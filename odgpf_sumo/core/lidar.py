@@ -8,10 +8,11 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import NamedTuple
+from typing import Any, NamedTuple, Sequence
 
 import numpy as np
 
+from odgpf_sumo.config import LidarConfig
 from odgpf_sumo.core import geometry
 from odgpf_sumo.core.geometry import Boxes, min_gap_kernel, min_outline_gap
 from odgpf_sumo.core.jit import composite, kernel
@@ -39,9 +40,8 @@ _TWO_PI = 2.0 * math.pi
 class BeamTable:
     """Beam directions in the forms the caster needs, computed once per sensor.
 
-    ``angles_deg`` ascending within [-180, 180]; ``angles_rad`` the same in radians;
-    ``two_turns_rad`` the radians followed by the radians + 2 pi, so that an angular
-    interval that runs past +180 deg is still one index range.
+    ``angles_deg`` ascending within [-180, 180]; ``angles_rad`` the same in radians; ``two_turns_rad`` the
+    radians followed by the radians + 2 pi, so that an angular interval that runs past +180 deg is one index range.
     """
 
     angles_deg: np.ndarray
@@ -81,7 +81,9 @@ def _fmax(a: float, b: float) -> float:
 
 
 @kernel
-def cast_kernel(ox, oy, heading_rad, angles_rad, two_turns_rad, xs, ys, yaws, lengths, widths, range_m, ranges):
+def cast_kernel(ox: float, oy: float, heading_rad: float, angles_rad: np.ndarray, two_turns_rad: np.ndarray,
+                xs: np.ndarray, ys: np.ndarray, yaws: np.ndarray, lengths: np.ndarray, widths: np.ndarray,
+                range_m: float, ranges: np.ndarray) -> None:
     """``cast_rays_table``'s loop, compiled: ``ranges`` (filled with ``range_m``) is lowered in place."""
     n = angles_rad.shape[0]
     for i in range(xs.shape[0]):
@@ -119,7 +121,8 @@ def cast_kernel(ox, oy, heading_rad, angles_rad, two_turns_rad, xs, ys, yaws, le
                 ranges[b] = t_enter
 
 
-def cast_rays_table(origin_xy, heading_rad: float, beams: BeamTable, boxes: Boxes, range_m: float) -> np.ndarray:
+def cast_rays_table(origin_xy: Sequence[float] | np.ndarray, heading_rad: float, beams: BeamTable, boxes: Boxes,
+                    range_m: float) -> np.ndarray:
     """Range of every beam of ``beams`` to the nearest box [m], capped at ``range_m``; 0 from inside a box.
 
     Boxes wholly beyond the range are dropped. A remaining box can only be hit
@@ -160,12 +163,12 @@ class Detections:
         return Detections(z, z, z)
 
 
-Obstacles = Detections
-"""The old name of ``Detections`` (kept for code written against it)."""
+Obstacles = Detections  # the old name of ``Detections`` (kept for code written against it)
 
 
 @kernel
-def cluster_kernel(angles_deg, ranges_m, range_m, resolution_deg, gap_m, full_circle):
+def cluster_kernel(angles_deg: np.ndarray, ranges_m: np.ndarray, range_m: float, resolution_deg: float, gap_m: float,
+                   full_circle: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """``cluster_returns``'s loop, compiled: (d_k, phi_k, theta_k) arrays."""
     out = np.empty((3, ranges_m.shape[0]))
     m = cluster_into(angles_deg, ranges_m, range_m, resolution_deg, gap_m, full_circle, out)
@@ -173,7 +176,8 @@ def cluster_kernel(angles_deg, ranges_m, range_m, resolution_deg, gap_m, full_ci
 
 
 @kernel
-def cluster_into(angles_deg, ranges_m, range_m, resolution_deg, gap_m, full_circle, out):
+def cluster_into(angles_deg: np.ndarray, ranges_m: np.ndarray, range_m: float, resolution_deg: float, gap_m: float,
+                 full_circle: bool, out: np.ndarray) -> int:
     """``cluster_kernel`` into the first k places of the rows of ``out`` (3, beams): d_k, phi_k, theta_k; returns k."""
     n = ranges_m.shape[0]
     distance = np.empty(n)
@@ -266,7 +270,7 @@ class Lidar:
         object.__setattr__(self, "beams", BeamTable.of(self.angles_deg))
 
     @staticmethod
-    def from_config(cfg) -> "Lidar":
+    def from_config(cfg: LidarConfig) -> "Lidar":
         """Build from a LidarConfig."""
         return Lidar(cfg.fov_deg, cfg.resolution_deg, cfg.range_m, cfg.mount_x_m, cfg.mount_y_m, cfg.cluster_gap_m,
                      beam_angles_deg(cfg.fov_deg, cfg.resolution_deg))
@@ -324,9 +328,10 @@ class LidarArgs(NamedTuple):
 
 
 @composite(geometry)
-def sense_kernel(x, y, yaw, bx, by, byaw, blen, bwid, ahx, ahy, mount_x, mount_y,
-                 angles_deg, angles_rad, two_turns_rad, range_m, resolution_deg, gap_m, full_circle,
-                 ranges, detections):
+def sense_kernel(x: float, y: float, yaw: float, bx: np.ndarray, by: np.ndarray, byaw: np.ndarray, blen: np.ndarray,
+                 bwid: np.ndarray, ahx: float, ahy: float, mount_x: float, mount_y: float, angles_deg: np.ndarray,
+                 angles_rad: np.ndarray, two_turns_rad: np.ndarray, range_m: float, resolution_deg: float, gap_m: float,
+                 full_circle: bool, ranges: np.ndarray, detections: np.ndarray) -> tuple[float, int]:
     """One step's sensing in one compiled call: (smallest outline gap [m], number of obstacles k) for the ego at
     (x, y, yaw) among the boxes, the obstacles' distances [m], sweeps [deg] and centres [deg] into the first k
     places of the rows of ``detections`` (3, one place per beam), each beam's range into ``ranges``. ``LidarArgs``
@@ -359,7 +364,7 @@ class LidarSensor:
     their first places, one place per beam (the most a scan can find)."""
     ranges: np.ndarray = field(init=False, repr=False, compare=False)
     """Every beam's range [m] of the last ``sense`` (the speed laws' free distance reads it: one cast a step)."""
-    _flat: tuple = field(init=False, repr=False, compare=False)
+    _flat: tuple[Any, ...] = field(init=False, repr=False, compare=False)
     """``sense_kernel``'s arguments after the boxes: ``args`` and ``detections``."""
 
     def __post_init__(self) -> None:
@@ -374,7 +379,7 @@ class LidarSensor:
         object.__setattr__(self, "_flat", tuple(self.args) + (self.ranges, self.detections))
 
     @staticmethod
-    def of(cfg, length_m: float, width_m: float) -> "LidarSensor":
+    def of(cfg: LidarConfig, length_m: float, width_m: float) -> "LidarSensor":
         """From a LidarConfig, for an ego of ``length_m`` x ``width_m``."""
         return LidarSensor(Lidar.from_config(cfg), 0.5 * length_m, 0.5 * width_m)
 

@@ -26,17 +26,17 @@ the same numbers.
 from __future__ import annotations
 
 from dataclasses import dataclass, field as dc_field
-from typing import Callable, Protocol
+from typing import Any, Callable, Protocol
 
 import numpy as np
 
 from odgpf_sumo.config import AttractiveKind
 from odgpf_sumo.core import boundaries, minimum, potential, prediction
-from odgpf_sumo.core.boundaries import BoundaryTerm, CarriagewayEdges, boundary_into
+from odgpf_sumo.core.boundaries import BoundaryArgs, BoundaryTerm, CarriagewayEdges, boundary_into
 from odgpf_sumo.core.functions import AttractiveFunction, as_function
 from odgpf_sumo.core.geometry import Boxes
 from odgpf_sumo.core.jit import composite, fixed_types
-from odgpf_sumo.core.lidar import Detections, LidarSensor
+from odgpf_sumo.core.lidar import Detections, Lidar, LidarSensor
 from odgpf_sumo.core.potential import (
     Field,
     FieldArgs,
@@ -53,13 +53,23 @@ from odgpf_sumo.core.speed_law import Velocities
 class Sensor(Protocol):
     """What the perception needs of a sensor (``lidar.LidarSensor`` is one)."""
 
-    range_m: float
-    """d_max [m] of Eq. 11: every detection's distance is below it."""
+    @property
+    def range_m(self) -> float:
+        """d_max [m] of Eq. 11: every detection's distance is below it."""
 
-    detections: np.ndarray
-    """(3, capacity) rows of distances d_k [m], sweeps phi_k [deg], centres theta_k [deg], relative to the
-    heading: a C-contiguous float64 array whose rows' first k places ``sense`` fills each step; the sensor's own,
-    fixed for the run."""
+    @property
+    def detections(self) -> np.ndarray:
+        """(3, capacity) rows of distances d_k [m], sweeps phi_k [deg], centres theta_k [deg], relative to the
+        heading: a C-contiguous float64 array whose rows' first k places ``sense`` fills each step; the sensor's
+        own, fixed for the run."""
+
+    @property
+    def ranges(self) -> np.ndarray:
+        """Every beam's range [m] of the last ``sense`` (the speed laws' free distance reads it)."""
+
+    @property
+    def lidar(self) -> Lidar:
+        """The beams (their angles and origin: the speed laws, the drawings and the time series read them)."""
 
     def sense(self, x_m: float, y_m: float, yaw_rad: float, others: Boxes) -> tuple[float, int]:
         """(smallest outline gap [m], number of detections k), one compiled call, the detections into the first k
@@ -69,8 +79,18 @@ class Sensor(Protocol):
         """``sense``'s numbers through the public functions."""
 
 
+Sense = Callable[[float, float, float, Boxes], tuple[float, int]]
+"""A sensor's ``sense``."""
+
+Step = Callable[..., tuple[float, int, float]]
+"""``Perception.step``'s body: (x, y, yaw, others, target_deg[, velocities[, speed_mps]]) to (smallest gap [m],
+number of obstacles, chosen heading [deg])."""
+
+
 @composite(boundaries, minimum, potential, prediction)
-def _plan(x, y, yaw, speed, target_deg, att, k, detections, field, bound, predicted, work):
+def _plan(x: float, y: float, yaw: float, speed: float, target_deg: float, att: np.ndarray, k: int,
+          detections: np.ndarray, field: FieldArgs, bound: BoundaryArgs | None, predicted: np.ndarray | None,
+          work: np.ndarray) -> float:
     """The heading the field picks [deg] for the ego at (x, y, yaw) and ``speed`` [m/s] with the attractive values
     ``att`` and the first ``k`` detections (rows of ``detections``): the repulsive pieces beyond the obstacles
     into ``extra`` (zeroed first; the road boundaries', ``bound``: ``BoundaryArgs`` or None for none, D_b at
@@ -105,17 +125,20 @@ class Perception:
     """The road boundaries' term (``core.boundaries``); None: the paper's field."""
     prediction: PredictionTerm | None = None
     """The predicted positions' term (``core.prediction``, ``[field] predict_s``); None: the paper's field."""
-    _attractive: tuple = dc_field(init=False, repr=False, compare=False)
+    _attractive: tuple[Callable[..., None] | None, np.ndarray, tuple[Any, ...], np.ndarray] = dc_field(
+        init=False, repr=False, compare=False)
     """(the built-in's kernel or None for a user's, the headings, its arguments after the target, its buffer)."""
-    _plan: Callable = dc_field(init=False, repr=False, compare=False)
-    _buffers: tuple = dc_field(init=False, repr=False, compare=False)
-    _step: Callable = dc_field(init=False, repr=False, compare=False)
+    _plan: Callable[..., float] = dc_field(init=False, repr=False, compare=False)
+    _buffers: tuple[Any, ...] = dc_field(init=False, repr=False, compare=False)
+    _step: Step = dc_field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         theta = self.field_args.theta
         n = theta.shape[0]
         att, work = np.zeros(n), np.zeros((3, n))
         kind = self.function.builtin
+        into: Callable[..., None] | None
+        args: tuple[Any, ...]
         if kind is None:
             into, args = None, ()
         else:  # the built-in's kernel, writing into ``att``
@@ -133,7 +156,9 @@ class Perception:
         object.__setattr__(self, "_step", self._specialised_step(self.sensor.sense, into, theta, args, att, plan,
                                                                   buffers))
 
-    def _specialised_step(self, sense, into, theta, args, att, plan, buffers):
+    def _specialised_step(self, sense: Sense, into: Callable[..., None] | None, theta: np.ndarray,
+                          args: tuple[Any, ...], att: np.ndarray, plan: Callable[..., float],
+                          buffers: tuple[Any, ...]) -> Step:
         """``step``'s body with everything it looks up each call bound once (at this size the attribute look-ups
         and calls of Python are the step's overhead): built by ``__post_init__``."""
         speed = self.sections.speed_mps  # the ego's speed where the caller gives none
@@ -142,25 +167,32 @@ class Perception:
         if into is None:
             evaluate = self.function.evaluate
 
-            def user_step(x_m, y_m, yaw_rad, others, target_deg, velocities=None, speed_mps=speed):
+            def user_step(x_m: float, y_m: float, yaw_rad: float, others: Boxes, target_deg: float,
+                          velocities: Velocities = None, speed_mps: float = speed) -> tuple[float, int, float]:
                 gap, k = sense(x_m, y_m, yaw_rad, others)
                 return gap, k, plan(x_m, y_m, yaw_rad, speed_mps, target_deg, evaluate(np.abs(theta - target_deg)), k,
                                     *buffers)
 
             return user_step
 
-        def builtin_step(x_m, y_m, yaw_rad, others, target_deg, velocities=None, speed_mps=speed):
+        built_in = into
+
+        def builtin_step(x_m: float, y_m: float, yaw_rad: float, others: Boxes, target_deg: float,
+                         velocities: Velocities = None, speed_mps: float = speed) -> tuple[float, int, float]:
             gap, k = sense(x_m, y_m, yaw_rad, others)
-            into(theta, target_deg, *args)
+            built_in(theta, target_deg, *args)
             return gap, k, plan(x_m, y_m, yaw_rad, speed_mps, target_deg, att, k, *buffers)
 
         return builtin_step
 
-    def _predicting_step(self, sense, theta, att, plan, buffers, speed):
+    def _predicting_step(self, sense: Sense, theta: np.ndarray, att: np.ndarray, plan: Callable[..., float],
+                         buffers: tuple[Any, ...], speed: float) -> Step:
         """``step`` with the predicted positions' piece: its kernel into ``prediction.values`` before the plan."""
+        assert self.prediction is not None  # the caller's test
         predict, attractive = self.prediction.into, self._attractive_at
 
-        def predicting_step(x_m, y_m, yaw_rad, others, target_deg, velocities=None, speed_mps=speed):
+        def predicting_step(x_m: float, y_m: float, yaw_rad: float, others: Boxes, target_deg: float,
+                            velocities: Velocities = None, speed_mps: float = speed) -> tuple[float, int, float]:
             gap, k = sense(x_m, y_m, yaw_rad, others)
             values = attractive(target_deg)
             vx, vy = _velocities(others, velocities)
@@ -180,7 +212,7 @@ class Perception:
         return self.function.name
 
     @property
-    def lidar(self):
+    def lidar(self) -> Lidar:
         """The sensor's lidar (``lidar.Lidar``: its origin and returns, for drawing and the time series)."""
         return self.sensor.lidar
 

@@ -37,12 +37,12 @@ error below 1e-13; tests/test_potential_fast.py holds it to the literal equation
 
 
 @kernel
-def uniform_step(theta_deg):
+def uniform_step(theta_deg: np.ndarray) -> float:
     """The spacing of ``theta_deg`` if it is ascending and uniform to rounding, else 0."""
     n = theta_deg.shape[0]
     if n < 2:
         return 0.0
-    step = theta_deg[1] - theta_deg[0]
+    step: float = theta_deg[1] - theta_deg[0]
     if not step > 0.0:
         return 0.0
     tol = 8.0 * np.finfo(np.float64).eps * max(abs(theta_deg[0]), abs(theta_deg[n - 1]), step)
@@ -53,7 +53,7 @@ def uniform_step(theta_deg):
 
 
 @kernel
-def _add_power(theta_deg, target_deg, ln_gamma, step, out):
+def _add_power(theta_deg: np.ndarray, target_deg: float, ln_gamma: float, step: float, out: np.ndarray) -> None:
     """out += gamma^|theta - target| (Eqs. 8-9), stepped by multiplication where ``step`` > 0."""
     up, down = math.exp(step * ln_gamma), math.exp(-step * ln_gamma)
     value = 0.0
@@ -73,14 +73,16 @@ def _add_power(theta_deg, target_deg, ln_gamma, step, out):
 # values at |theta - target| into ``out``, with its two constants a, b from ``BuiltinAttractive.constants``.
 
 @kernel
-def _linear_into(theta_deg, target_deg, g_lin, _b, _step, out):
+def _linear_into(theta_deg: np.ndarray, target_deg: float, g_lin: float, _b: float, _step: float,
+                 out: np.ndarray) -> None:
     """Eq. 6: gamma_l |x|."""
     for i in range(theta_deg.shape[0]):
         out[i] = g_lin * abs(theta_deg[i] - target_deg)
 
 
 @kernel
-def _parabola_into(theta_deg, target_deg, g_par, _b, _step, out):
+def _parabola_into(theta_deg: np.ndarray, target_deg: float, g_par: float, _b: float, _step: float,
+                   out: np.ndarray) -> None:
     """Eq. 7: gamma_p x^2."""
     for i in range(theta_deg.shape[0]):
         a = abs(theta_deg[i] - target_deg)
@@ -88,14 +90,16 @@ def _parabola_into(theta_deg, target_deg, g_par, _b, _step, out):
 
 
 @kernel
-def _exponential_into(theta_deg, target_deg, ln_exp, _b, step, out):
+def _exponential_into(theta_deg: np.ndarray, target_deg: float, ln_exp: float, _b: float, step: float,
+                      out: np.ndarray) -> None:
     """Eq. 8: gamma_e^|x| as exp(|x| ln gamma_e) (``_add_power``)."""
     out[:] = 0.0
     _add_power(theta_deg, target_deg, ln_exp, step, out)
 
 
 @kernel
-def _modified_into(theta_deg, target_deg, gamma_modified_linear, ln_gamma_modified_exponential, step, out):
+def _modified_into(theta_deg: np.ndarray, target_deg: float, gamma_modified_linear: float,
+                   ln_gamma_modified_exponential: float, step: float, out: np.ndarray) -> None:
     """Eq. 9: gamma_modified_linear |x| + gamma_modified_exponential^|x| (the paper's gamma_cl, gamma_ce)."""
     for i in range(theta_deg.shape[0]):
         out[i] = gamma_modified_linear * abs(theta_deg[i] - target_deg)
@@ -105,7 +109,7 @@ def _modified_into(theta_deg, target_deg, gamma_modified_linear, ln_gamma_modifi
 class BuiltinAttractive(NamedTuple):
     """A built-in attractive function: its kernel and how its two constants come from the FieldConfig."""
 
-    kernel: Callable
+    kernel: Callable[[np.ndarray, float, float, float, float, np.ndarray], None]
     """(theta [deg], target [deg], a, b, uniform_step(theta), out): the values at |theta - target| into out."""
     constants: Callable[[FieldConfig], tuple[float, float]]
     """(a, b) of ``kernel`` for a configuration."""
@@ -161,7 +165,8 @@ def width_margin_m(track_width_m: float, width_margin: WidthMargin) -> float:
 
 
 @kernel
-def repulsive_into(theta_deg, distance_m, sweep_deg, centre_deg, range_m, margin_m, step, out):
+def repulsive_into(theta_deg: np.ndarray, distance_m: np.ndarray, sweep_deg: np.ndarray, centre_deg: np.ndarray,
+                   range_m: float, margin_m: float, step: float, out: np.ndarray) -> None:
     """Eq. 12 into ``out``, leaving out terms below NEGLIGIBLE_REPULSION (never computed); each
     Gaussian stepped by multiplication from its exact value at every ANCHOR_EVERY-th heading
     where ``step`` > 0 (``theta_deg`` ascending and uniform; see ``uniform_step``)."""
@@ -266,12 +271,15 @@ class FieldArgs(NamedTuple):
     @staticmethod
     def of(cfg: FieldConfig, range_m: float, track_width_m: float, theta_deg: np.ndarray | None = None) -> "FieldArgs":
         theta = candidate_headings_deg(cfg) if theta_deg is None else np.ascontiguousarray(theta_deg, dtype=float)
-        return FieldArgs(theta, float(uniform_step(theta)), float(range_m), width_margin_m(track_width_m, cfg.width_margin),
-                         cfg.minimum_rule is not MinimumRule.GLOBAL, cfg.tie_side is not TieSide.RIGHT)
+        return FieldArgs(theta, float(uniform_step(theta)), float(range_m),
+                         width_margin_m(track_width_m, cfg.width_margin), cfg.minimum_rule is not MinimumRule.GLOBAL,
+                         cfg.tie_side is not TieSide.RIGHT)
 
 
 @composite(minimum)
-def field_kernel(att, target_deg, distance_m, sweep_deg, centre_deg, extra, args, rep, total):
+def field_kernel(att: np.ndarray, target_deg: float, distance_m: np.ndarray, sweep_deg: np.ndarray,
+                 centre_deg: np.ndarray, extra: np.ndarray, args: FieldArgs, rep: np.ndarray,
+                 total: np.ndarray) -> tuple[float, float]:
     """The one field kernel: (the heading the rule picks, the global minimum) [deg], with the repulsive field
     (the obstacles' Eq. 12, then ``extra``: the other repulsive pieces summed per heading, zeros if none)
     into ``rep`` and att + rep into ``total``.

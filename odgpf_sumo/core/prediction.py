@@ -49,7 +49,8 @@ class Reading(enum.Enum):
 
 
 @composite(lidar, potential)
-def predicted_boxes_kernel(bx, by, byaw, blen, bwid, vx, vy, horizon_s, swept, out):
+def predicted_boxes_kernel(bx: np.ndarray, by: np.ndarray, byaw: np.ndarray, blen: np.ndarray, bwid: np.ndarray,
+                           vx: np.ndarray, vy: np.ndarray, horizon_s: float, swept: bool, out: np.ndarray) -> int:
     """The predicted outlines of the moving boxes into the first m columns of ``out`` (5, n): x, y, yaw, length,
     width; returns m."""
     m = 0
@@ -71,9 +72,12 @@ def predicted_boxes_kernel(bx, by, byaw, blen, bwid, vx, vy, horizon_s, swept, o
 
 
 @composite(lidar, potential)
-def prediction_kernel(x, y, yaw, bx, by, byaw, blen, bwid, vx, vy, horizon_s, swept, mount_x, mount_y, angles_deg,
-                      angles_rad, two_turns_rad, range_m, resolution_deg, gap_m, full_circle, theta, step, margin_m,
-                      detections, out):
+def prediction_kernel(x: float, y: float, yaw: float, bx: np.ndarray, by: np.ndarray, byaw: np.ndarray,
+                      blen: np.ndarray, bwid: np.ndarray, vx: np.ndarray, vy: np.ndarray, horizon_s: float,
+                      swept: bool, mount_x: float, mount_y: float, angles_deg: np.ndarray, angles_rad: np.ndarray,
+                      two_turns_rad: np.ndarray, range_m: float, resolution_deg: float, gap_m: float,
+                      full_circle: bool, theta: np.ndarray, step: float, margin_m: float, detections: np.ndarray,
+                      out: np.ndarray) -> int:
     """The predicted outlines' Eq. 12 into ``out`` (zeroed first) for the ego at (x, y, yaw): returns the number of
     predicted detections, written into the first places of the rows of ``detections`` (3, beams)."""
     n = bx.shape[0]

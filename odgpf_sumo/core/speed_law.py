@@ -16,7 +16,7 @@ emergency stop: where the chosen heading has no free distance left (d_free <= 0)
 from __future__ import annotations
 
 import math
-from typing import Callable
+from typing import TYPE_CHECKING, Callable
 
 import numpy as np
 
@@ -24,6 +24,9 @@ from odgpf_sumo.config.choices import SpeedLaw
 from odgpf_sumo.core.bicycle import BicycleState
 from odgpf_sumo.core.geometry import Boxes
 from odgpf_sumo.core.sections import CoreSections
+
+if TYPE_CHECKING:  # perception imports this module (Velocities)
+    from odgpf_sumo.core.perception import Sensor
 
 STOPPED_SPEED_MPS = 0.05
 """At or below this speed the ego stands still (``stopped_s``, ``[scenario] stopped_end_s``) [m/s]."""
@@ -57,10 +60,12 @@ def idm_accel_mps2(speed_mps: float, desired_mps: float, gap_m: float, closing_m
     (``gap_m`` inf) only the free-road term. ``closing_mps`` is dv = v - v_leader [m/s^2]."""
     free = 1.0 - (max(speed_mps, 0.0) / desired_mps) ** exponent
     if not math.isfinite(gap_m):
-        return max_accel_mps2 * free
+        free_accel: float = max_accel_mps2 * free
+        return free_accel
     desired_gap = min_gap_m + max(0.0, speed_mps * time_gap_s
                                   + speed_mps * closing_mps / (2.0 * math.sqrt(max_accel_mps2 * comfort_decel_mps2)))
-    return max_accel_mps2 * (free - (desired_gap / max(gap_m, 1e-3)) ** 2)
+    accel: float = max_accel_mps2 * (free - (desired_gap / max(gap_m, 1e-3)) ** 2)
+    return accel
 
 
 def corridor_leader(x_m: float, y_m: float, yaw_rad: float, half_length_m: float, half_width_m: float,
@@ -91,7 +96,7 @@ class SpeedControl:
     """One run's longitudinal control for a speed law other than CONSTANT (``of`` gives None for that one):
     holds the last acceleration asked for, for the jerk limit."""
 
-    def __init__(self, sections: CoreSections, sensor) -> None:
+    def __init__(self, sections: CoreSections, sensor: Sensor) -> None:
         lidar = sensor.lidar
         self.ctrl, self.vehicle, self.lidar, self.sensor = sections.controller, sections.vehicle, lidar, sensor
         self.law = sections.controller.speed_law
@@ -105,7 +110,7 @@ class SpeedControl:
         """Whether the last step's acceleration was an emergency stop."""
 
     @staticmethod
-    def of(sections: CoreSections, sensor) -> "SpeedControl | None":
+    def of(sections: CoreSections, sensor: Sensor) -> "SpeedControl | None":
         """The control of the run's speed law with the perception's ``sensor`` (``lidar.LidarSensor``); None for
         CONSTANT."""
         return None if sections.controller.speed_law is SpeedLaw.CONSTANT else SpeedControl(sections, sensor)

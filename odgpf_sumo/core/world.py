@@ -53,7 +53,9 @@ class World(Protocol):
     None where nothing is logged."""
 
     view: Any
-    frames: list | None
+
+    @property
+    def frames(self) -> list[Any] | None: ...
 
     def observe(self) -> Any: ...
 
@@ -95,12 +97,15 @@ class KinematicWorld:
     def __init__(self, obstacles: Sequence[KinematicObstacle]) -> None:
         if not obstacles:
             raise ValueError("a scenario has at least one obstacle")
-        a = lambda name: np.array([getattr(ob, name) for ob in obstacles], dtype=float)  # noqa: E731
+
+        def a(name: str) -> np.ndarray:
+            return np.array([getattr(ob, name) for ob in obstacles], dtype=float)
+
         self.ids = tuple(ob.vehicle_id for ob in obstacles)
         self._x0, self._y0, self._yaw = a("x_m"), a("y_m"), a("yaw_rad")
         self._length, self._width = a("length_m"), a("width_m")
         self._vx, self._vy = a("vx_mps"), a("vy_mps")
-        self._cuts = [(i, ob) for i, ob in enumerate(obstacles) if ob.cut_in_at_s is not None]
+        self._cuts = [(i, ob, ob.cut_in_at_s) for i, ob in enumerate(obstacles) if ob.cut_in_at_s is not None]
         self.moving = bool(np.any(self._vx != 0.0) or np.any(self._vy != 0.0)) or bool(self._cuts)
         c, s = np.cos(self._yaw), np.sin(self._yaw)
         self._speed = self._vx * c + self._vy * s
@@ -114,8 +119,8 @@ class KinematicWorld:
         if not self.moving:
             return Boxes(self._x0, self._y0, self._yaw, self._length, self._width)
         x, y = self._x0 + self._vx * t_s, self._y0 + self._vy * t_s
-        for i, ob in self._cuts:
-            rest = 1.0 - cut_in_progress(t_s, ob.cut_in_at_s, ob.cut_in_duration_s)
+        for i, ob, cut_in_at_s in self._cuts:
+            rest = 1.0 - cut_in_progress(t_s, cut_in_at_s, ob.cut_in_duration_s)
             x[i] += ob.cut_from_xy_m[0] * rest
             y[i] += ob.cut_from_xy_m[1] * rest
         return Boxes(x, y, self._yaw, self._length, self._width)

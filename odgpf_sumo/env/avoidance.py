@@ -102,7 +102,8 @@ class AvoidanceEnv(gymnasium.Env):
         """The last finished episode's ``EpisodeResult`` (its summary row and timeseries), None before one ends."""
 
     # -- Gymnasium -------------------------------------------------------------------------------------------
-    def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
+    def reset(self, *, seed: int | None = None,
+              options: dict[str, Any] | None = None) -> tuple[dict[str, np.ndarray], dict[str, Any]]:
         """Start an episode on SUMO seed ``seed`` (the traffic's and SUMO's; default: the configuration's seed
         for the first episode, then the seed after the last one, as a batch's consecutive seeds)."""
         if seed is not None and not (isinstance(seed, int) and 0 <= seed <= MAX_SEED):
@@ -124,7 +125,7 @@ class AvoidanceEnv(gymnasium.Env):
             info.update(self._finish(end))
         return self._observe(), info
 
-    def step(self, action):
+    def step(self, action: np.ndarray) -> tuple[dict[str, np.ndarray], float, bool, bool, dict[str, Any]]:
         if not self._running:
             raise RuntimeError("the episode has ended (or not begun): call reset()")
         view = self.stepper.step(to_command(action, self.limits))

@@ -7,6 +7,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Literal, overload
 
 from odgpf_sumo.config import Config, LidarConfig, ScenarioConfig, SimulationConfig, TrafficConfig, VehicleConfig
 from odgpf_sumo.config.obstacles import Direction
@@ -102,6 +103,14 @@ class RunContext:
         return any(v.vehicle_id not in self.placement.obstacle_ids and (
             (v.edge_id == self.placement.edge_id and first <= v.lane_pos_m <= last)
             or math.hypot(v.x_m - path.x0_m, v.y_m - path.y0_m) <= range_m) for v in vehicles)
+
+    @overload
+    def warm_up(self, sim: Simulation, args: list[str], begin_s: float, state_file: Path,
+                fixed_only: Literal[False] = False) -> float: ...
+
+    @overload
+    def warm_up(self, sim: Simulation, args: list[str], begin_s: float, state_file: Path,
+                fixed_only: bool) -> float | None: ...
 
     def warm_up(self, sim: Simulation, args: list[str], begin_s: float, state_file: Path,
                 fixed_only: bool = False) -> float | None:

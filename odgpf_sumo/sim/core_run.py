@@ -17,10 +17,10 @@ import numpy as np
 from odgpf_sumo.config import Config
 from odgpf_sumo.core.boundaries import CarriagewayEdges
 from odgpf_sumo.core.control import driver_for
-from odgpf_sumo.core.world import KinematicObstacle, KinematicWorld
-from odgpf_sumo.sim.rollout import Rollout, course_of
-from odgpf_sumo.sim.metrics import Summary
 from odgpf_sumo.core.sections import CoreSections
+from odgpf_sumo.core.world import KinematicObstacle, KinematicWorld
+from odgpf_sumo.sim.metrics import Summary
+from odgpf_sumo.sim.rollout import Rollout, course_of
 from odgpf_sumo.sim.scenario import Placement
 
 

@@ -14,10 +14,10 @@ from pathlib import Path
 from typing import Sequence
 
 from odgpf_sumo.config import AttractiveKind, Config, lane_change_duration_in
-from odgpf_sumo.sim.context import RunContext
-from odgpf_sumo.sim.episode import EpisodeResult, episode_rollout, place_ego, place_vehicles
 from odgpf_sumo.core.control import UserController
 from odgpf_sumo.core.functions import AttractiveFunction
+from odgpf_sumo.sim.context import RunContext
+from odgpf_sumo.sim.episode import EpisodeResult, episode_rollout, place_ego, place_vehicles
 from odgpf_sumo.sim.obstacles import start_moving
 from odgpf_sumo.sim.rollout import Rollout
 from odgpf_sumo.sim.scenario import Placement
@@ -72,6 +72,7 @@ class RunSetup:
     @property
     def begin_s(self) -> float:
         """The warm-up's begin: the demand's, aligned down to the warm-up step (sim.traffic.warmup_begin_s)."""
+        assert self.demand is not None, "a warm-up runs in traffic"
         return warmup_begin_s(self.demand.begin_s, self.config.traffic.warmup_step_s)
 
     def short_demand(self, warmup_s: float) -> bool:

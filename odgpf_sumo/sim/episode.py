@@ -6,10 +6,11 @@ from __future__ import annotations
 from odgpf_sumo.config import AttractiveKind, Config
 from odgpf_sumo.core.bicycle import BicycleState
 from odgpf_sumo.core.boundaries import CarriagewayEdges
-from odgpf_sumo.core.control import driver_for
+from odgpf_sumo.core.control import UserController, driver_for
+from odgpf_sumo.core.functions import AttractiveFunction
+from odgpf_sumo.core.sections import CoreSections
 from odgpf_sumo.sim.obstacles import add_obstacles, set_laterals
 from odgpf_sumo.sim.rollout import EpisodeResult, Rollout, course_of
-from odgpf_sumo.core.sections import CoreSections
 from odgpf_sumo.sim.scenario import Placement
 from odgpf_sumo.sim.sumo_world import SumoWorld
 from odgpf_sumo.sumo.simulation import EGO_ID, LaneSpot, Simulation
@@ -46,7 +47,8 @@ def place_ego(sim: Simulation, placement: Placement, config: Config) -> BicycleS
     return state
 
 
-def episode_rollout(sim: Simulation, placement: Placement, function, config: Config,
+def episode_rollout(sim: Simulation, placement: Placement,
+                    function: AttractiveKind | AttractiveFunction | UserController, config: Config,
                     trajectories: bool = True, start: BicycleState | None = None) -> Rollout:
     """The ``Rollout`` (sim/rollout.py) of ``function`` (an ``AttractiveKind``, a user function or a
     ``core.control.UserController``) in ``sim``, in which ``place_vehicles`` (or ``place_ego``) has just run and
@@ -58,11 +60,12 @@ def episode_rollout(sim: Simulation, placement: Placement, function, config: Con
                    start)
 
 
-def run_episode(sim: Simulation, placement: Placement, kind: AttractiveKind, config: Config,
-                state: BicycleState, trajectories: bool = True) -> EpisodeResult:
-    """Drive the ego from ``state`` until it reaches the goal, collides or runs out of time.
+def run_episode(sim: Simulation, placement: Placement, function: AttractiveKind | AttractiveFunction | UserController,
+                config: Config, state: BicycleState, trajectories: bool = True) -> EpisodeResult:
+    """Drive the ego from ``state`` under ``function`` (as ``episode_rollout``) until it reaches the goal, collides
+    or runs out of time.
 
     ``sim`` holds a simulation in which ``place_vehicles`` (or ``place_ego``) has just run.
     ``trajectories``: also build every vehicle's trajectory (sim.trajectories).
     """
-    return episode_rollout(sim, placement, kind, config, trajectories, state).run()
+    return episode_rollout(sim, placement, function, config, trajectories, state).run()

@@ -30,10 +30,10 @@ from odgpf_sumo.config.obstacles import Direction, ObstacleConfig, Side
 from odgpf_sumo.core.control import driver_for
 from odgpf_sumo.core.geometry import Boxes, box_corners
 from odgpf_sumo.core.path import StraightPath
+from odgpf_sumo.core.sections import CoreSections
 from odgpf_sumo.core.world import KinematicObstacle, KinematicWorld
 from odgpf_sumo.sim.obstacles import obstacle_id
 from odgpf_sumo.sim.rollout import Course, Rollout
-from odgpf_sumo.core.sections import CoreSections
 
 ONCOMING_LANE_M = 3.5
 """The dry run puts an oncoming lane's centre, and a cut-in's start lane, this far beside the path's [m]."""
@@ -81,8 +81,8 @@ def dry_run(function, config: Config) -> Rollout:
     path from the origin along +x to the goal, with no road (``driver_for`` without edges)."""
     path = StraightPath(0.0, 0.0, 0.0, config.scenario.goal_distance_m)
     world = dry_run_world(config.scenario.obstacles, config.vehicle)
-    return Rollout(world, driver_for(function, CoreSections.of(config)), Course(path, obstacle_ids=frozenset(world.ids)), config,
-                   trajectories=False)
+    course = Course(path, obstacle_ids=frozenset(world.ids))
+    return Rollout(world, driver_for(function, CoreSections.of(config)), course, config, trajectories=False)
 
 
 def dry_run_reach(function, config: Config) -> tuple[float, float]:

@@ -5,6 +5,7 @@ from __future__ import annotations
 import enum
 import math
 from dataclasses import dataclass, fields
+from typing import TypedDict
 
 import numpy as np
 
@@ -286,7 +287,25 @@ def summarize(function: str, rec: Recorder, outcome: RunOutcome, max_lat_acc_mps
     )
 
 
-def speed_columns(speed_mps: np.ndarray, dt_s: float) -> dict[str, float]:
+class SpeedColumns(TypedDict):
+    """``speed_columns``' summary columns."""
+
+    min_speed_mps: float
+    peak_decel_mps2: float
+    max_abs_jerk_mps3: float
+    stopped_s: float
+
+
+class CollisionColumns(TypedDict):
+    """``_collision_columns``' summary columns."""
+
+    collision_type: str
+    collision_initiator: str
+    other_lane_change: bool | None
+    other_reacted: bool | None
+
+
+def speed_columns(speed_mps: np.ndarray, dt_s: float) -> SpeedColumns:
     """min_speed_mps, peak_decel_mps2 (the largest drop of speed per step / dt, 0 if it never drops),
     max_abs_jerk_mps3 (the largest change of that acceleration per step / dt, over the steps whose three
     speeds are all above STOPPED_SPEED_MPS: the step that comes to a standstill, where the bicycle model's
@@ -305,7 +324,7 @@ def speed_columns(speed_mps: np.ndarray, dt_s: float) -> dict[str, float]:
             "stopped_s": float(np.count_nonzero(speed_mps <= STOPPED_SPEED_MPS)) * dt_s}
 
 
-def _collision_columns(collision) -> dict[str, object]:
+def _collision_columns(collision) -> CollisionColumns:
     """collision_type, collision_initiator (text, empty without a collision), other_lane_change, other_reacted
     (booleans, empty without one)."""
     if collision is None:

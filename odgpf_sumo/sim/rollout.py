@@ -25,7 +25,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, replace
-from typing import Generator, NamedTuple
+from typing import Any, Generator, NamedTuple
 
 import numpy as np
 
@@ -125,6 +125,23 @@ class Rollout:
     the others' boxes, ids, speeds; plain numpy, no SUMO objects), ``row`` (its TIMESERIES_COLUMNS row),
     ``rec`` (the ``metrics.Recorder`` of every row so far), ``done``, ``end_reason``."""
 
+    k: int
+    t_s: float
+    state: BicycleState
+    plan: Plan
+    seen: Any
+    row: tuple[Any, ...]
+    rec: Recorder
+    done: bool
+    end_reason: EndReason | None
+    _command: Command | None
+    _steps: Generator[None, Command, None]
+    _tally: tuple[int, float, float, int, Role | None, bool, bool, bool, bool]
+    _initial_obstacles: Detections
+    _initial_field: Field
+    _initial_boxes: Boxes
+    _observed_edges: CarriagewayEdges | None
+
     def __init__(self, world: World, driver: Driver | ControllerDriver, course: Course, config: Config,
                  trajectories: bool = True, start: BicycleState | None = None) -> None:
         self.world, self.driver, self.course, self.config = world, driver, course, config
@@ -221,9 +238,12 @@ class Rollout:
         run ends, and is dropped then: its frame holds the rollout, a cycle that would keep every step's
         frames and boxes alive until the garbage collector came by."""
         try:
-            self._steps.send(command)
+            if command is None:
+                next(self._steps)  # a generator starts at next(), as at send(None)
+            else:
+                self._steps.send(command)
         except StopIteration:
-            self._steps = None
+            del self._steps
 
     def _view(self) -> StepView:
         return StepView(self.k, self.t_s, self.state, self.plan, self.row, self.done, self.end_reason)
