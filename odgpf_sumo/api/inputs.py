@@ -12,12 +12,15 @@ from pathlib import Path
 from typing import Any, Iterable, Mapping
 
 from odgpf_sumo.config import Config, RunConfig, TieSide, config_from_dict, load_config
+from odgpf_sumo.core.control import UserController, resolve_controllers
 from odgpf_sumo.core.functions import AttractiveFunction, resolve_functions
 from odgpf_sumo.core.sections import CoreSections
 from odgpf_sumo.errors import ConfigError, UserError
+from odgpf_sumo.sim.catalogue import scenario_file
 from odgpf_sumo.sim.driver import RunSetup
-from odgpf_sumo.sim.scenario import Placement
-from odgpf_sumo.sumo.network import SCENARIO_FILE, NetworkInput, resolve_network
+from odgpf_sumo.sim.scenario import Placement, place_for
+from odgpf_sumo.sim.traffic import build_demand
+from odgpf_sumo.sumo.network import SCENARIO_FILE, NetworkInput, check_sumo_loads, read_road_network, resolve_network
 
 
 @dataclass(frozen=True)
@@ -27,14 +30,12 @@ class Prepared:
     network: NetworkInput
     config: Config
     """The effective configuration: the functions, the lane and start that were used, absolute file paths."""
-    functions: tuple[AttractiveFunction, ...]
+    functions: tuple[AttractiveFunction | UserController, ...]
     placement: Placement
 
     def run_setup(self, cache_dir: Path) -> RunSetup:
         """The picklable setup of every run, with the demand when there is traffic (random trips cached
         in ``cache_dir``)."""
-        from odgpf_sumo.sim.traffic import build_demand
-
         net_file = self.network.net_file
         demand = build_demand(net_file, self.config, cache_dir) if self.config.traffic.enabled else None
         return RunSetup(net_file, self.placement, self.config, demand,
@@ -47,8 +48,6 @@ def base_config(network: NetworkInput, config: Config | str | Path | None,
 
     ``config``: None for the network folder's scenario.toml (or the defaults), a ``Config``, or a TOML file.
     ``scenario``: a catalogue scenario's name (sim.catalogue), read on top of scenario.toml, under ``config``."""
-    from odgpf_sumo.sim.catalogue import scenario_file
-
     named = scenario_file(scenario) if scenario is not None else None
     if config is None:
         folder = network.folder
@@ -124,8 +123,8 @@ def apply_additional(config: Config, network: NetworkInput, config_dir: Path,
         files += _files(item, config_dir, "simulation.additional_files")
     if additional is not None:
         items = [additional] if isinstance(additional, (str, Path)) else list(additional)
-        for item in items:
-            files += _files(str(item), Path.cwd(), name, UserError)
+        for extra in items:
+            files += _files(str(extra), Path.cwd(), name, UserError)
     unique = tuple(dict.fromkeys(str(p) for p in files))
     return replace(config, simulation=replace(config.simulation, additional_files=unique))
 
@@ -137,13 +136,11 @@ def apply_seed(config: Config, seed: int | None) -> Config:
 
 
 def choose_functions(config: Config, functions: Any = None, *, for_workers: bool = False,
-                     controllers: Any = None) -> tuple[Config, tuple[AttractiveFunction, ...]]:
+                     controllers: Any = None) -> tuple[Config, tuple[AttractiveFunction | UserController, ...]]:
     """The functions to run (``functions``, or the configuration's [run] functions), imported and checked, then
     the user controllers (``controllers``: a comma string or a list, or the configuration's [run] controllers;
     ``core.control``), each checked with one probe step; the configuration records both so that it repeats
     the run."""
-    from odgpf_sumo.core.control import resolve_controllers
-
     chosen = resolve_functions(config.run.functions if functions is None else functions, for_workers=for_workers)
     if controllers is None:
         entries = config.run.controllers
@@ -157,7 +154,7 @@ def choose_functions(config: Config, functions: Any = None, *, for_workers: bool
     if clash is not None:
         raise UserError(f"controller {clash!r} has the name of a function of the run; give it another name")
     run = RunConfig(tuple(f.entry for f in chosen), tuple(c.entry for c in users))
-    return replace(config, run=run), chosen + users
+    return replace(config, run=run), (*chosen, *users)
 
 
 def resolve_tie_side(config: Config, lefthand: bool) -> Config:
@@ -169,14 +166,11 @@ def resolve_tie_side(config: Config, lefthand: bool) -> Config:
     return replace(config, field=replace(config.field, tie_side=side))
 
 
-def place(network: NetworkInput, config: Config, functions: tuple[AttractiveFunction, ...], *,
+def place(network: NetworkInput, config: Config, functions: tuple[AttractiveFunction | UserController, ...], *,
           fallback: bool = False) -> Prepared:
     """Read the network, let SUMO load it once, take the network's overtaking side for ties
     (``resolve_tie_side``), place the scenario where ``functions``' manoeuvre fits (preferring the demand's
     edges); the configuration records the tie side, lane and start that were used."""
-    from odgpf_sumo.sim.scenario import place_for
-    from odgpf_sumo.sumo.network import check_sumo_loads, read_road_network
-
     road = read_road_network(network.net_file)
     config = resolve_tie_side(config, road.lefthand)
     demand = [Path(p) for p in config.traffic.route_files]

@@ -9,6 +9,7 @@ from pathlib import Path
 import pandas as pd
 
 from odgpf_sumo.config import Config
+from odgpf_sumo.core.control import UserController
 from odgpf_sumo.core.functions import AttractiveFunction
 from odgpf_sumo.errors import UserError
 from odgpf_sumo.report.figures import write_figures
@@ -27,7 +28,7 @@ class Results:
     """Each function's run, in the order of ``functions``."""
     config: Config
     """The effective configuration (``config.toml``): ``load_config`` on it repeats the run."""
-    functions: tuple[AttractiveFunction, ...]
+    functions: tuple[AttractiveFunction | UserController, ...]
     placement: Placement
     """Where the scenario went (``placement.describe()``; ``auto_chosen`` if no lane was given)."""
     net_file: Path
@@ -77,7 +78,7 @@ class BatchResults:
     out: Path
     """The batch's folder: runs.csv, comparison.csv, config.toml, the journal of finished runs."""
     config: Config
-    functions: tuple[AttractiveFunction, ...]
+    functions: tuple[AttractiveFunction | UserController, ...]
     planned: int
     """Runs in the batch (seeds x functions)."""
     done_before: int

@@ -11,8 +11,14 @@ from typing import Any, Iterable, Iterator, Mapping, NamedTuple
 
 from odgpf_sumo.api.inputs import Prepared, prepare
 from odgpf_sumo.api.results import BatchResults, Results
+from odgpf_sumo.api.watch import backend_of, open_simulation
+from odgpf_sumo.batch import DEFAULT_TASK_TIMEOUT_S, orchestrate
+from odgpf_sumo.batch.orchestrate import BatchRequest
+from odgpf_sumo.batch.tasks import BatchSpec
 from odgpf_sumo.config import MAX_SEED, Config
 from odgpf_sumo.errors import UserError
+from odgpf_sumo.sim.driver import run_functions
+from odgpf_sumo.sim.traffic import CACHE_DIR
 from odgpf_sumo.sumo.connection import Backend
 
 Overrides = Mapping[str, Mapping[str, Any]]
@@ -26,8 +32,6 @@ def check_out_dir(out: Path, name: str = "out") -> None:
 @contextmanager
 def _cache_folder(out: Path | None) -> Iterator[Path]:
     """Where random trips are cached: the results folder's cache/, or a temporary folder without one."""
-    from odgpf_sumo.sim.traffic import CACHE_DIR
-
     if out is not None:
         yield out.resolve() / CACHE_DIR
         return
@@ -56,9 +60,6 @@ def run_prepared(prepared: Prepared, out: Path | None, header: str, *, sumo: Bac
     and with ``fcd`` SUMO's fcd-<function>.xml.gz in ``out``). ``sumo``: a ``Backend`` (or its value): ``libsumo``,
     ``traci`` (the ``sumo`` binary over TraCI, same results) or ``gui`` (sumo-gui, shown as ``gui``, a GuiOptions,
     says). ``on_ready``, if given, is called once the inputs are checked (the demand made), before the runs."""
-    from odgpf_sumo.api.watch import open_simulation
-    from odgpf_sumo.sim.driver import run_functions
-
     if fcd and out is None:
         raise UserError("fcd needs out: the folder SUMO writes fcd-<function>.xml.gz into")
     sim = open_simulation(sumo, gui)  # None for libsumo; a display is checked before anything is written
@@ -67,7 +68,7 @@ def run_prepared(prepared: Prepared, out: Path | None, header: str, *, sumo: Bac
             setup = prepared.run_setup(cache)
             if on_ready is not None:
                 on_ready()
-            if fcd:
+            if fcd and out is not None:  # not None: checked above
                 out.mkdir(parents=True, exist_ok=True)
                 setup = replace(setup, fcd_dir=out.resolve())
             runs = run_functions(setup, prepared.functions, sim=sim)
@@ -99,8 +100,6 @@ def run_scenario(network: str | Path, *, functions: Any = None, traffic: int | N
     beside the functions' ODG-PF runs; None keeps [run] controllers.
     Raises UserError (one line) for bad input, before anything is written.
     """
-    from odgpf_sumo.api.watch import backend_of
-
     backend = backend_of(sumo)  # a bad value: UserError, before anything runs
     prepared = prepare(network, functions=functions, traffic=traffic, traffic_file=traffic_file, seed=seed,
                        config=config, overrides=overrides, controllers=controllers)
@@ -176,11 +175,6 @@ def batch_request(prepared: Prepared, seeds: range, out: Path, *, workers: int |
                   retry_failed: bool = False, figures: bool = True, task_timeout_s: float | None = None,
                   progress: bool = True, header: str = "", keep_trajectories: bool = False, command: str = ""):
     """The batch layer's request for ``prepared`` over ``seeds`` (whose first is the configuration's seed)."""
-    from odgpf_sumo.batch import DEFAULT_TASK_TIMEOUT_S
-    from odgpf_sumo.batch.orchestrate import BatchRequest
-    from odgpf_sumo.batch.tasks import BatchSpec
-    from odgpf_sumo.sim.traffic import CACHE_DIR
-
     check_batch_options(prepared.config, seeds, workers=workers, scheduler=scheduler, dask_security=dask_security)
     setup = prepared.run_setup(out.resolve() / CACHE_DIR)
     spec = BatchSpec(setup, None, task_timeout_s or DEFAULT_TASK_TIMEOUT_S, functions=prepared.functions,
@@ -195,16 +189,15 @@ def batch_request(prepared: Prepared, seeds: range, out: Path, *, workers: int |
 def run_request(request, prepared: Prepared, on_ready=None) -> BatchResults:
     """Run what ``request``'s folder does not hold yet; the batch's results. ``on_ready``, if given, is
     called once the batch's inputs are checked (its first start) and its folder taken, before its runs."""
-    from odgpf_sumo.batch.orchestrate import run_batch as orchestrate
-
-    outcome = orchestrate(request, on_ready=on_ready)
+    outcome = orchestrate.run_batch(request, on_ready=on_ready)  # looked up per call (tests/fault_hook.py wraps it)
     return BatchResults(request.out_dir, prepared.config, prepared.functions, outcome.planned, outcome.done_before,
                         outcome.failures, outcome.complete, tuple(outcome.warnings))
 
 
 def run_batch(network: str | Path, *, seeds: int | Iterable[int], functions: Any = None, traffic: int | None = None,
               traffic_file: str | Path | Iterable[str | Path] | None = None, workers: int | None = None,
-              scheduler: str | None = None, dask_security: str | Path | None = None, out: str | Path, config: Config | str | Path | None = None,
+              scheduler: str | None = None, dask_security: str | Path | None = None, out: str | Path,
+              config: Config | str | Path | None = None,
               overrides: Overrides | None = None, retry_failed: bool = False, figures: bool = True,
               task_timeout_s: float | None = None, progress: bool = False,
               keep_trajectories: bool = False, controllers: Any = None) -> BatchResults:

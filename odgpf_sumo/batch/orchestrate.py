@@ -11,24 +11,33 @@ from __future__ import annotations
 
 import hashlib
 import re
+import shutil
 import signal
+import tempfile
 import threading
 import time
 from contextlib import contextmanager
 from dataclasses import dataclass, replace
 from pathlib import Path
-from typing import Callable
+from typing import Callable, cast
+
+from tqdm import tqdm
 
 from odgpf_sumo.atomic import atomic_write_text
 from odgpf_sumo.batch.compare import comparison_frame
 from odgpf_sumo.batch.io import STATUS_FAILED, Journal, RunsTable
+from odgpf_sumo.batch.pool import run_local
 from odgpf_sumo.batch.tasks import TRAJECTORIES_KEY, BatchSpec
 from odgpf_sumo.config import Config, config_to_dict, config_to_toml, lane_change_duration_in
 from odgpf_sumo.config.tomlio import dict_to_toml
 from odgpf_sumo.errors import UserError
 from odgpf_sumo.report.tables import frame_to_csv
+from odgpf_sumo.report.validity import collision_warnings, traffic_warnings
 from odgpf_sumo.sim.traffic import START_CLEARANCE_M, START_HORIZON_S
+from odgpf_sumo.sim.trajectories import Trajectories
+from odgpf_sumo.sumo.network import check_sumo_starts
 from odgpf_sumo.sumo.traffic import GENERATOR_VERSION
+from odgpf_sumo.version import code_version, provenance, with_provenance
 
 RUNS_CSV = "runs.csv"
 COMPARISON_CSV = "comparison.csv"
@@ -88,13 +97,13 @@ def trajectory_file(out_dir: Path, run_id: str) -> Path:
 
 def _write_trajectories(out_dir: Path, row: dict[str, object]) -> None:
     """The run's trajectories (popped from ``row``) as trajectories.csv's columns, atomically."""
-    trajectories = row.pop(TRAJECTORIES_KEY, None)
+    trajectories = cast("Trajectories | None", row.pop(TRAJECTORIES_KEY, None))  # what the task put there
     if trajectories is None:
         return
-    import pandas as pd
+    import pandas as pd  # noqa: PLC0415  (pandas: heavy, only for trajectories)
 
     frame = pd.DataFrame(trajectories.columns())
-    frame.insert(0, "function", row["function"])
+    frame.insert(0, "function", str(row["function"]))
     atomic_write_text(trajectory_file(out_dir, str(row["run_id"])), frame_to_csv(frame))
 
 
@@ -145,6 +154,8 @@ def fingerprint(request: BatchRequest) -> str:
             h.update(repr((f.name, f.reference, f.source_sha256) + kind).encode())
     h.update(setup.net_file.read_bytes())
     d = setup.demand
+    if d is None:  # as BatchSpec.traffic: check_batch_options asks for traffic
+        raise ValueError("a batch's run setup has no traffic demand")
     h.update(repr((d.label, d.vehicles, d.period_s, d.begin_s, d.end_s, d.min_distance_m, GENERATOR_VERSION)).encode())
     for route_file in d.route_files:
         h.update(route_file.read_bytes())
@@ -184,7 +195,7 @@ def _terminate_as_interrupt():
         yield
         return
 
-    def handler(signum, frame):  # noqa: ARG001 - signal API
+    def handler(signum, frame):  # the signal API
         raise KeyboardInterrupt
 
     previous = signal.signal(signal.SIGTERM, handler)
@@ -195,8 +206,6 @@ def _terminate_as_interrupt():
 
 
 def _progress(request: BatchRequest, total: int, initial: int):
-    from tqdm import tqdm
-
     return tqdm(total=total, initial=initial, unit="run", desc="batch", disable=not request.progress or None,
                 dynamic_ncols=True)
 
@@ -207,11 +216,6 @@ def check_first_start(request: BatchRequest) -> None:
     or additional file naming an unknown route, edge or vType, a step SUMO refuses) ends the batch with one
     error line before its first run and before anything is written. A random demand's trips of that seed
     are made in a temporary folder and then cached where the workers look for them."""
-    import shutil
-    import tempfile
-
-    from odgpf_sumo.sumo.network import check_sumo_starts
-
     setup, seed = request.spec.setup, request.first_seed
     if setup.demand is None:
         return
@@ -240,13 +244,12 @@ def run_batch(request: BatchRequest, on_ready: Callable[[], None] | None = None)
     journal.check()
     executor = None
     if request.scheduler is not None:
-        from odgpf_sumo.batch.dask_executor import DaskExecutor
+        from odgpf_sumo.batch.dask_executor import DaskExecutor  # noqa: PLC0415  (dask: the [distributed] extra)
 
-        executor = DaskExecutor(request.scheduler, request.dask_security).open()  # a bad address fails before anything is written
+        # a bad address fails before anything is written
+        executor = DaskExecutor(request.scheduler, request.dask_security).open()
     try:
         check_first_start(request)  # after the scheduler's check: it caches the first seed's trips in the folder
-        from odgpf_sumo.version import code_version, provenance, with_provenance
-
         try:
             with _recording(journal.folder):
                 journal.open(provenance(request.spec.setup.net_file, command=request.command))
@@ -294,8 +297,6 @@ def run_batch(request: BatchRequest, on_ready: Callable[[], None] | None = None)
                 if missing and executor is not None:
                     executor.run(request.spec, missing, on_row)
                 elif missing:
-                    from odgpf_sumo.batch.pool import run_local
-
                     run_local(request.spec, missing, request.workers, on_row)
         except _Unwritable as exc:  # the executors have ended their workers; the rows recorded stand
             stopped = exc
@@ -314,14 +315,12 @@ def run_batch(request: BatchRequest, on_ready: Callable[[], None] | None = None)
     complete = len(table) == len(planned)
     warnings: tuple[str, ...] = ()
     if complete:
-        from odgpf_sumo.report.validity import collision_warnings, traffic_warnings
-
         rows = table.ordered_rows()
         warnings = tuple(traffic_warnings(rows)) + tuple(collision_warnings(rows))
         comparison = comparison_frame(rows, request.functions, request.spec.setup.config.metrics.ttc_horizon_s)
         atomic_write_text(out / COMPARISON_CSV, frame_to_csv(comparison))
         if request.figures:
-            from odgpf_sumo.batch.figures import write_batch_figures
+            from odgpf_sumo.batch.figures import write_batch_figures  # noqa: PLC0415  (matplotlib, only with figures)
 
             write_batch_figures(out, rows, request.functions, comparison)
     failures = sum(r["status"] == STATUS_FAILED for r in table.rows.values())

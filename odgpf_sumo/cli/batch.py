@@ -30,8 +30,8 @@ def run_batch_command(args: argparse.Namespace, prog: str, prepared: Prepared, o
               f"the first one below; functions: {names}\n"
               f"Repeat with: {invocation(prog)} {args.network} --config <this file> --batch {count} --seed {first}")
     request = batch_request(prepared, range(first, first + count), out_dir, workers=args.workers,
-                            scheduler=args.scheduler,
-                            dask_security=args.dask_security, retry_failed=args.retry_failed, figures=not args.no_figures,
+                            scheduler=args.scheduler, dask_security=args.dask_security,
+                            retry_failed=args.retry_failed, figures=not args.no_figures,
                             task_timeout_s=args.task_timeout, header=header, command=args.command_line,
                             keep_trajectories=args.keep_trajectories)
     where = f"the Dask cluster at {args.scheduler}" if args.scheduler else f"{request.workers} worker process(es)"

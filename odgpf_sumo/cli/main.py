@@ -15,6 +15,7 @@ import contextlib
 import datetime as _dt
 import shlex
 import sys
+import traceback
 import warnings
 from pathlib import Path
 from typing import Sequence
@@ -29,13 +30,17 @@ from odgpf_sumo.api.inputs import (
     place,
 )
 from odgpf_sumo.api.results import claim_folder, clear
-from odgpf_sumo.api.run import CLI_NAMES, check_batch_options
+from odgpf_sumo.api.run import CLI_NAMES, check_batch_options, run_prepared, scenario_header
 from odgpf_sumo.atomic import check_writable_folder
+from odgpf_sumo.cli.animate import run_animate
+from odgpf_sumo.cli.batch import run_batch_command
 from odgpf_sumo.cli.parser import SCENARIO_FLAGS, WARMUP_AUTO, build_parser, invocation, program_name
 from odgpf_sumo.cli.watch import animate_after, check_watch_options, run_options
 from odgpf_sumo.config import Config
 from odgpf_sumo.errors import ConfigError, UserError
+from odgpf_sumo.sim.catalogue import describe, scenario_names
 from odgpf_sumo.sumo.network import bundled_networks, resolve_network
+from odgpf_sumo.version import __version__
 
 EXIT_USER_ERROR = 2
 
@@ -66,7 +71,7 @@ class Notices:
         for text, stderr in held:
             self.say(text, stderr)
 
-    def _show(self, message, category, filename, lineno, file=None, line=None) -> None:  # noqa: ARG002 - warnings API
+    def _show(self, message, category, filename, lineno, file=None, line=None) -> None:  # the warnings API
         self.warn(str(message))
 
     @contextlib.contextmanager
@@ -170,16 +175,12 @@ def run(argv: Sequence[str] | None = None, notices: Notices | None = None) -> in
     prog = program_name()
     argv = sys.argv[1:] if argv is None else list(argv)
     if argv[:1] == ["animate"]:  # the sub-command: odgpf-sumo animate RESULTS_DIR
-        from odgpf_sumo.cli.animate import run_animate
-
         return run_animate(argv[1:], prog)
     args = build_parser(prog).parse_args(argv)
     args.command_line = " ".join([invocation(prog), *map(shlex.quote, argv)])  # for [provenance]
     if args.list_networks:
         return list_networks()
     if args.list_scenarios:
-        from odgpf_sumo.sim.catalogue import describe, scenario_names
-
         for name in scenario_names():
             print(f"{name:<12} {describe(name)}")
         return 0
@@ -209,17 +210,13 @@ def run(argv: Sequence[str] | None = None, notices: Notices | None = None) -> in
     check_writable_folder(out_dir)
     stale = claim_folder(out_dir, batch=args.batch is not None, overwrite=args.overwrite)
     if args.batch is not None:
-        from odgpf_sumo.cli.batch import run_batch_command
-
         return run_batch_command(args, prog, prepared, out_dir, notices)
     return _run_single(args, prog, prepared, out_dir, stale, notices)
 
 
 def _run_single(args: argparse.Namespace, prog: str, prepared: Prepared, out_dir: Path,
-                stale: list[Path] = (), notices: Notices | None = None) -> int:
+                stale: Sequence[Path] = (), notices: Notices | None = None) -> int:
     """All functions in one seed's conditions: summary.csv, timeseries.csv, config.toml, figures."""
-    from odgpf_sumo.api.run import run_prepared, scenario_header
-
     cmd = invocation(prog)
     header = scenario_header(f"{prog} {args.network}", prepared, f"{cmd} {args.network} --config <this file>")
     clear(list(stale))  # --overwrite: the previous run's files go before this run writes any
@@ -269,7 +266,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             return _bug()
         print(f"error: {one_line(f'{exc.strerror or exc}: {exc.filename}')}", file=sys.stderr)
         return EXIT_USER_ERROR
-    except Exception:  # noqa: BLE001 - a bug in the package: say so, with its traceback
+    except Exception:  # a bug in the package: say so, with its traceback
         notices.release()  # with a bug, all that was said helps the report
         return _bug()
 
@@ -279,10 +276,6 @@ EXIT_BUG = 1
 
 def _bug() -> int:
     """A traceback and one line asking to report it."""
-    import traceback
-
-    from odgpf_sumo import __version__
-
     traceback.print_exc()
     print(f"error: this is a bug in odgpf-sumo {__version__}; please report it with the command line and the "
           f"traceback above", file=sys.stderr)

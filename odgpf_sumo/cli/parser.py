@@ -38,7 +38,7 @@ def invocation(prog: str) -> str:
 class OneLineParser(argparse.ArgumentParser):
     """argparse, but a usage error is one ``error:`` line (no usage dump)."""
 
-    def error(self, message: str):  # noqa: D102 - argparse API
+    def error(self, message: str):  # the argparse API
         raise UserError(message)
 
 
@@ -227,7 +227,7 @@ def build_parser(prog: str | None = None) -> argparse.ArgumentParser:
     t.add_argument("--task-timeout", type=_task_timeout, metavar="S",
                    help=f"end a warm-up or run that takes more than S seconds of wall time and record it as failed "
                         f"(default: {DEFAULT_TASK_TIMEOUT_S:g})")
-    from odgpf_sumo.cli.watch import add_watch_arguments
+    from odgpf_sumo.cli.watch import add_watch_arguments  # noqa: PLC0415  (cycle: cli.watch imports cli.parser)
 
     add_watch_arguments(p)
     return p

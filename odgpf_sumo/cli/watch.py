@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 from pathlib import Path
+from typing import TypedDict
 
 from odgpf_sumo.cli.parser import non_negative_float
 from odgpf_sumo.errors import UserError
@@ -93,7 +94,15 @@ def check_watch_options(args: argparse.Namespace) -> None:
             raise UserError(f"--animate {args.animate}: the file must end in .gif or .mp4")
 
 
-def run_options(args: argparse.Namespace) -> dict[str, object]:
+class RunOptions(TypedDict, total=False):
+    """``run_options``: ``run_prepared``'s keyword arguments for the watching options."""
+
+    sumo: Backend
+    gui: GuiOptions
+    fcd: bool
+
+
+def run_options(args: argparse.Namespace) -> RunOptions:
     """``run_prepared``'s keyword arguments for the watching options."""
     if not args.gui:
         return {"sumo": Backend.TRACI if args.traci else Backend.LIBSUMO, "fcd": args.fcd}
