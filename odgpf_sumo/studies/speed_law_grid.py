@@ -157,14 +157,14 @@ def _p(p: float) -> str:
 
 
 def _rate_diff(a: pd.Series, b: pd.Series) -> str:
-    d = paired_proportion(a.to_numpy(), b.to_numpy())
+    d = paired_proportion([bool(x) for x in a], [bool(x) for x in b])
     if d.n == 0:
         return DASH
     return f"{100 * d.difference:+.0f} [{100 * d.low:+.0f}, {100 * d.high:+.0f}] ({_p(d.mcnemar_p)})"
 
 
 def _time_diff(a: pd.DataFrame, b: pd.DataFrame) -> str:
-    d = paired_difference(a["time_to_goal_s"].astype(float), b["time_to_goal_s"].astype(float))
+    d = paired_difference([float(x) for x in a["time_to_goal_s"]], [float(x) for x in b["time_to_goal_s"]])
     if d.n == 0:
         return DASH
     if d.n < 2:
@@ -193,7 +193,8 @@ def paired_table(batches: list[Batch]) -> str:
                          and c.predict_s == b.predict_s and b.law != LAWS[0]), None)
         unpredicted = next((c for c in batches if c.scenario == b.scenario and c.law == b.law and c.predict_s == 0
                             and b.predict_s > 0), None)
-        for function, rows in b.runs.groupby("function", sort=False):
+        for key, rows in b.runs.groupby("function", sort=False):
+            function = str(key)
             cells = [b.law, _predict(b), function, *_against(rows, constant, function),
                      *_against(rows, unpredicted, function)]
             lines.append("| " + " | ".join(cells) + " |")
