@@ -66,19 +66,13 @@ class EnvConfig:
             return value
         if not isinstance(value, Mapping):
             raise ConfigError(f"env must be an EnvConfig or a mapping, got {type(value).__name__}")
-        known = {f.name for f in fields(EnvConfig)}
-        unknown = sorted(set(value) - known)
-        if unknown:
-            raise ConfigError(f"unknown env key {unknown[0]!r} (known: {', '.join(sorted(known))})")
+        _check_keys("env", value, EnvConfig)
         data = dict(value)
         reward = data.get("reward")
         if reward is not None and not isinstance(reward, RewardConfig):
             if not isinstance(reward, Mapping):
                 raise ConfigError(f"env.reward must be a mapping, got {type(reward).__name__}")
-            names = {f.name for f in fields(RewardConfig)}
-            bad = sorted(set(reward) - names)
-            if bad:
-                raise ConfigError(f"unknown env.reward key {bad[0]!r} (known: {', '.join(sorted(names))})")
+            _check_keys("env.reward", reward, RewardConfig)
             data["reward"] = RewardConfig(**reward)
         return EnvConfig(**data)
 
@@ -88,3 +82,11 @@ class EnvConfig:
 
 
 __all__ = ["EnvConfig", "RewardConfig"]
+
+
+def _check_keys(prefix: str, value: Mapping[str, Any], section: type) -> None:
+    """ConfigError naming the first key of ``value`` that is not a field of the dataclass ``section``."""
+    known = {f.name for f in fields(section)}
+    unknown = sorted(set(value) - known)
+    if unknown:
+        raise ConfigError(f"unknown {prefix} key {unknown[0]!r} (known: {', '.join(sorted(known))})")
