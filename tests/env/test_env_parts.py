@@ -17,7 +17,7 @@ from odgpf_sumo.config import Config, VehicleConfig  # noqa: E402
 from odgpf_sumo.core.bicycle import BicycleState, Command  # noqa: E402
 from odgpf_sumo.core.control import Observation  # noqa: E402
 from odgpf_sumo.core.geometry import Boxes  # noqa: E402
-from odgpf_sumo.core.lidar import Obstacles  # noqa: E402
+from odgpf_sumo.core.lidar import Detections  # noqa: E402
 from odgpf_sumo.core.path import StraightPath  # noqa: E402
 from odgpf_sumo.env import ENV_ID, EnvConfig, RewardConfig  # noqa: E402
 from odgpf_sumo.env.reward import Motion, jerk_mps3, step_reward  # noqa: E402
@@ -29,7 +29,7 @@ from odgpf_sumo.sim.metrics import EndReason  # noqa: E402
 
 def _observation(state: BicycleState, path: StraightPath, ranges) -> Observation:
     return Observation(3, 0.15, state, path, 0.0, Boxes.empty(), np.asarray(ranges, dtype=float),
-                       np.array([-90.0, 0.0, 90.0]), Obstacles.empty(), 5.0)
+                       np.array([-90.0, 0.0, 90.0]), Detections.empty(), 5.0)
 
 
 def test_the_observation_space_has_every_configured_beam_and_the_vehicle_s_steering_limit():
